@@ -1,0 +1,116 @@
+# zap: lightning for POV-Ray (Reed & Wyvill, SIGGRAPH '94).
+# `make` installs what is missing, builds build/zap and renders the default
+# scene; `make test` runs the whole suite. The README lists every target.
+
+CC      = cc
+CFLAGS  = -std=c11 -Wall -Wextra -Wpedantic -Werror -ffp-contract=off -O2
+SANFLAGS = -std=c11 -Wall -Wextra -Wpedantic -Werror -ffp-contract=off -O1 -g \
+           -fsanitize=address,undefined -fno-sanitize-recover=all
+LDLIBS  = -lm
+PREFIX  = /usr/local
+POVRAY  = povray
+# +A0.0: every pixel supersampled, so sub-pixel channels keep their light;
+# -J: no jitter, so renders repeat exactly (goldens depend on it).
+POVFLAGS = +Q9 +A0.0 +AM1 +R3 -J -D +WT2
+WIDTH   = 640
+HEIGHT  = 480
+# FORMAT=exr writes build/default.exr (linear half float with alpha) instead.
+FORMAT  = png
+
+SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/util.c gen/pov.c gen/stats.c
+HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/util.h gen/pov.h gen/stats.h gen/vec.h
+LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/util.c
+TEMPLATES = templates/zap.inc
+PACKAGES  = povray openimageio-tools
+SEEDS = 1 2 3 4 5 6 7 8
+
+.DELETE_ON_ERROR:
+.SECONDARY:
+.PHONY: all deps test goldens figure2 install bench clean
+
+all: build/default.$(FORMAT)
+	@echo "zap: rendered build/default.$(FORMAT)"
+
+# Install missing packages as root; otherwise say exactly what to run.
+deps:
+	@missing=""; \
+	command -v $(CC) >/dev/null 2>&1 || missing="$$missing gcc libc6-dev"; \
+	command -v $(POVRAY) >/dev/null 2>&1 || missing="$$missing povray"; \
+	{ command -v idiff && command -v oiiotool; } >/dev/null 2>&1 || missing="$$missing openimageio-tools"; \
+	[ -z "$$missing" ] && exit 0; \
+	if [ "$$(id -u)" != 0 ]; then \
+		echo "zap: missing packages; run: sudo apt-get install -y$$missing"; exit 1; \
+	fi; \
+	echo "zap: installing$$missing"; \
+	export DEBIAN_FRONTEND=noninteractive; \
+	apt-get install -y --no-install-recommends $$missing || \
+	{ apt-get update && apt-get install -y --no-install-recommends $$missing; }
+
+build/zap: gen/main.c $(SRC) $(HDR) | deps
+	@mkdir -p build
+	$(CC) $(CFLAGS) -o $@ gen/main.c $(SRC) $(LDLIBS)
+
+# The same sources at -O0 and under the sanitizers, for the determinism and
+# memory checks in `make test`.
+build/O0/zap: gen/main.c $(SRC) $(HDR) | deps
+	@mkdir -p build/O0
+	$(CC) $(CFLAGS) -O0 -o $@ gen/main.c $(SRC) $(LDLIBS)
+
+build/asan/zap: gen/main.c $(SRC) $(HDR) | deps
+	@mkdir -p build/asan
+	$(CC) $(SANFLAGS) -o $@ gen/main.c $(SRC) $(LDLIBS)
+
+build/unit: tests/unit.c $(LIB) $(HDR) | deps
+	@mkdir -p build
+	$(CC) $(CFLAGS) -o $@ tests/unit.c $(LIB) $(LDLIBS)
+
+build/asan/unit: tests/unit.c $(LIB) $(HDR) | deps
+	@mkdir -p build/asan
+	$(CC) $(SANFLAGS) -o $@ tests/unit.c $(LIB) $(LDLIBS)
+
+build/light.inc: scenes/light.zap build/zap
+	build/zap bolt scenes/light.zap -o $@
+
+# render SCENE, OUTPUT, WIDTH, HEIGHT, LIBRARY-DIR: POV-Ray writes a
+# temporary file that is renamed only when it succeeded; on failure make
+# stops with POV-Ray's own log and the scene that failed.
+render = $(POVRAY) +I$(1) +O$(2).tmp$(suffix $(2)) +W$(3) +H$(4) $(POVFLAGS) \
+	$(if $(filter .exr,$(suffix $(2))),+FE +UA,+FN) +L$(5) +Ltemplates \
+	>$(2).log 2>&1 || { cat $(2).log; echo "zap: povray failed rendering $(1) to $(2)"; exit 1; }; \
+	mv $(2).tmp$(suffix $(2)) $(2)
+
+build/default.$(FORMAT): scenes/default.pov build/light.inc $(TEMPLATES)
+	$(call render,scenes/default.pov,$@,$(WIDTH),$(HEIGHT),build)
+
+# Figure 2: the same spec under several seeds, side by side.
+build/figure2/%/light.inc: scenes/figure2.zap build/zap
+	@mkdir -p $(dir $@)
+	build/zap bolt scenes/figure2.zap --seed $* -o $@
+
+build/figure2/%/skeleton.png: scenes/figure2.pov build/figure2/%/light.inc $(TEMPLATES)
+	$(call render,scenes/figure2.pov,$@,200,480,build/figure2/$*)
+
+build/figure2.png: $(SEEDS:%=build/figure2/%/skeleton.png)
+	oiiotool $^ --mosaic 8x1 -o $@.tmp.png && mv $@.tmp.png $@
+	@echo "zap: wrote $@"
+
+figure2: build/figure2.png
+
+test: build/zap build/O0/zap build/asan/zap build/unit build/asan/unit
+	sh tests/run.sh
+
+# Rewrite the golden files from the current build; review them (git diff,
+# and open the images) before committing.
+goldens: build/zap
+	sh tests/run.sh --goldens
+
+install: build/zap
+	mkdir -p $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/zap
+	cp build/zap $(DESTDIR)$(PREFIX)/bin/zap
+	cp $(TEMPLATES) $(DESTDIR)$(PREFIX)/share/zap/
+
+bench: build/zap
+	sh tests/bench.sh
+
+clean:
+	rm -rf build

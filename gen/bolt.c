@@ -1,0 +1,369 @@
+/* The stepped leader's particle system; see bolt.h. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bolt.h"
+#include "rng.h"
+#include "util.h"
+
+/* Stream ids: the main channel's path and its branching each have their own,
+ * so branch settings never move the main channel; branch k draws its shape
+ * from stream 2k+3 and its own branching from 2k+4. */
+enum { STREAM_MAIN_PATH = 1, STREAM_MAIN_BRANCH = 2 };
+
+typedef struct {
+	int parent;        /* segment index */
+	int level;
+} Pending;
+
+typedef struct {
+	Bolt *b;
+	const Spec *s;
+	Pending *q;
+	int nq, capq, headq;
+	int failed;        /* 0, or the exit code */
+} Grow;
+
+static int
+grow_array(void **p, int *cap, int need, size_t size)
+{
+	void *np;
+	int nc;
+
+	if (need <= *cap)
+		return 0;
+	nc = *cap ? *cap : 256;
+	while (nc < need)
+		nc *= 2;
+	np = realloc(*p, (size_t)nc * size);
+	if (!np)
+		return -1;
+	*p = np;
+	*cap = nc;
+	return 0;
+}
+
+/* An orthonormal pair perpendicular to unit d, the same for the same d. */
+void
+bolt_frame(Vec d, Vec *u, Vec *v)
+{
+	Vec helper = fabs(d.x) < 0.6 ? vec(1, 0, 0) : vec(0, 0, 1);
+
+	*u = vec_unit(vec_cross(d, helper));
+	*v = vec_cross(d, *u);
+}
+
+/* Section 3: branching is more frequent near the ground.
+ * p(t) = p0 (1 + growth t), t the fraction of the drop from the seed point
+ * to ground zero already made at height y, clamped to [0, 1]. */
+double
+bolt_branch_p(const Spec *s, double y)
+{
+	double t = (s->seed_point.y - y) / (s->seed_point.y - s->target.y), p;
+
+	t = t < 0 ? 0 : t > 1 ? 1 : t;
+	p = s->branch_probability * (1 + s->branch_growth * t);
+	return p > 1 ? 1 : p;
+}
+
+/* Section 3: a non-seed segment is the channel's seed direction rotated by
+ * +-alpha in two orthogonal planes, alpha ~ NORMAL{mean, sd} each time. */
+static Vec
+twist(Rng *r, const Spec *s, Vec dir)
+{
+	double a1 = rng_sign(r) * rng_normal(r, s->twist_mean, s->twist_sd);
+	double a2 = rng_sign(r) * rng_normal(r, s->twist_mean, s->twist_sd);
+	Vec u, v, d1;
+
+	bolt_frame(dir, &u, &v);
+	d1 = vec_add(vec_scale(dir, cos(a1)), vec_scale(u, sin(a1)));
+	return vec_add(vec_scale(d1, cos(a2)), vec_scale(v, sin(a2)));
+}
+
+static int
+limit_reached(Grow *g)
+{
+	if (g->b->nseg < g->s->max_segments)
+		return 0;
+	locf(g->s->file, 0, 0,
+	     "expected at most max_segments = %.0f segments, found more: raise max_segments or segment_length",
+	     g->s->max_segments);
+	g->failed = ZAP_EINPUT;
+	return 1;
+}
+
+/* Append a segment from a along dir; clip it to the plane y = floor and
+ * return 1 if it reaches it. */
+static int
+add_segment(Grow *g, Segment *proto, Vec a, Vec dir, double len, double floor_y)
+{
+	Bolt *b = g->b;
+	Segment *sg;
+	int hit = 0;
+
+	if (grow_array((void **)&b->seg, &b->capseg, b->nseg + 1, sizeof *b->seg) < 0) {
+		warnf("out of memory at %d segments", b->nseg);
+		g->failed = ZAP_EIO;
+		return -1;
+	}
+	sg = &b->seg[b->nseg++];
+	*sg = *proto;
+	sg->a = a;
+	sg->b = vec_add(a, vec_scale(dir, len));
+	if (sg->b.y <= floor_y) {
+		double t = (a.y - floor_y) / (a.y - sg->b.y);
+		sg->b = vec_add(a, vec_scale(vec_sub(sg->b, a), t));
+		sg->b.y = floor_y;
+		hit = 1;
+	}
+	return hit;
+}
+
+static int
+new_channel(Grow *g, Vec dir, int parent, double angle)
+{
+	Bolt *b = g->b;
+	Channel *c;
+
+	if (grow_array((void **)&b->chan, &b->capchan, b->nchan + 1, sizeof *b->chan) < 0) {
+		warnf("out of memory at %d channels", b->nchan);
+		g->failed = ZAP_EIO;
+		return -1;
+	}
+	c = &b->chan[b->nchan];
+	c->dir = dir;
+	c->first = b->nseg;
+	c->count = 0;
+	c->parent = parent;
+	c->angle = angle;
+	return b->nchan++;
+}
+
+static void
+queue_branch(Grow *g, int parent, int level)
+{
+	if (grow_array((void **)&g->q, &g->capq, g->nq + 1, sizeof *g->q) < 0) {
+		warnf("out of memory queueing branches");
+		g->failed = ZAP_EIO;
+		return;
+	}
+	g->q[g->nq].parent = parent;
+	g->q[g->nq].level = level;
+	g->nq++;
+}
+
+static void
+grow_main(Grow *g)
+{
+	const Spec *s = g->s;
+	Vec dir = vec_unit(vec_sub(s->target, s->seed_point)), a = s->seed_point, d = dir;
+	Segment proto = {0};
+	Rng r;
+	int ch, hit = 0;
+
+	rng_init(&r, (uint64_t)s->seed, STREAM_MAIN_PATH);
+	ch = new_channel(g, dir, -1, 0);
+	if (ch < 0)
+		return;
+	proto.w = s->w;
+	proto.life = 1;
+	proto.parent = -1;
+	proto.channel = ch;
+	while (!hit) {
+		double len = rng_range(&r, s->segment_length.lo, s->segment_length.hi);
+
+		if (limit_reached(g))
+			return;
+		if (proto.pos > 0)
+			d = twist(&r, s, dir);
+		hit = add_segment(g, &proto, a, d, len, s->target.y);
+		if (hit < 0)
+			return;
+		a = g->b->seg[g->b->nseg - 1].b;
+		proto.parent = g->b->nseg - 1;
+		proto.pos++;
+		proto.age++;
+	}
+	g->b->chan[ch].count = g->b->nseg - g->b->chan[ch].first;
+}
+
+typedef struct {
+	double key;
+	int seg;
+} Pick;
+
+/* largest key first; ties (all but impossible) by position */
+static int
+pick_key_cmp(const void *pa, const void *pb)
+{
+	const Pick *x = pa, *y = pb;
+
+	if (x->key != y->key)
+		return x->key > y->key ? -1 : 1;
+	return x->seg - y->seg;
+}
+
+static int
+pick_seg_cmp(const void *pa, const void *pb)
+{
+	return ((const Pick *)pa)->seg - ((const Pick *)pb)->seg;
+}
+
+/* Which main-channel segments branch. The paper's way is a coin per segment
+ * with p(t); "controlled" fixes the count to round(E) + {-1, 0, 1}, E the
+ * expected count, and places the branches by weighted sampling without
+ * replacement (Efraimidis-Spirakis keys log(u)/p) from the same p(t). */
+static void
+branch_main(Grow *g)
+{
+	const Spec *s = g->s;
+	const Channel *c = &g->b->chan[0];
+	int eligible = c->count - 1, i, n, npos = 0;
+	Pick *pk;
+	Rng r;
+
+	rng_init(&r, (uint64_t)s->seed, STREAM_MAIN_BRANCH);
+	g->b->expected_branches = 0;
+	for (i = 0; i < eligible; i++)
+		g->b->expected_branches += bolt_branch_p(s, g->b->seg[c->first + i].b.y);
+	if (s->max_depth < 1)
+		return;
+	if (s->branching == BRANCH_RANDOM) {
+		for (i = 0; i < eligible; i++)
+			if (rng_uniform(&r) < bolt_branch_p(s, g->b->seg[c->first + i].b.y))
+				queue_branch(g, c->first + i, 1);
+		return;
+	}
+	pk = malloc((size_t)(eligible > 0 ? eligible : 1) * sizeof *pk);
+	if (!pk) {
+		warnf("out of memory placing branches");
+		g->failed = ZAP_EIO;
+		return;
+	}
+	for (i = 0; i < eligible; i++) {
+		double p = bolt_branch_p(s, g->b->seg[c->first + i].b.y);
+		double u = 1.0 - rng_uniform(&r);
+		if (p > 0) {
+			pk[npos].key = log(u) / p;
+			pk[npos].seg = c->first + i;
+			npos++;
+		}
+	}
+	n = (int)floor(g->b->expected_branches + 0.5) + (int)rng_int(&r, -1, 1);
+	n = n < 0 ? 0 : n > npos ? npos : n;
+	qsort(pk, (size_t)npos, sizeof *pk, pick_key_cmp);
+	/* queue in order along the channel, as the coin would */
+	qsort(pk, (size_t)n, sizeof *pk, pick_seg_cmp);
+	for (i = 0; i < n; i++)
+		queue_branch(g, pk[i].seg, 1);
+	free(pk);
+}
+
+/* Section 4's rules: a primary branch seed takes w = c w_parent, deeper
+ * seeds w = w_parent; every seed l = c^2 l_parent; later segments 0.95 of
+ * their predecessor's w and l. */
+static void
+grow_branch(Grow *g, const Pending *pd)
+{
+	const Spec *s = g->s;
+	Segment parent = g->b->seg[pd->parent], proto = {0};
+	Vec pdir = vec_unit(vec_sub(parent.b, parent.a)), u, v, dir, a = parent.b, d;
+	int k = g->b->nchan, ch, count, j, hit = 0;
+	double beta, phi, c;
+	Rng r, rb;
+
+	rng_init(&r, (uint64_t)s->seed, 2 * (uint64_t)k + 3);
+	rng_init(&rb, (uint64_t)s->seed, 2 * (uint64_t)k + 4);
+	count = (int)rng_int(&r, (long)s->branch_segments.lo, (long)s->branch_segments.hi);
+	beta = rng_range(&r, s->branch_angle.lo, s->branch_angle.hi);
+	phi = rng_range(&r, 0, 6.283185307179586);
+	c = rng_range(&r, s->branch_width.lo, s->branch_width.hi);
+	bolt_frame(pdir, &u, &v);
+	dir = vec_add(vec_scale(pdir, cos(beta)),
+	              vec_scale(vec_add(vec_scale(u, cos(phi)), vec_scale(v, sin(phi))), sin(beta)));
+	ch = new_channel(g, dir, pd->parent, beta);
+	if (ch < 0)
+		return;
+	proto.w = pd->level == 1 ? vec_scale(parent.w, c) : parent.w;
+	proto.life = c * c * parent.life;
+	proto.level = pd->level;
+	proto.parent = pd->parent;
+	proto.age = parent.age + 1;
+	proto.channel = ch;
+	for (j = 0; j < count && !hit; j++) {
+		double len = rng_range(&r, s->segment_length.lo, s->segment_length.hi);
+
+		if (limit_reached(g))
+			return;
+		d = j == 0 ? dir : twist(&r, s, dir);
+		if (j > 0) {
+			proto.w = vec_scale(proto.w, 0.95);
+			proto.life *= 0.95;
+		}
+		hit = add_segment(g, &proto, a, d, len, s->ground);
+		if (hit < 0)
+			return;
+		a = g->b->seg[g->b->nseg - 1].b;
+		proto.parent = g->b->nseg - 1;
+		proto.pos++;
+		proto.age++;
+	}
+	g->b->chan[ch].count = g->b->nseg - g->b->chan[ch].first;
+	if (pd->level >= s->max_depth)
+		return;
+	/* a channel's last segment does not branch: it is a tip */
+	for (j = g->b->chan[ch].first; j < g->b->nseg - 1; j++)
+		if (rng_uniform(&rb) < bolt_branch_p(s, g->b->seg[j].b.y))
+			queue_branch(g, j, pd->level + 1);
+}
+
+static void
+bounds(Bolt *b)
+{
+	int i;
+
+	b->lo = b->hi = b->seg[0].a;
+	for (i = 0; i < b->nseg; i++) {
+		const Vec *p[2] = {&b->seg[i].a, &b->seg[i].b};
+		int k;
+		for (k = 0; k < 2; k++) {
+			b->lo.x = fmin(b->lo.x, p[k]->x);
+			b->lo.y = fmin(b->lo.y, p[k]->y);
+			b->lo.z = fmin(b->lo.z, p[k]->z);
+			b->hi.x = fmax(b->hi.x, p[k]->x);
+			b->hi.y = fmax(b->hi.y, p[k]->y);
+			b->hi.z = fmax(b->hi.z, p[k]->z);
+		}
+	}
+}
+
+int
+bolt_grow(Bolt *b, const Spec *s)
+{
+	Grow g = {b, s, NULL, 0, 0, 0, 0};
+
+	memset(b, 0, sizeof *b);
+	grow_main(&g);
+	if (!g.failed)
+		branch_main(&g);
+	while (!g.failed && g.headq < g.nq) {
+		Pending pd = g.q[g.headq++];
+		grow_branch(&g, &pd);
+	}
+	free(g.q);
+	if (g.failed) {
+		bolt_free(b);
+		return g.failed;
+	}
+	bounds(b);
+	return ZAP_OK;
+}
+
+void
+bolt_free(Bolt *b)
+{
+	free(b->seg);
+	free(b->chan);
+	memset(b, 0, sizeof *b);
+}

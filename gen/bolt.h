@@ -1,0 +1,45 @@
+/*
+** Particle system (paper section 3): the stepped leader grows from the seed
+** segment toward ground zero and branches recursively; every segment carries
+** the attributes of sections 4 and 6.
+*/
+#ifndef ZAP_BOLT_H
+#define ZAP_BOLT_H
+
+#include "spec.h"
+#include "vec.h"
+
+typedef struct {
+	Vec a, b;          /* start and end */
+	Vec w;             /* half-width per r, g, b */
+	double life;       /* l */
+	int level;         /* 0 main channel, 1 off it, ... */
+	int pos;           /* 0 for a channel's seed segment */
+	int parent;        /* predecessor, or the segment a branch leaves; -1 */
+	int age;           /* leader step that created it */
+	int channel;
+} Segment;
+
+/* A channel's segments are consecutive in the bolt. */
+typedef struct {
+	Vec dir;           /* seed direction every segment is rotated from */
+	int first, count;
+	int parent;        /* segment it leaves from, -1 for the main channel */
+	double angle;      /* between dir and the parent segment, radians */
+} Channel;
+
+typedef struct {
+	Segment *seg;
+	int nseg, capseg;
+	Channel *chan;
+	int nchan, capchan;
+	double expected_branches;  /* off the main channel, from p(t) */
+	Vec lo, hi;                /* bounding box of the segment ends */
+} Bolt;
+
+int bolt_grow(Bolt *b, const Spec *s);
+void bolt_free(Bolt *b);
+double bolt_branch_p(const Spec *s, double y);
+void bolt_frame(Vec d, Vec *u, Vec *v);
+
+#endif

@@ -1,0 +1,49 @@
+/*
+** Lightning spec: the paper's Figure 4 LIGHTNING( ... ) language, its
+** positional fields in the paper's order, then named fields for the rest.
+*/
+#ifndef ZAP_SPEC_H
+#define ZAP_SPEC_H
+
+#include "vec.h"
+
+enum { BRANCH_RANDOM, BRANCH_CONTROLLED };
+
+typedef struct {
+	double lo, hi;
+} Range;
+
+typedef struct {
+	/* the paper's fields, Figure 4 order */
+	Vec seed_point;
+	double seed;
+	double ground;
+	Vec w, m, n;
+	Vec glow_colour;
+	double glow_width;
+	double twist_mean, twist_sd;     /* radians */
+	Range segment_length;
+	Range branch_segments;           /* integers */
+	Range branch_angle;              /* radians */
+	Range branch_width;
+	double branch_probability;
+	/* named extensions */
+	Vec target;                      /* ground zero */
+	int branching;                   /* BRANCH_RANDOM or BRANCH_CONTROLLED */
+	double branch_growth;
+	double max_depth;
+	double max_segments;
+	double frames;
+	double fps;
+	double lights;
+	const char *file;                /* for messages */
+} Spec;
+
+/* Exit codes shared by the whole program. */
+enum { ZAP_OK = 0, ZAP_EINPUT = 1, ZAP_EUSAGE = 2, ZAP_EIO = 3 };
+
+int spec_parse(Spec *s, const char *file, const char *text);
+int spec_load(Spec *s, const char *path);
+void spec_fields_help(void);
+
+#endif

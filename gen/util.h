@@ -1,0 +1,33 @@
+/*
+** Messages and files: compiler-style diagnostics ("zap: file:line:col: ..."),
+** whole-file reads, and output written under a temporary name then renamed.
+*/
+#ifndef ZAP_UTIL_H
+#define ZAP_UTIL_H
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <stddef.h>
+
+/* "zap: fmt"; a format ending in ':' adds the errno text. */
+void warnf(const char *fmt, ...);
+/* "zap: file:line:col: fmt"; line 0 leaves out line and column. */
+void locf(const char *file, int line, int col, const char *fmt, ...);
+void vlocf(const char *file, int line, int col, const char *fmt, va_list ap);
+
+int read_file(const char *path, size_t max, char **text, size_t *len);
+
+/* Output that appears whole or not at all: out_open writes to a temporary
+ * file beside path ("-" is standard output), out_close renames it into
+ * place, out_abandon removes it. */
+typedef struct {
+	FILE *f;
+	char *path;
+	char *tmp;
+} Out;
+
+int out_open(Out *o, const char *path);
+int out_close(Out *o);
+void out_abandon(Out *o);
+
+#endif

@@ -1,0 +1,33 @@
+/*
+** 3-vectors of doubles, the little arithmetic the particle system needs.
+*/
+#ifndef ZAP_VEC_H
+#define ZAP_VEC_H
+
+#include <math.h>
+
+typedef struct {
+	double x, y, z;
+} Vec;
+
+static inline Vec vec(double x, double y, double z) { Vec v = {x, y, z}; return v; }
+static inline Vec vec_add(Vec a, Vec b) { return vec(a.x + b.x, a.y + b.y, a.z + b.z); }
+static inline Vec vec_sub(Vec a, Vec b) { return vec(a.x - b.x, a.y - b.y, a.z - b.z); }
+static inline Vec vec_scale(Vec a, double s) { return vec(a.x * s, a.y * s, a.z * s); }
+static inline double vec_dot(Vec a, Vec b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static inline double vec_len(Vec a) { return sqrt(vec_dot(a, a)); }
+static inline Vec vec_unit(Vec a) { return vec_scale(a, 1.0 / vec_len(a)); }
+static inline Vec
+vec_cross(Vec a, Vec b)
+{
+	return vec(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
+}
+
+/* Angle between two unit vectors, robust near 0 and pi. */
+static inline double
+vec_angle(Vec a, Vec b)
+{
+	return atan2(vec_len(vec_cross(a, b)), vec_dot(a, b));
+}
+
+#endif

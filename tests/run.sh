@@ -1,0 +1,169 @@
+#!/bin/sh
+# The whole suite (make test): unit known answers, spec cases, command line,
+# determinism, golden text and golden images. Ends with "N passed, N failed".
+# With --goldens, rewrites the golden files instead (make goldens).
+set -u
+cd "$(dirname "$0")/.." || exit 3
+ZAP=build/zap
+T=build/test
+TOP=$(pwd)
+POVRAY=${POVRAY:-povray}
+POVFLAGS=${POVFLAGS:-+Q9 +A0.0 +AM1 +R3 -J -D +WT2}
+# idiff thresholds as in OpenImageIO's testsuite; exit 1 is a warning
+IDIFF="-a -fail 0.004 -failpercent 0.02 -hardfail 0.012 -warn 0.008 -warnpercent 0.02"
+pass=0
+fail=0
+rm -rf "$T"
+mkdir -p "$T"
+
+ok() { pass=$((pass + 1)); echo "ok - $1"; }
+bad() {
+	fail=$((fail + 1))
+	echo "FAIL - $1"
+	if [ $# -gt 1 ]; then printf '%s\n' "$2" | sed 's/^/    /'; fi
+}
+# expect NAME STATUS COMMAND...: the command exits with STATUS
+expect() {
+	name=$1 want=$2
+	shift 2
+	"$@" >"$T/out" 2>"$T/err"
+	got=$?
+	if [ "$got" = "$want" ]; then ok "$name"; else bad "$name" "exit $got, want $want: $(cat "$T/err")"; fi
+}
+# render SCENE OUT W H LIBDIR
+render() {
+	$POVRAY +I"$1" +O"$2" +W"$3" +H"$4" $POVFLAGS +L"$5" +Ltemplates >"$2.log" 2>&1
+}
+
+if [ "${1:-}" = --goldens ]; then
+	$ZAP bolt tests/golden/small.zap -o tests/golden/small.inc || exit 1
+	$ZAP bolt scenes/light.zap -o "$T/light.inc" || exit 1
+	render scenes/default.pov tests/golden/default.png 160 120 "$T" || { cat tests/golden/default.png.log; exit 1; }
+	rm -f tests/golden/*.log
+	echo "zap: rewrote tests/golden/small.inc and tests/golden/default.png; look at them before committing"
+	exit 0
+fi
+
+echo "# unit known answers (normal build, then sanitizers)"
+for u in build/unit build/asan/unit; do
+	$u >"$T/unit.out" 2>&1
+	status=$?
+	sed -n "s|^ok - |ok - ${u#build/}: |p" "$T/unit.out"
+	pass=$((pass + $(grep -c '^ok - ' "$T/unit.out")))
+	n=$(grep -c '^not ok' "$T/unit.out")
+	if [ "$n" -gt 0 ] || [ $status -ne 0 ]; then
+		fail=$((fail + (n > 0 ? n : 1)))
+		grep -v '^ok - ' "$T/unit.out" | sed 's/^/FAIL - /'
+	fi
+done
+
+echo "# spec cases: a .err file holds the expected message; none means valid"
+for z in build/zap build/asan/zap; do
+	for f in tests/spec/*.zap scenes/*.zap; do
+		dir=$(dirname "$f") base=$(basename "$f" .zap)
+		(cd "$dir" && "$TOP/$z" bolt "$base.zap" -o -) >"$T/case.inc" 2>"$T/case.err"
+		status=$?
+		if [ -f "$dir/$base.err" ]; then
+			if [ $status -eq 1 ] && diff -u "$dir/$base.err" "$T/case.err" >"$T/case.diff"; then
+				ok "$z: $f is rejected with its message"
+			else
+				bad "$z: $f is rejected with its message" "exit $status; $(cat "$T/case.diff")"
+			fi
+		elif [ $status -eq 0 ] && [ ! -s "$T/case.err" ] && grep -q '^#declare Zap_Count = ' "$T/case.inc"; then
+			ok "$z: $f is valid"
+		else
+			bad "$z: $f is valid" "exit $status: $(cat "$T/case.err")"
+		fi
+	done
+done
+
+echo "# command line"
+expect "--help exits 0" 0 $ZAP --help
+grep -q 'exit status: 0 success, 1 bad input' "$T/out" && grep -q 'branch_probability' "$T/out" &&
+	ok "--help lists exit codes and fields" || bad "--help lists exit codes and fields"
+expect "--version exits 0" 0 $ZAP --version
+grep -qx 'zap [0-9]*\.[0-9]*\.[0-9]*' "$T/out" && ok "--version prints zap X.Y.Z" || bad "--version prints zap X.Y.Z"
+expect "no command is a usage error" 2 $ZAP
+expect "an unknown command is a usage error" 2 $ZAP fly scenes/light.zap
+expect "an unknown option is a usage error" 2 $ZAP bolt scenes/light.zap --fast
+expect "a bad --seed is a usage error" 2 $ZAP bolt scenes/light.zap --seed -4
+expect "a bad --prefix is a usage error" 2 $ZAP bolt scenes/light.zap --prefix lower
+expect "a missing spec is an I/O error" 3 $ZAP bolt tests/no-such.zap
+grep -q "^zap: cannot open tests/no-such.zap: No such file or directory$" "$T/err" &&
+	ok "a missing spec says why" || bad "a missing spec says why" "$(cat "$T/err")"
+expect "a missing output directory is an I/O error" 3 $ZAP bolt scenes/light.zap -o "$T/no/dir/x.inc"
+[ ! -d "$T/no" ] && ok "nothing is created for a missing directory" || bad "nothing is created for a missing directory"
+expect "a full standard output is an I/O error" 3 sh -c "$ZAP bolt scenes/light.zap -o - >/dev/full"
+$ZAP bolt scenes/light.zap -o "$T/keep.inc" && cp "$T/keep.inc" "$T/keep.orig"
+expect "a bad spec exits 1" 1 $ZAP bolt tests/spec/nan.zap -o "$T/keep.inc"
+cmp -s "$T/keep.inc" "$T/keep.orig" && [ -z "$(ls "$T" | grep 'keep.inc.tmp')" ] &&
+	ok "a failed run leaves the previous output intact and no temporary" ||
+	bad "a failed run leaves the previous output intact and no temporary"
+expect "stats runs" 0 $ZAP stats scenes/light.zap
+grep -q '^level 1 ' "$T/out" && grep -q '^deviation_deg ' "$T/out" && grep -q '^branch_height ' "$T/out" &&
+	ok "stats prints levels, deviation and branch heights" || bad "stats prints levels, deviation and branch heights"
+expect "stats --json runs" 0 $ZAP stats scenes/light.zap --json
+segs=$($ZAP stats scenes/light.zap | sed -n 's/^segments  *//p')
+grep -q "\"segments\": $segs," "$T/out" && grep -q '"turn_deg": {"n": ' "$T/out" &&
+	[ "$(grep -c '[{[]' "$T/out")" -ge 1 ] && [ "$(tail -n 1 "$T/out")" = "}" ] &&
+	ok "stats --json agrees with the text ($segs segments)" || bad "stats --json agrees with the text"
+$ZAP bolt scenes/light.zap --seed 5 -o "$T/s5.inc"
+$ZAP bolt scenes/light.zap -o "$T/s2.inc"
+! cmp -s "$T/s5.inc" "$T/s2.inc" && grep -q '^#declare Zap_Seed = 5;' "$T/s5.inc" &&
+	ok "--seed overrides the spec's seed" || bad "--seed overrides the spec's seed"
+
+echo "# determinism: the same spec and seed give the same bytes"
+same=1
+for spec in scenes/light.zap scenes/figure2.zap tests/spec/named-fields.zap; do
+	for s in 1 2 3; do
+		build/zap bolt $spec --seed $s -o "$T/a.inc"
+		build/zap bolt $spec --seed $s -o "$T/b.inc"
+		build/O0/zap bolt $spec --seed $s -o "$T/c.inc"
+		build/asan/zap bolt $spec --seed $s -o "$T/d.inc"
+		cmp -s "$T/a.inc" "$T/b.inc" && cmp -s "$T/a.inc" "$T/c.inc" && cmp -s "$T/a.inc" "$T/d.inc" || same=0
+	done
+done
+[ $same = 1 ] && ok "two runs, -O0, -O2 and sanitizer builds agree byte for byte" ||
+	bad "two runs, -O0, -O2 and sanitizer builds agree byte for byte"
+
+echo "# golden text"
+$ZAP bolt tests/golden/small.zap -o "$T/small.inc"
+if diff -u tests/golden/small.inc "$T/small.inc" >"$T/small.diff"; then
+	ok "small.inc matches its golden"
+else
+	bad "small.inc matches its golden" "$(head -40 "$T/small.diff")"
+fi
+
+echo "# POV-Ray"
+$ZAP bolt scenes/light.zap -o "$T/light.inc"
+if render scenes/default.pov "$T/default.png" 160 120 "$T"; then
+	ok "the default scene renders"
+	idiff $IDIFF tests/golden/default.png "$T/default.png" >"$T/idiff.out" 2>&1
+	case $? in
+	0 | 1) ok "the default scene matches its golden (idiff)" ;;
+	*)
+		idiff -abs -scale 16 -od -o "$T/default-diff.png" tests/golden/default.png "$T/default.png" >/dev/null 2>&1
+		bad "the default scene matches its golden (idiff)" "$(cat "$T/idiff.out"); difference: $T/default-diff.png"
+		;;
+	esac
+else
+	bad "the default scene renders" "$(tail -20 "$T/default.png.log")"
+fi
+# Two bolts in one scene: each include under its own prefix.
+$ZAP bolt tests/golden/small.zap --prefix Left -o "$T/left.inc"
+$ZAP bolt tests/golden/small.zap --prefix Right --seed 9 -o "$T/right.inc"
+if render tests/two-bolts.pov "$T/two.png" 64 48 "$T" && grep -q "two bolts: 2 " "$T/two.png.log"; then
+	ok "two bolts with their own prefixes render in one scene"
+else
+	bad "two bolts with their own prefixes render in one scene" "$(tail -20 "$T/two.png.log")"
+fi
+# The skeleton's arrays hold what the generator made: POV-Ray reads back
+# the count and the main channel's end on the ground.
+if render tests/arrays.pov "$T/arrays.png" 8 8 "$T" && grep -q "arrays agree" "$T/arrays.png.log"; then
+	ok "POV-Ray reads the arrays back (count, ground, joins)"
+else
+	bad "POV-Ray reads the arrays back (count, ground, joins)" "$(grep -i -A3 'error\|arrays' "$T/arrays.png.log" | head -20)"
+fi
+
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]

@@ -1,0 +1,1 @@
+LIGHTNING(seed = 3; ground = 1)

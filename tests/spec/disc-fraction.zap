@@ -1,0 +1,1 @@
+LIGHTNING(branch_segments = DISC_UNIFORM{10.5, 20})

@@ -1,0 +1,1 @@
+LIGHTNING(glow_width = inf)

@@ -1,0 +1,2 @@
+LIGHTNING(
+  segment_length = UNIFORM{0.25, 0.1})

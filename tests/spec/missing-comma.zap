@@ -1,0 +1,1 @@
+LIGHTNING(w = VECTOR{0.4 0.4, 0.64})

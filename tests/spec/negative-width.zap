@@ -1,0 +1,1 @@
+LIGHTNING(POINT{0, 10, 0}, 1, 0, VECTOR{0.4, -0.4, 0.64})

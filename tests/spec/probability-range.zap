@@ -1,0 +1,1 @@
+LIGHTNING(branch_probability = 1.5)

@@ -1,0 +1,1 @@
+LIGHTNING(seed = 2.5)

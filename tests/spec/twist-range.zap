@@ -1,0 +1,1 @@
+LIGHTNING(twist = NORMAL{1.6, 0.1})

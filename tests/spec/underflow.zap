@@ -1,0 +1,1 @@
+LIGHTNING(glow_width = 1e-999)

@@ -1,0 +1,1 @@
+LIGHTNING(colour = COLOUR{1, 1, 1})

@@ -1,0 +1,1 @@
+LIGHTNING(segment_length = UNIFORM{0, 0.1})

@@ -1,0 +1,348 @@
+/*
+** Known answers for the generator: the distributions of section 3, the width
+** and life rules of section 4, and the branching modes. Prints "ok - name"
+** or "not ok - name: why" per check; tests/run.sh counts them.
+*/
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../gen/bolt.h"
+#include "../gen/rng.h"
+#include "../gen/spec.h"
+
+static int failures;
+
+static void
+check(int ok, const char *name, const char *fmt, ...)
+{
+	va_list ap;
+
+	if (ok) {
+		printf("ok - %s\n", name);
+		return;
+	}
+	failures++;
+	printf("not ok - %s: ", name);
+	va_start(ap, fmt);
+	vprintf(fmt, ap);
+	va_end(ap);
+	putchar('\n');
+}
+
+static void
+must_parse(Spec *s, const char *text)
+{
+	if (spec_parse(s, "unit", text) != ZAP_OK) {
+		printf("not ok - parse: %s\n", text);
+		exit(1);
+	}
+}
+
+static void
+must_grow(Bolt *b, const Spec *s)
+{
+	if (bolt_grow(b, s) != ZAP_OK) {
+		printf("not ok - grow\n");
+		exit(1);
+	}
+}
+
+static int
+vec_eq(Vec a, Vec b)
+{
+	return a.x == b.x && a.y == b.y && a.z == b.z;
+}
+
+static void
+test_normal(void)
+{
+	Rng r;
+	double sum = 0, sum2 = 0, mean, sd, n = 20000, mu = 0.179, sigma = 0.1;
+	int i;
+
+	rng_init(&r, 7, 1);
+	for (i = 0; i < n; i++) {
+		double x = rng_normal(&r, mu, sigma);
+		sum += x;
+		sum2 += x * x;
+	}
+	mean = sum / n;
+	sd = sqrt((sum2 - n * mean * mean) / (n - 1));
+	check(fabs(mean - mu) < 3 * sigma / sqrt(n), "rng_normal mean within 3 SE",
+	      "mean %g, want %g +- %g", mean, mu, 3 * sigma / sqrt(n));
+	check(fabs(sd - sigma) < 3 * sigma / sqrt(2 * n), "rng_normal sd within 3 SE",
+	      "sd %g, want %g +- %g", sd, sigma, 3 * sigma / sqrt(2 * n));
+}
+
+static void
+test_int_ends(void)
+{
+	Rng r;
+	int i, lo_seen = 0, hi_seen = 0, outside = 0;
+
+	rng_init(&r, 3, 9);
+	for (i = 0; i < 10000; i++) {
+		long k = rng_int(&r, 10, 20);
+		lo_seen |= k == 10;
+		hi_seen |= k == 20;
+		outside |= k < 10 || k > 20;
+	}
+	check(lo_seen && hi_seen && !outside, "DISC_UNIFORM{10,20} covers both ends and nothing else",
+	      "lo %d hi %d outside %d", lo_seen, hi_seen, outside);
+}
+
+/* The two signed rotation angles that made main-channel segment d from the
+ * seed direction D (bolt.c's twist, inverted). */
+static void
+recover_angles(Vec D, Vec d, double *a1, double *a2)
+{
+	Vec u, v;
+
+	bolt_frame(D, &u, &v);
+	*a2 = asin(vec_dot(d, v));
+	*a1 = atan2(vec_dot(d, u), vec_dot(d, D));
+}
+
+/* alpha ~ N(mu, sigma) with a random sign: E|x| is the folded normal's
+ * mean, E[x^2] = mu^2 + sigma^2. */
+static void
+test_twist_geometry(void)
+{
+	Spec s;
+	Bolt b;
+	double mu = 0.179, sigma = 0.1, n = 0, s1 = 0, s1sq = 0, s2 = 0, s2sq = 0;
+	double fold, m1, m2, se1, se2;
+	int i;
+
+	must_parse(&s, "LIGHTNING(POINT{0, 1500, 0}, 11, 0, branch_probability = 0)");
+	must_grow(&b, &s);
+	for (i = 1; i < b.chan[0].count; i++) {
+		Vec d = vec_unit(vec_sub(b.seg[i].b, b.seg[i].a));
+		double a[2];
+		int k;
+		recover_angles(b.chan[0].dir, d, &a[0], &a[1]);
+		for (k = 0; k < 2; k++) {
+			s1 += fabs(a[k]);
+			s1sq += a[k] * a[k];
+			s2 += a[k] * a[k];
+			s2sq += a[k] * a[k] * a[k] * a[k];
+			n++;
+		}
+	}
+	m1 = s1 / n;
+	m2 = s2 / n;
+	se1 = sqrt((s1sq / n - m1 * m1) / n);
+	se2 = sqrt((s2sq / n - m2 * m2) / n);
+	fold = sigma * sqrt(2 / 3.14159265358979323846) * exp(-mu * mu / (2 * sigma * sigma)) +
+	       mu * erf(mu / (sigma * sqrt(2)));
+	check(n >= 10000, "at least 10000 alpha draws in the bolt", "%g", n);
+	check(fabs(m1 - fold) < 3 * se1, "segment |alpha| mean within 3 SE of the folded normal",
+	      "mean %g, want %g +- %g", m1, fold, 3 * se1);
+	check(fabs(m2 - (mu * mu + sigma * sigma)) < 3 * se2,
+	      "segment alpha^2 mean within 3 SE of mu^2 + sd^2", "%g, want %g +- %g", m2,
+	      mu * mu + sigma * sigma, 3 * se2);
+	bolt_free(&b);
+}
+
+static void
+test_lengths_and_ground(void)
+{
+	Spec s;
+	Bolt b;
+	int i, bad_len = 0, last, bad_join = 0, bad_age = 0, below = 0;
+
+	must_parse(&s, "LIGHTNING(segment_length = UNIFORM{0.3, 0.7})");
+	must_grow(&b, &s);
+	last = b.chan[0].count - 1;
+	for (i = 0; i < b.nseg; i++) {
+		double len = vec_len(vec_sub(b.seg[i].b, b.seg[i].a));
+		int clipped = b.seg[i].b.y == (b.seg[i].level ? s.ground : s.target.y);
+		if (len > 0.7 + 1e-12 || (!clipped && len < 0.3 - 1e-12))
+			bad_len++;
+		if (b.seg[i].b.y < s.ground)
+			below++;
+		if (b.seg[i].parent >= 0) {
+			const Segment *p = &b.seg[b.seg[i].parent];
+			if (!vec_eq(p->b, b.seg[i].a))
+				bad_join++;
+			if (b.seg[i].age != p->age + 1)
+				bad_age++;
+		}
+	}
+	check(!bad_len, "segment lengths inside UNIFORM{0.3, 0.7}", "%d outside", bad_len);
+	check(fabs(b.seg[last].b.y - s.ground) <= 1e-9, "main channel ends on the ground to 1e-9",
+	      "end y %.17g, ground %.17g", b.seg[last].b.y, s.ground);
+	check(b.seg[last - 1].b.y > s.ground, "main channel reaches the ground only at its end", "");
+	check(!below, "no segment goes below the ground", "%d below", below);
+	check(!bad_join, "every segment starts where its parent ends", "%d gaps", bad_join);
+	check(!bad_age, "age is the parent's age + 1", "%d wrong", bad_age);
+	bolt_free(&b);
+}
+
+/* Section 4: main w fixed, l = 1; later branch segments 0.95; primary seeds
+ * w = c w_parent; deeper seeds w = w_parent; every seed l = c^2 l_parent. */
+static void
+test_width_life(void)
+{
+	Spec s;
+	Bolt b;
+	int i, seed, bad_main = 0, bad_next = 0, bad_primary = 0, bad_deep = 0, deep = 0;
+	char text[128];
+
+	for (seed = 1; seed <= 20; seed++) {
+		snprintf(text, sizeof text, "LIGHTNING(seed_point = POINT{0, 40, 0}, seed = %d, ground = 0, "
+		         "branch_probability = 0.08)", seed);
+		must_parse(&s, text);
+		must_grow(&b, &s);
+		for (i = 0; i < b.nseg; i++) {
+			const Segment *g = &b.seg[i], *p = g->parent >= 0 ? &b.seg[g->parent] : NULL;
+			if (g->level == 0) {
+				bad_main += !vec_eq(g->w, s.w) || g->life != 1;
+			} else if (g->pos > 0) {
+				bad_next += !vec_eq(g->w, vec_scale(p->w, 0.95)) || g->life != p->life * 0.95;
+			} else if (g->level == 1) {
+				double c = g->w.x / p->w.x;
+				bad_primary += c < s.branch_width.lo || c > s.branch_width.hi ||
+				               fabs(g->w.y - c * p->w.y) > 1e-12 ||
+				               fabs(g->w.z - c * p->w.z) > 1e-12 ||
+				               fabs(g->life - c * c * p->life) > 1e-12;
+			} else {
+				double c = sqrt(g->life / p->life);
+				deep++;
+				bad_deep += !vec_eq(g->w, p->w) || c < s.branch_width.lo - 1e-12 ||
+				            c > s.branch_width.hi + 1e-12;
+			}
+		}
+		bolt_free(&b);
+	}
+	check(!bad_main, "main channel: w fixed, l = 1", "%d wrong", bad_main);
+	check(!bad_next, "branch segments: w and l 0.95 of the predecessor", "%d wrong", bad_next);
+	check(!bad_primary, "primary branch seeds: w = c w_parent, l = c^2 l_parent", "%d wrong", bad_primary);
+	check(deep > 0 && !bad_deep, "deeper branch seeds: w = w_parent, l = c^2 l_parent",
+	      "%d wrong of %d", bad_deep, deep);
+}
+
+static int
+count_level1(const Bolt *b)
+{
+	int i, n = 0;
+
+	for (i = 1; i < b->nchan; i++)
+		n += b->seg[b->chan[i].parent].level == 0;
+	return n;
+}
+
+static void
+test_branching_modes(void)
+{
+	Spec s;
+	Bolt b;
+	int seed, worst = 0;
+	double sum = 0, e = 0;
+	char text[160];
+
+	for (seed = 1; seed <= 100; seed++) {
+		snprintf(text, sizeof text, "LIGHTNING(seed = %d, branching = controlled)", seed);
+		must_parse(&s, text);
+		must_grow(&b, &s);
+		int d = abs(count_level1(&b) - (int)floor(b.expected_branches + 0.5));
+		worst = d > worst ? d : worst;
+		bolt_free(&b);
+	}
+	check(worst <= 1, "controlled branching within +-1 of round(E) for seeds 1..100",
+	      "worst difference %d", worst);
+	for (seed = 1; seed <= 100; seed++) {
+		snprintf(text, sizeof text, "LIGHTNING(seed = %d)", seed);
+		must_parse(&s, text);
+		must_grow(&b, &s);
+		sum += count_level1(&b);
+		e += b.expected_branches;
+		bolt_free(&b);
+	}
+	/* the coin's count has variance at most E: the mean over 100 seeds
+	 * has standard error at most sqrt(E / 100) */
+	check(fabs(sum / 100 - e / 100) < 3 * sqrt(e / 100 / 100),
+	      "random branching averages E over seeds 1..100", "mean %g, E %g", sum / 100, e / 100);
+}
+
+static void
+test_streams(void)
+{
+	Spec s1, s2;
+	Bolt b1, b2;
+	int same, i;
+
+	must_parse(&s1, "LIGHTNING(seed = 5)");
+	must_parse(&s2, "LIGHTNING(seed = 5, branch_probability = 0.2, branch_segments = DISC_UNIFORM{3, 4}, "
+	                "branching = controlled)");
+	must_grow(&b1, &s1);
+	must_grow(&b2, &s2);
+	same = b1.chan[0].count == b2.chan[0].count;
+	for (i = 0; same && i < b1.chan[0].count; i++)
+		same = vec_eq(b1.seg[i].a, b2.seg[i].a) && vec_eq(b1.seg[i].b, b2.seg[i].b);
+	check(same, "branch settings leave the main channel unchanged", "");
+	check(b2.nchan > b1.nchan, "more branch probability gives more branches", "%d vs %d",
+	      b2.nchan, b1.nchan);
+	bolt_free(&b1);
+	bolt_free(&b2);
+}
+
+static void
+test_probability_and_depth(void)
+{
+	Spec s;
+	Bolt b;
+	int i, deepest = 0;
+
+	must_parse(&s, "LIGHTNING(branch_probability = 0.4, branch_growth = 2)");
+	check(bolt_branch_p(&s, s.seed_point.y) == 0.4, "p(t = 0) = p0", "%g", bolt_branch_p(&s, s.seed_point.y));
+	check(bolt_branch_p(&s, s.target.y) == 1, "p(t = 1) = p0 (1 + growth), clamped to 1", "%g",
+	      bolt_branch_p(&s, s.target.y));
+	check(fabs(bolt_branch_p(&s, (s.seed_point.y + s.target.y) / 2) - 0.8) < 1e-12,
+	      "p(t = 0.5) = p0 (1 + growth / 2)", "%g", bolt_branch_p(&s, (s.seed_point.y + s.target.y) / 2));
+	must_parse(&s, "LIGHTNING(branch_probability = 0.3, max_depth = 2)");
+	must_grow(&b, &s);
+	for (i = 0; i < b.nseg; i++)
+		deepest = b.seg[i].level > deepest ? b.seg[i].level : deepest;
+	check(deepest == 2, "max_depth = 2 is the deepest level", "deepest %d", deepest);
+	bolt_free(&b);
+	must_parse(&s, "LIGHTNING(max_depth = 0)");
+	must_grow(&b, &s);
+	check(b.nchan == 1, "max_depth = 0 grows only the main channel", "%d channels", b.nchan);
+	bolt_free(&b);
+}
+
+static void
+test_target(void)
+{
+	Spec s;
+	Bolt b;
+	Vec end, dir;
+
+	must_parse(&s, "LIGHTNING(POINT{0, 100, 0}, 4, 0, target = POINT{60, 10, 0}, twist = NORMAL{0.05, 0.01})");
+	must_grow(&b, &s);
+	end = b.seg[b.chan[0].count - 1].b;
+	dir = vec_unit(vec_sub(s.target, s.seed_point));
+	check(vec_eq(b.chan[0].dir, dir), "the seed segment points at the target", "");
+	check(end.y == 10, "the main channel ends on the target's plane", "end y %g", end.y);
+	check(fabs(end.x - 60) < 5, "a straight-ish channel lands near the target", "end x %g", end.x);
+	bolt_free(&b);
+}
+
+int
+main(void)
+{
+	test_normal();
+	test_int_ends();
+	test_twist_geometry();
+	test_lengths_and_ground();
+	test_width_life();
+	test_branching_modes();
+	test_streams();
+	test_probability_and_depth();
+	test_target();
+	return failures ? 1 : 0;
+}
