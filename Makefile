@@ -26,7 +26,7 @@ SEEDS = 1 2 3 4 5 6 7 8
 
 .DELETE_ON_ERROR:
 .SECONDARY:
-.PHONY: all deps test goldens figure2 install bench clean
+.PHONY: all deps test goldens figure2 pictures install bench clean
 
 all: build/default.$(FORMAT)
 	@echo "zap: rendered build/default.$(FORMAT)"
@@ -95,6 +95,11 @@ build/figure2.png: $(SEEDS:%=build/figure2/%/skeleton.png)
 	@echo "zap: wrote $@"
 
 figure2: build/figure2.png
+
+# The pictures the README shows, rendered afresh.
+pictures: build/default.png build/figure2.png
+	mkdir -p scenes/pictures
+	cp build/default.png build/figure2.png scenes/pictures/
 
 test: build/zap build/O0/zap build/asan/zap build/unit build/asan/unit
 	sh tests/run.sh
