@@ -17,9 +17,9 @@ HEIGHT  = 480
 # FORMAT=exr writes build/default.exr (linear half float with alpha) instead.
 FORMAT  = png
 
-SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/util.c gen/pov.c gen/stats.c
-HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/util.h gen/pov.h gen/stats.h gen/vec.h
-LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/util.c
+SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/util.c gen/pov.c gen/shade.c gen/ref.c gen/stats.c
+HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/util.h gen/pov.h gen/shade.h gen/ref.h gen/stats.h gen/vec.h
+LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/util.c gen/shade.c
 TEMPLATES = templates/zap.inc
 PACKAGES  = povray openimageio-tools
 SEEDS = 1 2 3 4 5 6 7 8

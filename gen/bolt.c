@@ -67,8 +67,17 @@ bolt_branch_p(const Spec *s, double y)
 	return p > 1 ? 1 : p;
 }
 
+/* A flat bolt turns only in the plane z = const: its one perpendicular. */
+static void
+flat_frame(Vec d, Vec *u, Vec *v)
+{
+	*u = vec_unit(vec_cross(vec(0, 0, 1), d));
+	*v = vec(0, 0, 0);
+}
+
 /* Section 3: a non-seed segment is the channel's seed direction rotated by
- * +-alpha in two orthogonal planes, alpha ~ NORMAL{mean, sd} each time. */
+ * +-alpha in two orthogonal planes, alpha ~ NORMAL{mean, sd} each time (a
+ * flat bolt draws both and uses the first). */
 static Vec
 twist(Rng *r, const Spec *s, Vec dir)
 {
@@ -76,7 +85,12 @@ twist(Rng *r, const Spec *s, Vec dir)
 	double a2 = rng_sign(r) * rng_normal(r, s->twist_mean, s->twist_sd);
 	Vec u, v, d1;
 
-	bolt_frame(dir, &u, &v);
+	if (s->flat) {
+		flat_frame(dir, &u, &v);
+		a2 = 0;
+	} else {
+		bolt_frame(dir, &u, &v);
+	}
 	d1 = vec_add(vec_scale(dir, cos(a1)), vec_scale(u, sin(a1)));
 	return vec_add(vec_scale(d1, cos(a2)), vec_scale(v, sin(a2)));
 }
@@ -279,7 +293,12 @@ grow_branch(Grow *g, const Pending *pd)
 	beta = rng_range(&r, s->branch_angle.lo, s->branch_angle.hi);
 	phi = rng_range(&r, 0, 6.283185307179586);
 	c = rng_range(&r, s->branch_width.lo, s->branch_width.hi);
-	bolt_frame(pdir, &u, &v);
+	if (s->flat) {
+		flat_frame(pdir, &u, &v);
+		phi = phi < 3.141592653589793 ? 0 : 3.141592653589793;
+	} else {
+		bolt_frame(pdir, &u, &v);
+	}
 	dir = vec_add(vec_scale(pdir, cos(beta)),
 	              vec_scale(vec_add(vec_scale(u, cos(phi)), vec_scale(v, sin(phi))), sin(beta)));
 	ch = new_channel(g, dir, pd->parent, beta);

@@ -1,11 +1,13 @@
 /* zap: the command line. */
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "bolt.h"
 #include "pov.h"
+#include "ref.h"
 #include "spec.h"
 #include "stats.h"
 #include "util.h"
@@ -13,6 +15,8 @@
 static const char usage[] =
 	"usage: zap bolt SPEC [-o FILE.inc] [--seed N] [--prefix NAME]\n"
 	"       zap stats SPEC [--seed N] [--json]\n"
+	"       zap render SPEC -o FILE.pfm [--seed N] [camera options] [--no-glow]\n"
+	"                  [--no-channel] [--glow-colour R,G,B] [--pov-camera FILE]\n"
 	"       zap --help | --version\n";
 
 static void
@@ -23,6 +27,12 @@ help(void)
 	      "  bolt    grow the bolt SPEC describes and write a POV-Ray include\n"
 	      "          (-o - or no -o: standard output; the file appears whole or not at all)\n"
 	      "  stats   print segment counts, angles and branch heights of the bolt\n"
+	      "  render  the paper's algorithm (eq. 1 + eq. 3 summed per ray) as a linear\n"
+	      "          float PFM image, through POV-Ray's camera:\n"
+	      "          --width N --height N (320x240), --orthographic, --location X,Y,Z,\n"
+	      "          --look-at X,Y,Z, --right X,Y,Z (default width/height,0,0), --up X,Y,Z,\n"
+	      "          --sky X,Y,Z, --angle DEGREES; --pov-camera FILE writes the same\n"
+	      "          camera for POV-Ray\n"
 	      "  --seed N       use seed N instead of the spec's (0 .. 2^53-1)\n"
 	      "  --prefix NAME  name everything the include declares NAME_... (default Zap)\n"
 	      "  --json         stats as JSON\n\n",
@@ -59,66 +69,196 @@ parse_seed(const char *arg, double *seed)
 	return 0;
 }
 
+static int
+parse_vec(const char *arg, Vec *v)
+{
+	char *end;
+	double c[3];
+	int i;
+
+	for (i = 0; i < 3; i++) {
+		errno = 0;
+		c[i] = strtod(arg, &end);
+		if (end == arg || errno || !isfinite(c[i]) || *end != (i < 2 ? ',' : '\0'))
+			return -1;
+		arg = end + 1;
+	}
+	*v = vec(c[0], c[1], c[2]);
+	return 0;
+}
+
+static int
+parse_size(const char *arg, int *n)
+{
+	char *end;
+	long v;
+
+	errno = 0;
+	v = strtol(arg, &end, 10);
+	if (errno || *end || end == arg || v < 1 || v > 16384)
+		return -1;
+	*n = (int)v;
+	return 0;
+}
+
+typedef struct {
+	const char *cmd, *spec, *out, *prefix, *pov_camera;
+	double seed;
+	int json;
+	Camera cam;
+	int right_given;
+	RefOptions ref;
+} Args;
+
+/* Options that take a value; each command accepts its own. */
+static int
+parse_option(Args *a, const char *opt, const char *val)
+{
+	int bolt = !strcmp(a->cmd, "bolt"), render = !strcmp(a->cmd, "render");
+	Vec *v = NULL;
+
+	if (!strcmp(opt, "--seed")) {
+		if (parse_seed(val, &a->seed) < 0)
+			return usage_error("expected --seed 0 .. 9007199254740991, found '%s'", val);
+		return 0;
+	}
+	if (!strcmp(opt, "-o") && (bolt || render)) {
+		a->out = val;
+		return 0;
+	}
+	if (!strcmp(opt, "--prefix") && bolt) {
+		a->prefix = val;
+		if (!pov_prefix_ok(val))
+			return usage_error("expected --prefix as a capitalised POV-Ray name of at most 24 "
+			                   "letters, digits and '_', found '%s'", val);
+		return 0;
+	}
+	if (!render)
+		return usage_error("unknown option '%s'", opt);
+	if (!strcmp(opt, "--width") || !strcmp(opt, "--height")) {
+		if (parse_size(val, opt[2] == 'w' ? &a->cam.width : &a->cam.height) < 0)
+			return usage_error("expected a size from 1 to 16384, found '%s'", val);
+		return 0;
+	}
+	if (!strcmp(opt, "--angle")) {
+		char *end;
+		a->cam.angle = strtod(val, &end);
+		if (*end || end == val || !(a->cam.angle > 0 && a->cam.angle < 180))
+			return usage_error("expected --angle between 0 and 180 degrees, found '%s'", val);
+		return 0;
+	}
+	if (!strcmp(opt, "--pov-camera")) {
+		a->pov_camera = val;
+		return 0;
+	}
+	if (!strcmp(opt, "--location")) v = &a->cam.location;
+	else if (!strcmp(opt, "--look-at")) v = &a->cam.look_at;
+	else if (!strcmp(opt, "--right")) v = &a->cam.right, a->right_given = 1;
+	else if (!strcmp(opt, "--up")) v = &a->cam.up;
+	else if (!strcmp(opt, "--sky")) v = &a->cam.sky;
+	else if (!strcmp(opt, "--glow-colour")) v = &a->ref.glow_colour;
+	else
+		return usage_error("unknown option '%s'", opt);
+	if (parse_vec(val, v) < 0)
+		return usage_error("expected X,Y,Z (three numbers), found '%s'", val);
+	return 0;
+}
+
+static int
+write_render(const Args *a, const Bolt *bolt, const Spec *spec)
+{
+	Out out;
+	float *img;
+	int rc;
+
+	img = ref_render(bolt, spec, &a->cam, &a->ref);
+	if (!img) {
+		warnf("out of memory rendering %dx%d", a->cam.width, a->cam.height);
+		return ZAP_EIO;
+	}
+	rc = out_open(&out, a->out);
+	if (rc == ZAP_OK) {
+		ref_write_pfm(out.f, img, a->cam.width, a->cam.height);
+		rc = out_close(&out);
+	}
+	free(img);
+	if (rc == ZAP_OK && a->pov_camera) {
+		rc = out_open(&out, a->pov_camera);
+		if (rc == ZAP_OK) {
+			ref_write_pov_camera(out.f, &a->cam);
+			rc = out_close(&out);
+		}
+	}
+	return rc;
+}
+
 int
 main(int argc, char **argv)
 {
-	const char *cmd, *spec_path = NULL, *out_path = "-", *prefix = "Zap";
-	double seed = -1;
-	int json = 0, i, rc;
+	Args a = {0};
+	int i, rc;
 	Spec spec;
 	Bolt bolt;
 	Out out;
 
+	a.out = "-";
+	a.prefix = "Zap";
+	a.seed = -1;
+	a.ref.channel = a.ref.glow = 1;
+	a.ref.glow_colour = vec(-1, -1, -1);
+	ref_camera_default(&a.cam, 320, 240);
+	a.cam.location = vec(0, 0, -10);
+	a.cam.look_at = vec(0, 0, 0);
 	if (argc < 2)
 		return usage_error("%s", "missing command");
-	cmd = argv[1];
-	if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h")) {
+	a.cmd = argv[1];
+	if (!strcmp(a.cmd, "--help") || !strcmp(a.cmd, "-h")) {
 		help();
 		return ZAP_OK;
 	}
-	if (!strcmp(cmd, "--version")) {
+	if (!strcmp(a.cmd, "--version")) {
 		puts("zap " ZAP_VERSION);
 		return ZAP_OK;
 	}
-	if (strcmp(cmd, "bolt") && strcmp(cmd, "stats"))
-		return usage_error("unknown command '%s'", cmd);
+	if (strcmp(a.cmd, "bolt") && strcmp(a.cmd, "stats") && strcmp(a.cmd, "render"))
+		return usage_error("unknown command '%s'", a.cmd);
 	for (i = 2; i < argc; i++) {
-		const char *a = argv[i];
-		int has_arg = !strcmp(a, "-o") || !strcmp(a, "--seed") || !strcmp(a, "--prefix");
+		const char *opt = argv[i];
 
-		if (has_arg && i + 1 >= argc)
-			return usage_error("option %s needs a value", a);
-		if (!strcmp(a, "-o") && !strcmp(cmd, "bolt"))
-			out_path = argv[++i];
-		else if (!strcmp(a, "--seed")) {
-			if (parse_seed(argv[++i], &seed) < 0)
-				return usage_error("expected --seed 0 .. 9007199254740991, found '%s'", argv[i]);
-		} else if (!strcmp(a, "--prefix") && !strcmp(cmd, "bolt")) {
-			prefix = argv[++i];
-			if (!pov_prefix_ok(prefix))
-				return usage_error("expected --prefix as a capitalised POV-Ray name of at most 24 "
-				                   "letters, digits and '_', found '%s'", prefix);
-		} else if (!strcmp(a, "--json") && !strcmp(cmd, "stats"))
-			json = 1;
-		else if (a[0] == '-' && a[1])
-			return usage_error("unknown option '%s'", a);
-		else if (spec_path)
-			return usage_error("unexpected argument '%s'", a);
+		if (!strcmp(opt, "--json") && !strcmp(a.cmd, "stats"))
+			a.json = 1;
+		else if (!strcmp(opt, "--orthographic") && !strcmp(a.cmd, "render"))
+			a.cam.orthographic = 1;
+		else if (!strcmp(opt, "--no-glow") && !strcmp(a.cmd, "render"))
+			a.ref.glow = 0;
+		else if (!strcmp(opt, "--no-channel") && !strcmp(a.cmd, "render"))
+			a.ref.channel = 0;
+		else if (opt[0] == '-' && opt[1]) {
+			if (i + 1 >= argc)
+				return usage_error("option %s needs a value", opt);
+			if ((rc = parse_option(&a, opt, argv[++i])) != 0)
+				return rc;
+		} else if (a.spec)
+			return usage_error("unexpected argument '%s'", opt);
 		else
-			spec_path = a;
+			a.spec = opt;
 	}
-	if (!spec_path)
+	if (!a.spec)
 		return usage_error("%s", "missing SPEC file");
-	rc = spec_load(&spec, spec_path);
+	if (!strcmp(a.cmd, "render") && !a.right_given)
+		a.cam.right = vec((double)a.cam.width / a.cam.height, 0, 0);
+	rc = spec_load(&spec, a.spec);
 	if (rc != ZAP_OK)
 		return rc;
-	if (seed >= 0)
-		spec.seed = seed;
+	if (a.seed >= 0)
+		spec.seed = a.seed;
+	if (a.ref.glow_colour.x < 0)
+		a.ref.glow_colour = spec.glow_colour;
 	rc = bolt_grow(&bolt, &spec);
 	if (rc != ZAP_OK)
 		return rc;
-	if (!strcmp(cmd, "stats")) {
-		stats_write(stdout, &bolt, &spec, json);
+	if (!strcmp(a.cmd, "stats")) {
+		stats_write(stdout, &bolt, &spec, a.json);
 		bolt_free(&bolt);
 		if (fflush(stdout) != 0) {
 			warnf("cannot write standard output:");
@@ -126,9 +266,14 @@ main(int argc, char **argv)
 		}
 		return ZAP_OK;
 	}
-	rc = out_open(&out, out_path);
+	if (!strcmp(a.cmd, "render")) {
+		rc = write_render(&a, &bolt, &spec);
+		bolt_free(&bolt);
+		return rc;
+	}
+	rc = out_open(&out, a.out);
 	if (rc == ZAP_OK) {
-		pov_write_bolt(out.f, &bolt, &spec, prefix);
+		pov_write_bolt(out.f, &bolt, &spec, a.prefix);
 		rc = out_close(&out);
 	}
 	bolt_free(&bolt);

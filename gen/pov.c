@@ -2,6 +2,7 @@
 #include <string.h>
 
 #include "pov.h"
+#include "shade.h"
 
 /* 10 significant digits: 1e-7 of a 1000-unit scene, and stable text. */
 #define NUM "%.10g"
@@ -61,7 +62,7 @@ write_skeleton(FILE *f, const Bolt *b, const char *P)
 	char a[128], e[128];
 	int i;
 
-	fprintf(f, "#declare %s_Skeleton = union {\n", P);
+	fprintf(f, "#declare %s_Skeleton = %s {\n", P, b->nseg > 1 ? "union" : "object");
 	for (i = 0; i < b->nseg; i++) {
 		vec_text(a, sizeof a, b->seg[i].a);
 		vec_text(e, sizeof e, b->seg[i].b);
@@ -116,5 +117,7 @@ pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	write_array(f, b, P, "Age", A_AGE);
 	fputc('\n', f);
 	write_skeleton(f, b, P);
+	fputc('\n', f);
+	shade_write(f, b, s, P);
 	fprintf(f, "\n#version %s_Bolt_Inc_Temp;\n#end\n", P);
 }

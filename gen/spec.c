@@ -80,6 +80,7 @@ static const Field fields[] = {
 	F("frames", T_INT, frames, 1, 100000, 0, "animation frames"),
 	F("fps", T_REAL, fps, 0, 1000, LO_OPEN, "frames per second"),
 	F("lights", T_INT, lights, 1, 10000, 0, "line lights per bolt"),
+	F("flat", T_INT, flat, 0, 1, 0, "1: grow in the plane z = seed_point.z"),
 };
 #define NFIELDS (int)(sizeof fields / sizeof fields[0])
 #define NPAPER 14
@@ -454,6 +455,11 @@ check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 	if (!(s->seed_point.y > s->ground)) {
 		error_at(lx, line[sp], col[sp], "expected seed_point above the ground (y > %g), found y = %g",
 		         s->ground, s->seed_point.y);
+		return -1;
+	}
+	if (s->flat && s->target.z != s->seed_point.z) {
+		error_at(lx, line[tg], col[tg], "expected target in the plane of a flat bolt (z = %g), found z = %g",
+		         s->seed_point.z, s->target.z);
 		return -1;
 	}
 	if (target_given && !(s->target.y >= s->ground && s->target.y < s->seed_point.y)) {

@@ -36,6 +36,7 @@ typedef struct {
 	double frames;
 	double fps;
 	double lights;
+	double flat;                     /* 1: the bolt lies in the plane z = seed_point.z */
 	const char *file;                /* for messages */
 } Spec;
 

@@ -21,6 +21,62 @@
   #error "zap.inc: Zap_Skeleton_Scale must be > 0"
 #end
 
+// Shading (README, "Shading"). Every container of a bolt's media gets
+// Zap_Container() and every media Zap_Media(): method 2 without jitter
+// is exact for these smooth densities, and Zap_Media_Samples = 20 per
+// interval reproduces the sharp n = 10 profile to about 3e-4.
+#ifndef (Zap_Media_Samples) #declare Zap_Media_Samples = 20; #end
+#if (Zap_Media_Samples < 1) #error "zap.inc: Zap_Media_Samples must be >= 1" #end
+#if (Zap_Media_Samples < 10)
+  #warning "zap.inc: Zap_Media_Samples below 10 undersamples the channel's rim"
+#end
+#macro Zap_Container() hollow no_shadow pigment { rgbt 1 } #end
+#macro Zap_Media() method 2 intervals 1 samples Zap_Media_Samples jitter 0 #end
+
+// Distance from <X, Y, Z> to the segment from A along unit U, length L.
+// Input:  X, Y, Z     the point
+//         Ax, Ay, Az  the segment's start, e.g. 0, 0, 0
+//         Ux, Uy, Uz  its unit direction, e.g. 0, 1, 0
+//         L           its length, e.g. 0.2
+// Output: the shortest distance (eq. (1)'s d_i for a perpendicular ray)
+// (The helpers bind intermediate values as arguments: POV-Ray's functions
+// have no local variables.)
+#declare Zap_Seg_D3 = function(Px, Py, Pz, Ux, Uy, Uz, T) {
+  sqrt((Px - Ux * T) * (Px - Ux * T) + (Py - Uy * T) * (Py - Uy * T)
+     + (Pz - Uz * T) * (Pz - Uz * T))
+}
+#declare Zap_Seg_D2 = function(Px, Py, Pz, Ux, Uy, Uz, L) {
+  Zap_Seg_D3(Px, Py, Pz, Ux, Uy, Uz, min(max(Px * Ux + Py * Uy + Pz * Uz, 0), L))
+}
+#declare Zap_Seg_D = function(X, Y, Z, Ax, Ay, Az, Ux, Uy, Uz, L) {
+  Zap_Seg_D2(X - Ax, Y - Ay, Z - Az, Ux, Uy, Uz, L)
+}
+
+// erf(X), Abramowitz and Stegun 7.1.26 (error below 1.5e-7).
+#declare Zap_Erf_T = function(T, X) {
+  1 - T * (0.254829592 + T * (-0.284496736 + T * (1.421413741
+        + T * (-1.453152027 + T * 1.061405429)))) * exp(-X * X)
+}
+#declare Zap_Erf = function(X) {
+  select(X, -Zap_Erf_T(1 / (1 - 0.3275911 * X), X), Zap_Erf_T(1 / (1 + 0.3275911 * X), X))
+}
+
+// Glow of a run of short segments along a chord (eq. (3) summed, as a
+// line integral): Gaussians of half-width 1/Iw convolved along the chord.
+// Input:  X, Y, Z, Ax .. Uz, L  as for Zap_Seg_D (the chord)
+//         Iw                    1 / W, e.g. 1/3.84
+// Output: in [0, 1]; its line integral across the middle is
+//         W sqrt(pi) exp(-(d/W)^2)
+#declare Zap_Glow_Run3 = function(T, R2, L, Iw) {
+  exp(-max(R2 - T * T, 0) * Iw * Iw) * 0.5 * (Zap_Erf(T * Iw) - Zap_Erf((T - L) * Iw))
+}
+#declare Zap_Glow_Run2 = function(Px, Py, Pz, Ux, Uy, Uz, L, Iw) {
+  Zap_Glow_Run3(Px * Ux + Py * Uy + Pz * Uz, Px * Px + Py * Py + Pz * Pz, L, Iw)
+}
+#declare Zap_Glow_Run = function(X, Y, Z, Ax, Ay, Az, Ux, Uy, Uz, L, Iw) {
+  Zap_Glow_Run2(X - Ax, Y - Ay, Z - Az, Ux, Uy, Uz, L, Iw)
+}
+
 // Camera that frames a bolt's bounding box from the front (looking along +z),
 // with a margin.
 // Input:  Lo, Hi     the box, e.g. Zap_Min, Zap_Max

@@ -1,0 +1,32 @@
+/*
+** Reference renderer (zap render): the paper's own algorithm, eq. (1) plus
+** eq. (2)-(3) summed over segments for each pixel's ray, through POV-Ray's
+** camera, so its image lines up with POV-Ray's pixel for pixel.
+*/
+#ifndef ZAP_REF_H
+#define ZAP_REF_H
+
+#include <stdio.h>
+
+#include "bolt.h"
+#include "spec.h"
+
+typedef struct {
+	int orthographic;
+	Vec location, look_at, right, up, sky;
+	double angle;            /* degrees; 0: from the direction vector */
+	int width, height;
+} Camera;
+
+typedef struct {
+	int channel, glow;       /* which terms to sum */
+	Vec glow_colour;         /* g */
+} RefOptions;
+
+void ref_camera_default(Camera *c, int width, int height);
+/* The image as width x height RGB floats, top row first; NULL on failure. */
+float *ref_render(const Bolt *b, const Spec *s, const Camera *c, const RefOptions *o);
+void ref_write_pfm(FILE *f, const float *img, int width, int height);
+void ref_write_pov_camera(FILE *f, const Camera *c);
+
+#endif

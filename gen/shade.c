@@ -1,0 +1,353 @@
+/* Emissive-media shading; see shade.h and the README's "Shading". */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "shade.h"
+#include "util.h"
+
+#define PI 3.14159265358979323846
+#define NUM "%.10g"
+/* Neighbouring sections' containers meet at a shared joint; were their
+ * spheres there the same, POV-Ray would see one surface and drop the
+ * second container's media. Every other section is made 0.1% wider, which
+ * changes nothing inside: the densities are zero at the old edge. */
+#define ALTERNATE(k) ((k) % 2 ? 1.001 : 1.0)
+
+/* rho(r) = -(1/pi) int_r^inf f'(d) / sqrt(d^2 - r^2) dd for f = exp(-d^n);
+ * with d = sqrt(r^2 + s^2) this is (n/pi) int_0^inf q^(n-2) exp(-q^n) ds,
+ * q = sqrt(r^2 + s^2), an integrand without the singularity. Simpson's
+ * rule out to q^n = 60. */
+static double
+abel_inverse(double n, double r)
+{
+	double qmax = pow(60.0, 1.0 / n), smax, h, sum = 0;
+	int k, m = 4096;
+
+	if (r >= qmax)
+		return 0;
+	smax = sqrt(qmax * qmax - r * r);
+	h = smax / m;
+	for (k = 0; k <= m; k++) {
+		double s = k * h, q = sqrt(r * r + s * s);
+		double v = pow(q, n - 2) * exp(-pow(q, n));
+		sum += v * (k == 0 || k == m ? 1 : k % 2 ? 4 : 2);
+	}
+	return n / PI * sum * h / 3;
+}
+
+void
+shade_abel_table(double n, double *tab, double *extent, double *peak)
+{
+	double x = pow(log(1 / SHADE_EPS), 1 / n), step = x / (SHADE_TABLE - 1), top = 0;
+	int k;
+
+	for (k = 0; k < SHADE_TABLE; k++) {
+		/* n < 2 is singular on the axis: take the first entry a
+		 * quarter step out */
+		double r = k == 0 && n < 2 ? step / 4 : k * step;
+		tab[k] = abel_inverse(n, r);
+		top = fmax(top, tab[k]);
+	}
+	for (k = 0; k < SHADE_TABLE; k++)
+		tab[k] /= top;
+	/* beyond the extent the density is zero: the lookup clamps there */
+	tab[SHADE_TABLE - 1] = 0;
+	*extent = x;
+	*peak = top;
+}
+
+static double
+comp(Vec v, int c)
+{
+	return c == 0 ? v.x : c == 1 ? v.y : v.z;
+}
+
+int
+shade_groups(const Spec *s, int group[3])
+{
+	int c, d, n = 0;
+
+	for (c = 0; c < 3; c++) {
+		group[c] = -1;
+		for (d = 0; d < c; d++)
+			if (comp(s->w, c) == comp(s->w, d) && comp(s->n, c) == comp(s->n, d)) {
+				group[c] = group[d];
+				break;
+			}
+		if (group[c] < 0)
+			group[c] = n++;
+	}
+	return n;
+}
+
+int
+shade_sections(const Bolt *b, int *section, double *seclen)
+{
+	const Channel *m = &b->chan[0];
+	double total = 0, arc = 0, len;
+	int *root, i, nsec;
+
+	for (i = m->first; i < m->first + m->count; i++)
+		total += vec_len(vec_sub(b->seg[i].b, b->seg[i].a));
+	nsec = m->count < SHADE_SECTIONS ? m->count : SHADE_SECTIONS;
+	len = total / nsec;
+	*seclen = len;
+	root = malloc((size_t)b->nseg * sizeof *root);
+	if (!root)
+		return -1;
+	for (i = 0; i < b->nseg; i++) {
+		const Segment *g = &b->seg[i];
+		if (g->level == 0) {
+			double l = vec_len(vec_sub(g->b, g->a)), mid = arc + l / 2;
+			int k = len > 0 ? (int)(mid / len) : 0;
+			section[i] = k < nsec ? k : nsec - 1;
+			arc += l;
+			root[i] = i;
+		} else {
+			root[i] = b->seg[g->parent].level == 0 ? g->parent : root[g->parent];
+			section[i] = section[root[i]];
+		}
+	}
+	free(root);
+	return nsec;
+}
+
+static void
+vtext(char *buf, size_t n, Vec v)
+{
+	snprintf(buf, n, "<" NUM "," NUM "," NUM ">", v.x, v.y, v.z);
+}
+
+/* A capsule: the points within r of segment a-b. The start sphere is left
+ * out where the previous capsule's end sphere covers it: coincident
+ * surfaces in a merge lose the ray's entry, and with it the media. */
+static void
+capsule(FILE *f, Vec a, Vec b, double r, int start)
+{
+	char ta[96], tb[96];
+
+	vtext(ta, sizeof ta, a);
+	vtext(tb, sizeof tb, b);
+	if (strcmp(ta, tb))
+		fprintf(f, "cylinder{%s,%s," NUM "}", ta, tb, r);
+	if (start)
+		fprintf(f, "sphere{%s," NUM "}", ta, r);
+	fprintf(f, "sphere{%s," NUM "}\n", tb, r);
+}
+
+/* Whether segment idx[i] needs its own start sphere: not when it follows
+ * its parent in the list with a radius at most the parent's. */
+static int
+needs_start(const Bolt *b, const int *idx, int i)
+{
+	const Segment *g = &b->seg[idx[i]];
+
+	return i == 0 || g->parent != idx[i - 1] || g->level != b->seg[g->parent].level ||
+	       g->w.x > b->seg[g->parent].w.x;
+}
+
+/* The arguments Zap_Seg_D takes for segment a-b: a, its unit direction
+ * and its length. */
+static void
+seg_args(FILE *f, Vec a, Vec b)
+{
+	Vec d = vec_sub(b, a);
+	double len = vec_len(d);
+	Vec u = len > 0 ? vec_scale(d, 1 / len) : vec(0, 1, 0);
+
+	fprintf(f, NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM, a.x, a.y, a.z, u.x, u.y, u.z, len);
+}
+
+static double
+width_scale(const Segment *g, const Spec *s)
+{
+	return g->w.x / s->w.x;
+}
+
+/* Eq. (1) for one section and one channel group c: the density is
+ * sum_i (1/s_i) rho_c(d_i / (s_i w_c)), s_i the segment's width scale,
+ * divided by its bound D so that POV-Ray's function stays in [0, 1]; the
+ * emission carries D back. The container is the merge of the segments'
+ * capsules, just wide enough for group c's profile: POV-Ray samples each
+ * interval between container walls evenly, and a profile that fills its
+ * interval is sampled finely enough. */
+static void
+write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n,
+              int g, const int group[3], double extent, double peak, double grow)
+{
+	double D = 0, wc = 0;
+	int c, i;
+
+	for (c = 0; c < 3; c++)
+		if (group[c] == g)
+			wc = comp(s->w, c);
+	for (i = 0; i < n; i++)
+		D += 1 / width_scale(&b->seg[idx[i]], s);
+	fprintf(f, "merge{\n");
+	for (i = 0; i < n; i++) {
+		const Segment *sg = &b->seg[idx[i]];
+		capsule(f, sg->a, sg->b, width_scale(sg, s) * wc * extent * grow, needs_start(b, idx, i));
+	}
+	fprintf(f, "Zap_Container()\ninterior{media{emission %s_Channel_Color*<", P);
+	for (c = 0; c < 3; c++)
+		fprintf(f, "%s" NUM, c ? "," : "", group[c] == g ? peak / wc * D : 0.0);
+	fprintf(f, "> Zap_Media()\ndensity{function{0\n");
+	for (i = 0; i < n; i++) {
+		const Segment *sg = &b->seg[idx[i]];
+		double sc = width_scale(sg, s);
+		fprintf(f, "+" NUM "*%s_Rho_%d(Zap_Seg_D(x,y,z,", 1 / sc / D, P, g);
+		seg_args(f, sg->a, sg->b);
+		fprintf(f, ")*" NUM ",0,0).red\n", 1 / (sc * wc * extent));
+	}
+	fprintf(f, "}}}}}\n");
+}
+
+typedef struct {
+	int first, last;     /* segment indices, consecutive in one channel */
+	Vec a, b;            /* chord */
+	double weight;       /* l for one segment, sum l / chord for several */
+	double dev;          /* farthest vertex from the chord */
+} Piece;
+
+static double
+point_line_dist(Vec p, Vec a, Vec b)
+{
+	Vec d = vec_sub(b, a), q = vec_sub(p, a);
+	double l2 = vec_dot(d, d), t = l2 > 0 ? vec_dot(q, d) / l2 : 0;
+
+	t = t < 0 ? 0 : t > 1 ? 1 : t;
+	return vec_len(vec_sub(q, vec_scale(d, t)));
+}
+
+/* Cut a section's segments into glow pieces: runs of one channel until the
+ * chord reaches W/2. */
+static int
+glow_pieces(const Bolt *b, const int *idx, int n, double W, Piece *pc)
+{
+	int i = 0, np = 0, k;
+
+	while (i < n) {
+		Piece *p = &pc[np++];
+		int j = i;
+		double lsum = b->seg[idx[i]].life;
+
+		while (j + 1 < n && b->seg[idx[j + 1]].parent == idx[j] &&
+		       b->seg[idx[j + 1]].channel == b->seg[idx[j]].channel &&
+		       vec_len(vec_sub(b->seg[idx[j]].b, b->seg[idx[i]].a)) < W / 2) {
+			j++;
+			lsum += b->seg[idx[j]].life;
+		}
+		p->first = i;
+		p->last = j;
+		p->a = b->seg[idx[i]].a;
+		p->b = b->seg[idx[j]].b;
+		p->dev = 0;
+		for (k = i; k <= j; k++)
+			p->dev = fmax(p->dev, point_line_dist(b->seg[idx[k]].b, p->a, p->b));
+		/* a run of n short segments sums to the line integral plus one
+		 * segment's Gaussian (each segment's distance is flat along
+		 * it): weight sum l / C + mean l / (W sqrt(pi)) */
+		if (i == j)
+			p->weight = lsum / (W * sqrt(PI));
+		else
+			p->weight = lsum / fmax(vec_len(vec_sub(p->b, p->a)), 1e-12) +
+			            lsum / (j - i + 1) / (W * sqrt(PI));
+		i = j + 1;
+	}
+	return np;
+}
+
+/* Eq. (3) for one section. A piece of one segment is its own capsule with
+ * the Gaussian density exp(-(r/W)^2) / (W sqrt(pi)), whose line integrals
+ * are exactly eq. (3). A piece of several short segments is the paper's sum
+ * as a line integral: the segments' Gaussians convolved along the chord,
+ * exp(-(r/W)^2) (erf(t/W) - erf((t-C)/W)) / 2 times sum l / C. */
+static void
+write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, Piece *pc,
+           double grow)
+{
+	double W = s->glow_width, ext = sqrt(log(1 / SHADE_EPS)) * W, total = 0;
+	int np = glow_pieces(b, idx, n, W, pc), k;
+
+	for (k = 0; k < np; k++)
+		total += pc[k].weight;
+	if (total <= 0)
+		return;
+	fprintf(f, "merge{\n");
+	for (k = 0; k < np; k++)
+		capsule(f, pc[k].a, pc[k].b, (ext + pc[k].dev) * grow, 1);
+	fprintf(f, "Zap_Container()\ninterior{media{emission %s_Glow_Color*" NUM " Zap_Media()\n"
+	           "density{function{0\n", P, total);
+	for (k = 0; k < np; k++) {
+		if (pc[k].first == pc[k].last)
+			fprintf(f, "+" NUM "*exp(-pow(Zap_Seg_D(x,y,z,", pc[k].weight / total);
+		else
+			fprintf(f, "+" NUM "*Zap_Glow_Run(x,y,z,", pc[k].weight / total);
+		seg_args(f, pc[k].a, pc[k].b);
+		fprintf(f, pc[k].first == pc[k].last ? ")*" NUM ",2))\n" : "," NUM ")\n", 1 / W);
+	}
+	fprintf(f, "}}}}}\n");
+}
+
+void
+shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
+{
+	double tab[SHADE_TABLE], extent[3], peak[3];
+	int group[3], ngroups = shade_groups(s, group), c, g, k, sec;
+	int *section = malloc((size_t)b->nseg * sizeof *section);
+	int *idx = malloc((size_t)b->nseg * sizeof *idx);
+	Piece *pc = malloc((size_t)b->nseg * sizeof *pc);
+	int nsec, nglow, per;
+	double seclen;
+	char buf[96];
+
+	if (!section || !idx || !pc || (nsec = shade_sections(b, section, &seclen)) < 0) {
+		warnf("out of memory writing the shading");
+		free(section), free(idx), free(pc);
+		return;
+	}
+	vtext(buf, sizeof buf, s->m);
+	fprintf(f, "#ifndef (%s_Channel_Color) #declare %s_Channel_Color = rgb %s; #end\n", P, P, buf);
+	vtext(buf, sizeof buf, s->glow_colour);
+	fprintf(f, "#ifndef (%s_Glow_Color) #declare %s_Glow_Color = rgb %s; #end\n", P, P, buf);
+	for (g = 0; g < ngroups; g++) {
+		for (c = 0; group[c] != g; c++)
+			;
+		shade_abel_table(comp(s->n, c), tab, &extent[g], &peak[g]);
+		fprintf(f, "// inverse Abel transform of exp(-x^" NUM "), x from 0 to " NUM "\n",
+		        comp(s->n, c), extent[g]);
+		fprintf(f, "#declare %s_Rho_%d = function{pigment{function{min(max(x,0),0.99999)}color_map{\n", P, g);
+		for (k = 0; k < SHADE_TABLE; k++)
+			fprintf(f, "[" NUM " rgb " NUM "]%s", (double)k / (SHADE_TABLE - 1), tab[k],
+			        k % 4 == 3 ? "\n" : "");
+		fprintf(f, "}}}\n");
+	}
+	fprintf(f, "#declare %s_Channel = %s{\n", P, nsec * ngroups > 1 ? "union" : "object");
+	for (sec = 0; sec < nsec; sec++) {
+		int n = 0, i;
+		for (i = 0; i < b->nseg; i++)
+			if (section[i] == sec)
+				idx[n++] = i;
+		for (g = 0; g < ngroups; g++)
+			write_channel(f, b, s, P, idx, n, g, group, extent[g], peak[g], ALTERNATE(sec));
+	}
+	/* glow sections span several channel sections: the glow is wide and
+	 * smooth, and fewer, longer containers cut the rays into fewer
+	 * intervals */
+	per = (int)ceil(2 * sqrt(log(1 / SHADE_EPS)) * s->glow_width / seclen);
+	per = per < 1 ? 1 : per;
+	nglow = (nsec + per - 1) / per;
+	fprintf(f, "}\n#declare %s_Glow = %s{\n", P, nglow > 1 ? "union" : "object");
+	for (sec = 0; sec < nglow; sec++) {
+		int n = 0, i;
+		for (i = 0; i < b->nseg; i++)
+			if (section[i] / per == sec)
+				idx[n++] = i;
+		write_glow(f, b, s, P, idx, n, pc, ALTERNATE(sec));
+	}
+	fprintf(f, "}\n#declare %s_Bolt = union{object{%s_Channel} object{%s_Glow}}\n", P, P, P);
+	free(section);
+	free(idx);
+	free(pc);
+}

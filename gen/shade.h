@@ -1,0 +1,35 @@
+/*
+** Shading (paper section 4) as POV-Ray emissive media: densities whose line
+** integrals are eq. (1) for the channel and eq. (3) for the glow, grouped
+** into few containers so that no ray crosses more than POV-Ray can take.
+*/
+#ifndef ZAP_SHADE_H
+#define ZAP_SHADE_H
+
+#include <stdio.h>
+
+#include "bolt.h"
+#include "spec.h"
+
+#define SHADE_TABLE 256      /* entries in a density map: POV-Ray's most */
+#define SHADE_EPS 1e-4       /* profile value at a container's edge */
+#define SHADE_SECTIONS 24    /* most sections along the main channel */
+
+/* The inverse Abel transform of exp(-x^n) (unit half-width): the radial
+ * density whose line integrals through a straight segment give eq. (1).
+ * tab[k] is the density at r = k/(SHADE_TABLE-1) * extent, divided by its
+ * largest value *peak. */
+void shade_abel_table(double n, double *tab, double *extent, double *peak);
+
+/* Channel groups: colour channels that share w and n share one density.
+ * Returns the number of groups; group[c] is the group of channel c. */
+int shade_groups(const Spec *s, int group[3]);
+
+/* Section of every segment: main-channel segments by arc length, branch
+ * segments with the main segment their level-1 ancestor leaves from;
+ * *seclen is a section's length. */
+int shade_sections(const Bolt *b, int *section, double *seclen);
+
+void shade_write(FILE *f, const Bolt *b, const Spec *s, const char *prefix);
+
+#endif
