@@ -147,16 +147,20 @@ needs_start(const Bolt *b, const int *idx, int i)
 	       g->w.x > b->seg[g->parent].w.x;
 }
 
-/* The arguments Zap_Seg_D takes for segment a-b: a, its unit direction
- * and its length. */
-static void
-seg_args(FILE *f, Vec a, Vec b)
+/* The arguments of Zap_Seg_Dist and Zap_Glow_Piece for segment a-b, in
+ * units of 1/k: k (p - a) . u as a linear form in x, y, z, and
+ * k^2 |p - a|^2; returns the length in the same units. */
+static double
+seg_args(FILE *f, Vec a, Vec b, double k)
 {
 	Vec d = vec_sub(b, a);
 	double len = vec_len(d);
-	Vec u = len > 0 ? vec_scale(d, 1 / len) : vec(0, 1, 0);
+	Vec u = len > 0 ? vec_scale(d, k / len) : vec(0, k, 0);
 
-	fprintf(f, NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM, a.x, a.y, a.z, u.x, u.y, u.z, len);
+	fprintf(f, NUM "*x+" NUM "*y+" NUM "*z-" NUM ",(", u.x, u.y, u.z, vec_dot(u, a));
+	fprintf(f, "(x-" NUM ")*(x-" NUM ")+(y-" NUM ")*(y-" NUM ")+(z-" NUM ")*(z-" NUM "))*" NUM ",",
+	        a.x, a.x, a.y, a.y, a.z, a.z, k * k);
+	return len * k;
 }
 
 static double
@@ -196,9 +200,10 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 	for (i = 0; i < n; i++) {
 		const Segment *sg = &b->seg[idx[i]];
 		double sc = width_scale(sg, s);
-		fprintf(f, "+" NUM "*%s_Rho_%d(Zap_Seg_D(x,y,z,", 1 / sc / D, P, g);
-		seg_args(f, sg->a, sg->b);
-		fprintf(f, ")*" NUM ",0,0).red\n", 1 / (sc * wc * extent));
+		/* the table's argument: the distance in units of the
+		 * segment's profile extent */
+		fprintf(f, "+" NUM "*%s_Rho_%d(Zap_Seg_Dist(", 1 / sc / D, P, g);
+		fprintf(f, NUM "),0,0).red\n", seg_args(f, sg->a, sg->b, 1 / (sc * wc * extent)));
 	}
 	fprintf(f, "}}}}}\n");
 }
@@ -206,7 +211,9 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 typedef struct {
 	int first, last;     /* segment indices, consecutive in one channel */
 	Vec a, b;            /* chord */
-	double weight;       /* l for one segment, sum l / chord for several */
+	double weight;       /* l for one segment, the weight at the chord's start for several */
+	double slope;        /* B: the weight's relative change per glow width */
+	double peak;         /* the largest value of the piece's density */
 	double dev;          /* farthest vertex from the chord */
 } Piece;
 
@@ -221,7 +228,11 @@ point_line_dist(Vec p, Vec a, Vec b)
 }
 
 /* Cut a section's segments into glow pieces: runs of one channel until the
- * chord reaches W/2. */
+ * chord reaches W. A run of n short segments sums to the line integral of
+ * their Gaussians plus one segment's Gaussian more (each segment's distance
+ * is flat along it), so its weight per unit length is l (n / C + 1 / (W
+ * sqrt(pi))), with l taken linear from the first segment's life at its
+ * middle to the last's. */
 static int
 glow_pieces(const Bolt *b, const int *idx, int n, double W, Piece *pc)
 {
@@ -229,15 +240,13 @@ glow_pieces(const Bolt *b, const int *idx, int n, double W, Piece *pc)
 
 	while (i < n) {
 		Piece *p = &pc[np++];
-		int j = i;
-		double lsum = b->seg[idx[i]].life;
+		int j = i, cnt;
+		double C, h, lf, ll, slope;
 
 		while (j + 1 < n && b->seg[idx[j + 1]].parent == idx[j] &&
 		       b->seg[idx[j + 1]].channel == b->seg[idx[j]].channel &&
-		       vec_len(vec_sub(b->seg[idx[j]].b, b->seg[idx[i]].a)) < W / 2) {
+		       vec_len(vec_sub(b->seg[idx[j]].b, b->seg[idx[i]].a)) < W / 2)
 			j++;
-			lsum += b->seg[idx[j]].life;
-		}
 		p->first = i;
 		p->last = j;
 		p->a = b->seg[idx[i]].a;
@@ -245,15 +254,23 @@ glow_pieces(const Bolt *b, const int *idx, int n, double W, Piece *pc)
 		p->dev = 0;
 		for (k = i; k <= j; k++)
 			p->dev = fmax(p->dev, point_line_dist(b->seg[idx[k]].b, p->a, p->b));
-		/* a run of n short segments sums to the line integral plus one
-		 * segment's Gaussian (each segment's distance is flat along
-		 * it): weight sum l / C + mean l / (W sqrt(pi)) */
-		if (i == j)
-			p->weight = lsum / (W * sqrt(PI));
-		else
-			p->weight = lsum / fmax(vec_len(vec_sub(p->b, p->a)), 1e-12) +
-			            lsum / (j - i + 1) / (W * sqrt(PI));
+		lf = b->seg[idx[i]].life;
+		ll = b->seg[idx[j]].life;
+		cnt = j - i + 1;
 		i = j + 1;
+		if (cnt == 1) {
+			p->weight = lf / (W * sqrt(PI));
+			p->slope = 0;
+			p->peak = 1;
+			continue;
+		}
+		C = fmax(vec_len(vec_sub(p->b, p->a)), 1e-12);
+		h = C / (2 * cnt);
+		slope = (ll - lf) / (C - 2 * h);          /* life per unit length */
+		lf -= slope * h;                          /* life at the chord's start */
+		p->weight = lf * (cnt / C + 1 / (W * sqrt(PI)));
+		p->slope = slope * W / lf;
+		p->peak = fmax(1, 1 + p->slope * C / W);
 	}
 	return np;
 }
@@ -271,7 +288,7 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 	int np = glow_pieces(b, idx, n, W, pc), k;
 
 	for (k = 0; k < np; k++)
-		total += pc[k].weight;
+		total += pc[k].weight * pc[k].peak;
 	if (total <= 0)
 		return;
 	fprintf(f, "merge{\n");
@@ -280,12 +297,13 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 	fprintf(f, "Zap_Container()\ninterior{media{emission %s_Glow_Color*" NUM " Zap_Media()\n"
 	           "density{function{0\n", P, total);
 	for (k = 0; k < np; k++) {
-		if (pc[k].first == pc[k].last)
-			fprintf(f, "+" NUM "*exp(-pow(Zap_Seg_D(x,y,z,", pc[k].weight / total);
+		int one = pc[k].first == pc[k].last;
+		fprintf(f, one ? "+" NUM "*exp(-pow(Zap_Seg_Dist(" : "+" NUM "*Zap_Glow_Piece(",
+		        pc[k].weight / total);
+		if (one)
+			fprintf(f, NUM "),2))\n", seg_args(f, pc[k].a, pc[k].b, 1 / W));
 		else
-			fprintf(f, "+" NUM "*Zap_Glow_Run(x,y,z,", pc[k].weight / total);
-		seg_args(f, pc[k].a, pc[k].b);
-		fprintf(f, pc[k].first == pc[k].last ? ")*" NUM ",2))\n" : "," NUM ")\n", 1 / W);
+			fprintf(f, NUM "," NUM ")\n", seg_args(f, pc[k].a, pc[k].b, 1 / W), pc[k].slope);
 	}
 	fprintf(f, "}}}}}\n");
 }

@@ -33,48 +33,36 @@
 #macro Zap_Container() hollow no_shadow pigment { rgbt 1 } #end
 #macro Zap_Media() method 2 intervals 1 samples Zap_Media_Samples jitter 0 #end
 
-// Distance from <X, Y, Z> to the segment from A along unit U, length L.
-// Input:  X, Y, Z     the point
-//         Ax, Ay, Az  the segment's start, e.g. 0, 0, 0
-//         Ux, Uy, Uz  its unit direction, e.g. 0, 1, 0
-//         L           its length, e.g. 0.2
-// Output: the shortest distance (eq. (1)'s d_i for a perpendicular ray)
-// (The helpers bind intermediate values as arguments: POV-Ray's functions
-// have no local variables.)
-#declare Zap_Seg_D3 = function(Px, Py, Pz, Ux, Uy, Uz, T) {
-  sqrt((Px - Ux * T) * (Px - Ux * T) + (Py - Uy * T) * (Py - Uy * T)
-     + (Pz - Uz * T) * (Pz - Uz * T))
-}
-#declare Zap_Seg_D2 = function(Px, Py, Pz, Ux, Uy, Uz, L) {
-  Zap_Seg_D3(Px, Py, Pz, Ux, Uy, Uz, min(max(Px * Ux + Py * Uy + Pz * Uz, 0), L))
-}
-#declare Zap_Seg_D = function(X, Y, Z, Ax, Ay, Az, Ux, Uy, Uz, L) {
-  Zap_Seg_D2(X - Ax, Y - Ay, Z - Az, Ux, Uy, Uz, L)
+// The generated densities call these with arguments that zap has reduced
+// to a few multiplications: POV-Ray's functions have no local variables,
+// and every nested call costs about as much as an exp().
+//
+// Distance from a point to a segment.
+// Input:  T    (p - a) . u, the point's position along the segment's
+//              unit direction u from its start a, e.g. 0.1
+//         D2   |p - a|^2, e.g. 0.05
+//         L    the segment's length, e.g. 0.2
+// Output: the shortest distance from p to the segment (eq. (1)'s d_i)
+#declare Zap_Seg_Dist = function(T, D2, L) {
+  sqrt(max(D2 - 2 * T * min(max(T, 0), L) + pow(min(max(T, 0), L), 2), 0))
 }
 
-// erf(X), Abramowitz and Stegun 7.1.26 (error below 1.5e-7).
-#declare Zap_Erf_T = function(T, X) {
-  1 - T * (0.254829592 + T * (-0.284496736 + T * (1.421413741
-        + T * (-1.453152027 + T * 1.061405429)))) * exp(-X * X)
-}
-#declare Zap_Erf = function(X) {
-  select(X, -Zap_Erf_T(1 / (1 - 0.3275911 * X), X), Zap_Erf_T(1 / (1 + 0.3275911 * X), X))
-}
-
-// Glow of a run of short segments along a chord (eq. (3) summed, as a
-// line integral): Gaussians of half-width 1/Iw convolved along the chord.
-// Input:  X, Y, Z, Ax .. Uz, L  as for Zap_Seg_D (the chord)
-//         Iw                    1 / W, e.g. 1/3.84
-// Output: in [0, 1]; its line integral across the middle is
-//         W sqrt(pi) exp(-(d/W)^2)
-#declare Zap_Glow_Run3 = function(T, R2, L, Iw) {
-  exp(-max(R2 - T * T, 0) * Iw * Iw) * 0.5 * (Zap_Erf(T * Iw) - Zap_Erf((T - L) * Iw))
-}
-#declare Zap_Glow_Run2 = function(Px, Py, Pz, Ux, Uy, Uz, L, Iw) {
-  Zap_Glow_Run3(Px * Ux + Py * Uy + Pz * Uz, Px * Px + Py * Py + Pz * Pz, L, Iw)
-}
-#declare Zap_Glow_Run = function(X, Y, Z, Ax, Ay, Az, Ux, Uy, Uz, L, Iw) {
-  Zap_Glow_Run2(X - Ax, Y - Ay, Z - Az, Ux, Uy, Uz, L, Iw)
+// Glow of a run of short segments along a chord: eq. (3) summed, as a line
+// integral, is the segments' Gaussians convolved along the chord with their
+// life l, here l(t) = l0 (1 + B t/W) along it:
+// exp(-(r/W)^2) [(1 + B t/W) (erf(t/W) - erf((t-L)/W)) / 2
+//                + B (exp(-(t/W)^2) - exp(-((t-L)/W)^2)) / (2 sqrt(pi))],
+// with erf(x) taken as tanh(1.1295 x + 0.1 x^3) (error below 3e-4).
+// Input:  S    t / W, the position along the chord in glow widths, e.g. 0.5
+//         D2   |p - a|^2 / W^2, e.g. 1.2
+//         Lw   the chord's length / W, e.g. 0.8
+//         B    the life's slope, e.g. -0.2 (0: constant life)
+// Output: at most max(1, 1 + B Lw); its line integral across the middle
+//         of a long chord of constant life is W sqrt(pi) exp(-(d/W)^2)
+#declare Zap_Glow_Piece = function(S, D2, Lw, B) {
+  exp(min(S * S - D2, 0)) * ((1 + B * S) * 0.5 * (tanh(S * (1.1295 + 0.1 * S * S))
+    - tanh((S - Lw) * (1.1295 + 0.1 * (S - Lw) * (S - Lw))))
+    + B * 0.28209479177 * (exp(-S * S) - exp(-(S - Lw) * (S - Lw))))
 }
 
 // Camera that frames a bolt's bounding box from the front (looking along +z),
