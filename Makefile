@@ -19,14 +19,14 @@ FORMAT  = png
 
 SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/util.c gen/pov.c gen/shade.c gen/ref.c gen/stats.c
 HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/util.h gen/pov.h gen/shade.h gen/ref.h gen/stats.h gen/vec.h
-LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/util.c gen/shade.c
+LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/util.c gen/shade.c gen/ref.c
 TEMPLATES = templates/zap.inc
 PACKAGES  = povray openimageio-tools
 SEEDS = 1 2 3 4 5 6 7 8
 
 .DELETE_ON_ERROR:
 .SECONDARY:
-.PHONY: all deps test goldens figure2 pictures install bench clean
+.PHONY: all deps test goldens figure2 figure5 pictures install bench clean
 
 all: build/default.$(FORMAT)
 	@echo "zap: rendered build/default.$(FORMAT)"
@@ -68,14 +68,18 @@ build/asan/unit: tests/unit.c $(LIB) $(HDR) | deps
 	@mkdir -p build/asan
 	$(CC) $(SANFLAGS) -o $@ tests/unit.c $(LIB) $(LDLIBS)
 
+build/imgcmp: tests/imgcmp.c | deps
+	@mkdir -p build
+	$(CC) $(CFLAGS) -o $@ tests/imgcmp.c $(LDLIBS)
+
 build/light.inc: scenes/light.zap build/zap
 	build/zap bolt scenes/light.zap -o $@
 
-# render SCENE, OUTPUT, WIDTH, HEIGHT, LIBRARY-DIR: POV-Ray writes a
-# temporary file that is renamed only when it succeeded; on failure make
-# stops with POV-Ray's own log and the scene that failed.
+# render SCENE, OUTPUT, WIDTH, HEIGHT, LIBRARY-DIR[, MORE-OPTIONS]: POV-Ray
+# writes a temporary file that is renamed only when it succeeded; on
+# failure make stops with POV-Ray's own log and the scene that failed.
 render = $(POVRAY) +I$(1) +O$(2).tmp$(suffix $(2)) +W$(3) +H$(4) $(POVFLAGS) \
-	$(if $(filter .exr,$(suffix $(2))),+FE +UA,+FN) +L$(5) +Ltemplates \
+	$(if $(filter .exr,$(suffix $(2))),+FE +UA,+FN) +L$(5) +Ltemplates $(6) \
 	>$(2).log 2>&1 || { cat $(2).log; echo "zap: povray failed rendering $(1) to $(2)"; exit 1; }; \
 	mv $(2).tmp$(suffix $(2)) $(2)
 
@@ -96,12 +100,27 @@ build/figure2.png: $(SEEDS:%=build/figure2/%/skeleton.png)
 
 figure2: build/figure2.png
 
-# The pictures the README shows, rendered afresh.
-pictures: build/default.png build/figure2.png
-	mkdir -p scenes/pictures
-	cp build/default.png build/figure2.png scenes/pictures/
+# Figure 5: the bolt without glow, with a blue glow and with a red glow.
+FIGURE5 = none blue red
+GLOW_none = 0
+GLOW_blue = 1
+GLOW_red = 2
+build/figure5/%.png: scenes/figure5.pov build/light.inc $(TEMPLATES)
+	@mkdir -p build/figure5
+	$(call render,scenes/figure5.pov,$@,160,320,build,Declare=Glow=$(GLOW_$*))
 
-test: build/zap build/O0/zap build/asan/zap build/unit build/asan/unit
+build/figure5.png: $(FIGURE5:%=build/figure5/%.png)
+	oiiotool $^ --mosaic 3x1 -o $@.tmp.png && mv $@.tmp.png $@
+	@echo "zap: wrote $@"
+
+figure5: build/figure5.png
+
+# The pictures the README shows, rendered afresh.
+pictures: build/default.png build/figure2.png build/figure5.png
+	mkdir -p scenes/pictures
+	cp build/default.png build/figure2.png build/figure5.png scenes/pictures/
+
+test: build/zap build/O0/zap build/asan/zap build/unit build/asan/unit build/imgcmp
 	sh tests/run.sh
 
 # Rewrite the golden files from the current build; review them (git diff,

@@ -273,8 +273,12 @@ main(int argc, char **argv)
 	}
 	rc = out_open(&out, a.out);
 	if (rc == ZAP_OK) {
-		pov_write_bolt(out.f, &bolt, &spec, a.prefix);
-		rc = out_close(&out);
+		if (pov_write_bolt(out.f, &bolt, &spec, a.prefix) < 0) {
+			out_abandon(&out);
+			rc = ZAP_EIO;
+		} else {
+			rc = out_close(&out);
+		}
 	}
 	bolt_free(&bolt);
 	return rc;

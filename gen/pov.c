@@ -75,7 +75,7 @@ write_skeleton(FILE *f, const Bolt *b, const char *P)
 	fprintf(f, "texture{Zap_Skeleton_Texture} no_shadow\n}\n");
 }
 
-void
+int
 pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P)
 {
 	char buf[128];
@@ -102,7 +102,7 @@ pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	vec_text(buf, sizeof buf, s->n);
 	fprintf(f, "#declare %s_N = %s;\n", P, buf);
 	vec_text(buf, sizeof buf, s->glow_colour);
-	fprintf(f, "#declare %s_Glow = rgb %s;\n", P, buf);
+	fprintf(f, "#declare %s_G = rgb %s;\n", P, buf);
 	fprintf(f, "#declare %s_Glow_Width = " NUM ";\n", P, s->glow_width);
 	fprintf(f, "#declare %s_Frames = %.0f;\n", P, s->frames);
 	fprintf(f, "#declare %s_Fps = " NUM ";\n", P, s->fps);
@@ -118,6 +118,8 @@ pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	fputc('\n', f);
 	write_skeleton(f, b, P);
 	fputc('\n', f);
-	shade_write(f, b, s, P);
+	if (shade_write(f, b, s, P) < 0)
+		return -1;
 	fprintf(f, "\n#version %s_Bolt_Inc_Temp;\n#end\n", P);
+	return 0;
 }

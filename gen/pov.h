@@ -13,6 +13,6 @@
 #define ZAP_VERSION "0.1.0"
 
 int pov_prefix_ok(const char *prefix);
-void pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *prefix);
+int pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *prefix);
 
 #endif

@@ -10,9 +10,10 @@
 #define NUM "%.10g"
 /* Neighbouring sections' containers meet at a shared joint; were their
  * spheres there the same, POV-Ray would see one surface and drop the
- * second container's media. Every other section is made 0.1% wider, which
- * changes nothing inside: the densities are zero at the old edge. */
-#define ALTERNATE(k) ((k) % 2 ? 1.001 : 1.0)
+ * second container's media, and at 0.1% apart it still did. Every other
+ * section is made 1% wider, which changes nothing inside: the densities
+ * are zero at the old edge. */
+#define ALTERNATE(k) ((k) % 2 ? 1.01 : 1.0)
 
 /* rho(r) = -(1/pi) int_r^inf f'(d) / sqrt(d^2 - r^2) dd for f = exp(-d^n);
  * with d = sqrt(r^2 + s^2) this is (n/pi) int_0^inf q^(n-2) exp(-q^n) ds,
@@ -147,20 +148,62 @@ needs_start(const Bolt *b, const int *idx, int i)
 	       g->w.x > b->seg[g->parent].w.x;
 }
 
-/* The arguments of Zap_Seg_Dist and Zap_Glow_Piece for segment a-b, in
- * units of 1/k: k (p - a) . u as a linear form in x, y, z, and
- * k^2 |p - a|^2; returns the length in the same units. */
+/* The arguments T and D2 of the templates' segment functions for segment
+ * a-b, in units of 1/k: k (p - m) . u as a linear form in x, y, z (m the
+ * middle, u the unit direction) and k^2 |p - m|^2; returns the half
+ * length H in the same units. */
 static double
 seg_args(FILE *f, Vec a, Vec b, double k)
 {
-	Vec d = vec_sub(b, a);
+	Vec d = vec_sub(b, a), m = vec_scale(vec_add(a, b), 0.5);
 	double len = vec_len(d);
 	Vec u = len > 0 ? vec_scale(d, k / len) : vec(0, k, 0);
 
-	fprintf(f, NUM "*x+" NUM "*y+" NUM "*z-" NUM ",(", u.x, u.y, u.z, vec_dot(u, a));
+	fprintf(f, NUM "*x+" NUM "*y+" NUM "*z-" NUM ",(", u.x, u.y, u.z, vec_dot(u, m));
 	fprintf(f, "(x-" NUM ")*(x-" NUM ")+(y-" NUM ")*(y-" NUM ")+(z-" NUM ")*(z-" NUM "))*" NUM ",",
-	        a.x, a.x, a.y, a.y, a.z, a.z, k * k);
-	return len * k;
+	        m.x, m.x, m.y, m.y, m.z, m.z, k * k);
+	return len * k / 2;
+}
+
+/* A density's terms, each the part of one segment or chord a-b that is
+ * zero beyond r of it. */
+typedef struct {
+	Vec a, b;
+	double r;
+} Span;
+
+typedef void TermFn(FILE *f, int k, const void *ctx);
+
+/* Write terms 0..n-1 in clusters of about sqrt(n) consecutive terms, each
+ * behind a test of its bounding sphere: select() skips the clusters a
+ * sample point is out of reach of, so a sample costs about the terms near
+ * it instead of all of them. */
+static void
+write_clusters(FILE *f, const Span *sp, int n, TermFn *term, const void *ctx)
+{
+	int size = (int)ceil(sqrt((double)n)), i, k;
+
+	for (i = 0; i < n; i += size) {
+		int end = i + size < n ? i + size : n;
+		Vec lo = sp[i].a, hi = sp[i].a, c;
+		double R = 0;
+
+		for (k = i; k < end; k++) {
+			lo = vec(fmin(lo.x, fmin(sp[k].a.x, sp[k].b.x)), fmin(lo.y, fmin(sp[k].a.y, sp[k].b.y)),
+			         fmin(lo.z, fmin(sp[k].a.z, sp[k].b.z)));
+			hi = vec(fmax(hi.x, fmax(sp[k].a.x, sp[k].b.x)), fmax(hi.y, fmax(sp[k].a.y, sp[k].b.y)),
+			         fmax(hi.z, fmax(sp[k].a.z, sp[k].b.z)));
+		}
+		c = vec_scale(vec_add(lo, hi), 0.5);
+		for (k = i; k < end; k++)
+			R = fmax(R, fmax(vec_len(vec_sub(sp[k].a, c)), vec_len(vec_sub(sp[k].b, c))) + sp[k].r);
+		R *= 1.0001;
+		fprintf(f, "+select((x-" NUM ")*(x-" NUM ")+(y-" NUM ")*(y-" NUM ")+(z-" NUM ")*(z-" NUM ")-" NUM ",0\n",
+		        c.x, c.x, c.y, c.y, c.z, c.z, R * R);
+		for (k = i; k < end; k++)
+			term(f, k, ctx);
+		fprintf(f, ",0)\n");
+	}
 }
 
 static double
@@ -176,12 +219,34 @@ width_scale(const Segment *g, const Spec *s)
  * capsules, just wide enough for group c's profile: POV-Ray samples each
  * interval between container walls evenly, and a profile that fills its
  * interval is sampled finely enough. */
+typedef struct {
+	const Bolt *b;
+	const Spec *s;
+	const char *P;
+	const int *idx;
+	int g;
+	double D, wc, extent;
+} ChannelTerms;
+
+static void
+channel_term(FILE *f, int k, const void *ctx)
+{
+	const ChannelTerms *t = ctx;
+	const Segment *sg = &t->b->seg[t->idx[k]];
+	double sc = width_scale(sg, t->s);
+
+	/* distances in units of the segment's profile extent */
+	fprintf(f, "+" NUM "*%s_Term_%d(", 1 / sc / t->D, t->P, t->g);
+	fprintf(f, NUM ")\n", seg_args(f, sg->a, sg->b, 1 / (sc * t->wc * t->extent)));
+}
+
 static void
 write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n,
-              int g, const int group[3], double extent, double peak, double grow)
+              int g, const int group[3], double extent, double peak, double grow, Span *sp)
 {
 	double D = 0, wc = 0;
 	int c, i;
+	ChannelTerms t;
 
 	for (c = 0; c < 3; c++)
 		if (group[c] == g)
@@ -196,39 +261,29 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 	fprintf(f, "Zap_Container()\ninterior{media{emission %s_Channel_Color*<", P);
 	for (c = 0; c < 3; c++)
 		fprintf(f, "%s" NUM, c ? "," : "", group[c] == g ? peak / wc * D : 0.0);
-	fprintf(f, "> Zap_Media()\ndensity{function{0\n");
+	fprintf(f, "> Zap_Channel_Media()\ndensity{function{0\n");
 	for (i = 0; i < n; i++) {
 		const Segment *sg = &b->seg[idx[i]];
-		double sc = width_scale(sg, s);
-		/* the table's argument: the distance in units of the
-		 * segment's profile extent */
-		fprintf(f, "+" NUM "*%s_Rho_%d(Zap_Seg_Dist(", 1 / sc / D, P, g);
-		fprintf(f, NUM "),0,0).red\n", seg_args(f, sg->a, sg->b, 1 / (sc * wc * extent)));
+		sp[i].a = sg->a;
+		sp[i].b = sg->b;
+		sp[i].r = width_scale(sg, s) * wc * extent;
 	}
+	t.b = b, t.s = s, t.P = P, t.idx = idx, t.g = g, t.D = D, t.wc = wc, t.extent = extent;
+	write_clusters(f, sp, n, channel_term, &t);
 	fprintf(f, "}}}}}\n");
 }
 
 typedef struct {
 	int first, last;     /* segment indices, consecutive in one channel */
 	Vec a, b;            /* chord */
-	double weight;       /* l for one segment, the weight at the chord's start for several */
+	double weight;       /* the weight at the chord's middle */
 	double slope;        /* B: the weight's relative change per glow width */
 	double peak;         /* the largest value of the piece's density */
-	double dev;          /* farthest vertex from the chord */
 } Piece;
 
-static double
-point_line_dist(Vec p, Vec a, Vec b)
-{
-	Vec d = vec_sub(b, a), q = vec_sub(p, a);
-	double l2 = vec_dot(d, d), t = l2 > 0 ? vec_dot(q, d) / l2 : 0;
-
-	t = t < 0 ? 0 : t > 1 ? 1 : t;
-	return vec_len(vec_sub(q, vec_scale(d, t)));
-}
-
 /* Cut a section's segments into glow pieces: runs of one channel until the
- * chord reaches W. A run of n short segments sums to the line integral of
+ * chord reaches W/2 (longer chords stray from the segments enough to shift
+ * the glow by a few percent at W from the channel: measured). A run of n short segments sums to the line integral of
  * their Gaussians plus one segment's Gaussian more (each segment's distance
  * is flat along it), so its weight per unit length is l (n / C + 1 / (W
  * sqrt(pi))), with l taken linear from the first segment's life at its
@@ -236,12 +291,12 @@ point_line_dist(Vec p, Vec a, Vec b)
 static int
 glow_pieces(const Bolt *b, const int *idx, int n, double W, Piece *pc)
 {
-	int i = 0, np = 0, k;
+	int i = 0, np = 0;
 
 	while (i < n) {
 		Piece *p = &pc[np++];
 		int j = i, cnt;
-		double C, h, lf, ll, slope;
+		double C, h, lf, ll, lm;
 
 		while (j + 1 < n && b->seg[idx[j + 1]].parent == idx[j] &&
 		       b->seg[idx[j + 1]].channel == b->seg[idx[j]].channel &&
@@ -251,9 +306,6 @@ glow_pieces(const Bolt *b, const int *idx, int n, double W, Piece *pc)
 		p->last = j;
 		p->a = b->seg[idx[i]].a;
 		p->b = b->seg[idx[j]].b;
-		p->dev = 0;
-		for (k = i; k <= j; k++)
-			p->dev = fmax(p->dev, point_line_dist(b->seg[idx[k]].b, p->a, p->b));
 		lf = b->seg[idx[i]].life;
 		ll = b->seg[idx[j]].life;
 		cnt = j - i + 1;
@@ -265,12 +317,12 @@ glow_pieces(const Bolt *b, const int *idx, int n, double W, Piece *pc)
 			continue;
 		}
 		C = fmax(vec_len(vec_sub(p->b, p->a)), 1e-12);
-		h = C / (2 * cnt);
-		slope = (ll - lf) / (C - 2 * h);          /* life per unit length */
-		lf -= slope * h;                          /* life at the chord's start */
-		p->weight = lf * (cnt / C + 1 / (W * sqrt(PI)));
-		p->slope = slope * W / lf;
-		p->peak = fmax(1, 1 + p->slope * C / W);
+		h = C / (2 * cnt);                        /* half a segment */
+		lm = (lf + ll) / 2;
+		p->weight = lm * (cnt / C + 1 / (W * sqrt(PI)));
+		/* life per glow width, from the first segment's middle to the last's */
+		p->slope = lm > 0 ? (ll - lf) / (C - 2 * h) * W / lm : 0;
+		p->peak = 1 + fabs(p->slope) * C / (2 * W);
 	}
 	return np;
 }
@@ -280,35 +332,65 @@ glow_pieces(const Bolt *b, const int *idx, int n, double W, Piece *pc)
  * are exactly eq. (3). A piece of several short segments is the paper's sum
  * as a line integral: the segments' Gaussians convolved along the chord,
  * exp(-(r/W)^2) (erf(t/W) - erf((t-C)/W)) / 2 times sum l / C. */
+typedef struct {
+	const Piece *pc;
+	double total, W, reach;
+} GlowTerms;
+
+static void
+glow_term(FILE *f, int k, const void *ctx)
+{
+	const GlowTerms *t = ctx;
+	const Piece *p = &t->pc[k];
+
+	if (p->first == p->last) {
+		fprintf(f, "+" NUM "*Zap_Glow_Segment(", p->weight / t->total);
+		fprintf(f, NUM "," NUM ")\n", seg_args(f, p->a, p->b, 1 / t->W), t->reach);
+	} else {
+		fprintf(f, "+" NUM "*Zap_Glow_Piece(", p->weight / t->total);
+		fprintf(f, NUM "," NUM "," NUM ")\n", seg_args(f, p->a, p->b, 1 / t->W), p->slope, t->reach);
+	}
+}
+
 static void
 write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, Piece *pc,
-           double grow)
+           int *owner, double grow, Span *sp)
 {
-	double W = s->glow_width, ext = sqrt(log(1 / SHADE_EPS)) * W, total = 0;
-	int np = glow_pieces(b, idx, n, W, pc), k;
+	GlowTerms t;
+	double W = s->glow_width, reach = sqrt(log(1 / SHADE_EPS)), ext = reach * W, total = 0;
+	int np = glow_pieces(b, idx, n, W, pc), k, i;
 
 	for (k = 0; k < np; k++)
 		total += pc[k].weight * pc[k].peak;
 	if (total <= 0)
 		return;
-	fprintf(f, "merge{\n");
+	/* the density depends on the chord alone, so capsules of radius ext
+	 * around the chords hold it; a piece that continues the piece
+	 * ending at its start shares that piece's end sphere */
 	for (k = 0; k < np; k++)
-		capsule(f, pc[k].a, pc[k].b, (ext + pc[k].dev) * grow, 1);
-	fprintf(f, "Zap_Container()\ninterior{media{emission %s_Glow_Color*" NUM " Zap_Media()\n"
-	           "density{function{0\n", P, total);
+		for (i = pc[k].first; i <= pc[k].last; i++)
+			owner[idx[i]] = k;
+	fprintf(f, "merge{\n");
 	for (k = 0; k < np; k++) {
-		int one = pc[k].first == pc[k].last;
-		fprintf(f, one ? "+" NUM "*exp(-pow(Zap_Seg_Dist(" : "+" NUM "*Zap_Glow_Piece(",
-		        pc[k].weight / total);
-		if (one)
-			fprintf(f, NUM "),2))\n", seg_args(f, pc[k].a, pc[k].b, 1 / W));
-		else
-			fprintf(f, NUM "," NUM ")\n", seg_args(f, pc[k].a, pc[k].b, 1 / W), pc[k].slope);
+		int par = b->seg[idx[pc[k].first]].parent;
+		int shared = par >= 0 && owner[par] >= 0 && idx[pc[owner[par]].last] == par;
+		capsule(f, pc[k].a, pc[k].b, ext * grow, !shared);
 	}
-	fprintf(f, "}}}}}\n");
+	for (i = 0; i < n; i++)
+		owner[idx[i]] = -1;
+	fprintf(f, "Zap_Container()\ninterior{media{emission %s_Glow_Color*" NUM " Zap_Glow_Media()\n"
+	           "density{function{max(0,0\n", P, total);
+	for (k = 0; k < np; k++) {
+		sp[k].a = pc[k].a;
+		sp[k].b = pc[k].b;
+		sp[k].r = ext;
+	}
+	t.pc = pc, t.total = total, t.W = W, t.reach = reach;
+	write_clusters(f, sp, np, glow_term, &t);
+	fprintf(f, ")}}}}}\n");
 }
 
-void
+int
 shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 {
 	double tab[SHADE_TABLE], extent[3], peak[3];
@@ -316,15 +398,19 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	int *section = malloc((size_t)b->nseg * sizeof *section);
 	int *idx = malloc((size_t)b->nseg * sizeof *idx);
 	Piece *pc = malloc((size_t)b->nseg * sizeof *pc);
+	int *owner = malloc((size_t)b->nseg * sizeof *owner);
+	Span *sp = malloc((size_t)b->nseg * sizeof *sp);
 	int nsec, nglow, per;
 	double seclen;
 	char buf[96];
 
-	if (!section || !idx || !pc || (nsec = shade_sections(b, section, &seclen)) < 0) {
+	if (!section || !idx || !pc || !owner || !sp || (nsec = shade_sections(b, section, &seclen)) < 0) {
 		warnf("out of memory writing the shading");
-		free(section), free(idx), free(pc);
-		return;
+		free(section), free(idx), free(pc), free(owner), free(sp);
+		return -1;
 	}
+	for (k = 0; k < b->nseg; k++)
+		owner[k] = -1;
 	vtext(buf, sizeof buf, s->m);
 	fprintf(f, "#ifndef (%s_Channel_Color) #declare %s_Channel_Color = rgb %s; #end\n", P, P, buf);
 	vtext(buf, sizeof buf, s->glow_colour);
@@ -340,6 +426,9 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 			fprintf(f, "[" NUM " rgb " NUM "]%s", (double)k / (SHADE_TABLE - 1), tab[k],
 			        k % 4 == 3 ? "\n" : "");
 		fprintf(f, "}}}\n");
+		/* one segment's term, zero without a lookup beyond the extent */
+		fprintf(f, "#declare %s_Term_%d = function(T,D2,H){select(D2-(H+1)*(H+1),"
+		           "%s_Rho_%d(Zap_Seg_Dist(T,D2,H),0,0).red,0)}\n", P, g, P, g);
 	}
 	fprintf(f, "#declare %s_Channel = %s{\n", P, nsec * ngroups > 1 ? "union" : "object");
 	for (sec = 0; sec < nsec; sec++) {
@@ -348,7 +437,7 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 			if (section[i] == sec)
 				idx[n++] = i;
 		for (g = 0; g < ngroups; g++)
-			write_channel(f, b, s, P, idx, n, g, group, extent[g], peak[g], ALTERNATE(sec));
+			write_channel(f, b, s, P, idx, n, g, group, extent[g], peak[g], ALTERNATE(sec), sp);
 	}
 	/* glow sections span several channel sections: the glow is wide and
 	 * smooth, and fewer, longer containers cut the rays into fewer
@@ -362,10 +451,13 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 		for (i = 0; i < b->nseg; i++)
 			if (section[i] / per == sec)
 				idx[n++] = i;
-		write_glow(f, b, s, P, idx, n, pc, ALTERNATE(sec));
+		write_glow(f, b, s, P, idx, n, pc, owner, ALTERNATE(sec), sp);
 	}
 	fprintf(f, "}\n#declare %s_Bolt = union{object{%s_Channel} object{%s_Glow}}\n", P, P, P);
 	free(section);
 	free(idx);
 	free(pc);
+	free(owner);
+	free(sp);
+	return 0;
 }

@@ -30,6 +30,8 @@ int shade_groups(const Spec *s, int group[3]);
  * *seclen is a section's length. */
 int shade_sections(const Bolt *b, int *section, double *seclen);
 
-void shade_write(FILE *f, const Bolt *b, const Spec *s, const char *prefix);
+/* The channel, glow and bolt objects for a bolt include; -1 when out of
+ * memory. */
+int shade_write(FILE *f, const Bolt *b, const Spec *s, const char *prefix);
 
 #endif

@@ -22,47 +22,68 @@
 #end
 
 // Shading (README, "Shading"). Every container of a bolt's media gets
-// Zap_Container() and every media Zap_Media(): method 2 without jitter
-// is exact for these smooth densities, and Zap_Media_Samples = 20 per
-// interval reproduces the sharp n = 10 profile to about 3e-4.
-#ifndef (Zap_Media_Samples) #declare Zap_Media_Samples = 20; #end
-#if (Zap_Media_Samples < 1) #error "zap.inc: Zap_Media_Samples must be >= 1" #end
-#if (Zap_Media_Samples < 10)
-  #warning "zap.inc: Zap_Media_Samples below 10 undersamples the channel's rim"
+// Zap_Container(), the channel's media Zap_Channel_Media() and the glow's
+// Zap_Glow_Media(). Method 2 without jitter samples evenly and is exact
+// for these smooth densities. POV-Ray samples the stretch of a ray between
+// two surfaces with the settings of the media there that has the most
+// intervals, so the channel's 2 intervals of Zap_Channel_Samples govern
+// wherever a channel is: 2 x 10 samples reproduce the sharp n = 10 profile
+// to about 3e-4. Where only glow is, its Zap_Glow_Samples (in 1 interval)
+// govern: the glow is a Gaussian W wide, smooth on the scale of a sample.
+#ifndef (Zap_Channel_Samples) #declare Zap_Channel_Samples = 10; #end
+#ifndef (Zap_Glow_Samples) #declare Zap_Glow_Samples = 6; #end
+#if (Zap_Channel_Samples < 1 | Zap_Glow_Samples < 1)
+  #error "zap.inc: Zap_Channel_Samples and Zap_Glow_Samples must be >= 1"
+#end
+#if (Zap_Channel_Samples < 5)
+  #warning "zap.inc: Zap_Channel_Samples below 5 undersamples the channel's rim"
 #end
 #macro Zap_Container() hollow no_shadow pigment { rgbt 1 } #end
-#macro Zap_Media() method 2 intervals 1 samples Zap_Media_Samples jitter 0 #end
+#macro Zap_Channel_Media() method 2 intervals 2 samples Zap_Channel_Samples jitter 0 #end
+#macro Zap_Glow_Media() method 2 intervals 1 samples Zap_Glow_Samples jitter 0 #end
 
 // The generated densities call these with arguments that zap has reduced
 // to a few multiplications: POV-Ray's functions have no local variables,
-// and every nested call costs about as much as an exp().
+// and every nested call costs about as much as an exp(). A segment is
+// given by its middle m, unit direction u and half length H; distances are
+// in the units the caller chose (the profile's extent, or W).
 //
-// Distance from a point to a segment.
-// Input:  T    (p - a) . u, the point's position along the segment's
-//              unit direction u from its start a, e.g. 0.1
-//         D2   |p - a|^2, e.g. 0.05
-//         L    the segment's length, e.g. 0.2
+// Distance from a point p to a segment.
+// Input:  T    (p - m) . u, the point's position along the segment, e.g. 0.1
+//         D2   |p - m|^2, e.g. 0.05
+//         H    the segment's half length, e.g. 0.1
 // Output: the shortest distance from p to the segment (eq. (1)'s d_i)
-#declare Zap_Seg_Dist = function(T, D2, L) {
-  sqrt(max(D2 - 2 * T * min(max(T, 0), L) + pow(min(max(T, 0), L), 2), 0))
+#declare Zap_Seg_Dist = function(T, D2, H) {
+  sqrt(max(D2 - 2 * T * min(max(T, -H), H) + pow(min(max(T, -H), H), 2), 0))
+}
+
+// Glow of one segment, eq. (3) with l = 1: exp(-d^2) in units of W.
+// Input:  T, D2, H  as for Zap_Seg_Dist, in units of W
+//         R         the reach in units of W beyond which it is taken as 0
+//                   (no exp() is evaluated there), e.g. 3.03
+// Output: in [0, 1]
+#declare Zap_Glow_Segment = function(T, D2, H, R) {
+  select(D2 - (H + R) * (H + R), exp(-pow(Zap_Seg_Dist(T, D2, H), 2)), 0)
 }
 
 // Glow of a run of short segments along a chord: eq. (3) summed, as a line
 // integral, is the segments' Gaussians convolved along the chord with their
-// life l, here l(t) = l0 (1 + B t/W) along it:
-// exp(-(r/W)^2) [(1 + B t/W) (erf(t/W) - erf((t-L)/W)) / 2
-//                + B (exp(-(t/W)^2) - exp(-((t-L)/W)^2)) / (2 sqrt(pi))],
-// with erf(x) taken as tanh(1.1295 x + 0.1 x^3) (error below 3e-4).
-// Input:  S    t / W, the position along the chord in glow widths, e.g. 0.5
-//         D2   |p - a|^2 / W^2, e.g. 1.2
-//         Lw   the chord's length / W, e.g. 0.8
-//         B    the life's slope, e.g. -0.2 (0: constant life)
-// Output: at most max(1, 1 + B Lw); its line integral across the middle
-//         of a long chord of constant life is W sqrt(pi) exp(-(d/W)^2)
-#declare Zap_Glow_Piece = function(S, D2, Lw, B) {
-  exp(min(S * S - D2, 0)) * ((1 + B * S) * 0.5 * (tanh(S * (1.1295 + 0.1 * S * S))
-    - tanh((S - Lw) * (1.1295 + 0.1 * (S - Lw) * (S - Lw))))
-    + B * 0.28209479177 * (exp(-S * S) - exp(-(S - Lw) * (S - Lw))))
+// life l, here l(s) = l_m (1 + B s) along it (s from the middle, in W):
+// exp(-r^2) [(1 + B S) (erf(S + H) - erf(S - H)) / 2
+//            + B (exp(-(S + H)^2) - exp(-(S - H)^2)) / (2 sqrt(pi))],
+// r the distance from the chord's line, with erf(x) taken as
+// tanh(1.1295 x + 0.1 x^3) (error below 3e-4).
+// Input:  S, D2, H  as T, D2, H for Zap_Seg_Dist (the chord), in units of W
+//         B         the life's slope per W relative to l_m, e.g. -0.2
+//         R         the reach, as for Zap_Glow_Segment
+// Output: at most about 1 + |B| H; its line integral across the middle of
+//         a long chord of constant life is sqrt(pi) exp(-d^2)
+#declare Zap_Glow_Piece = function(S, D2, H, B, R) {
+  select(D2 - (H + R) * (H + R),
+    exp(min(S * S - D2, 0)) * ((1 + B * S) * 0.5
+      * (tanh((S + H) * (1.1295 + 0.1 * (S + H) * (S + H)))
+       - tanh((S - H) * (1.1295 + 0.1 * (S - H) * (S - H))))
+      + B * 0.28209479177 * (exp(-(S + H) * (S + H)) - exp(-(S - H) * (S - H)))), 0)
 }
 
 // Camera that frames a bolt's bounding box from the front (looking along +z),

@@ -30,17 +30,29 @@ expect() {
 	got=$?
 	if [ "$got" = "$want" ]; then ok "$name"; else bad "$name" "exit $got, want $want: $(cat "$T/err")"; fi
 }
-# render SCENE OUT W H LIBDIR
+# render SCENE OUT W H LIBDIR [OPTION]
 render() {
-	$POVRAY +I"$1" +O"$2" +W"$3" +H"$4" $POVFLAGS +L"$5" +Ltemplates >"$2.log" 2>&1
+	$POVRAY +I"$1" +O"$2" +W"$3" +H"$4" $POVFLAGS +L"$5" +Ltemplates ${6:-} >"$2.log" 2>&1
 }
+# The golden images, NAME:SCENE:W:H:OPTION, rendered with build/test as the
+# library directory (it holds light.inc).
+GOLDEN_IMAGES="default:scenes/default.pov:160:120:
+figure5-none:scenes/figure5.pov:48:96:Declare=Glow=0
+figure5-blue:scenes/figure5.pov:48:96:Declare=Glow=1
+figure5-red:scenes/figure5.pov:48:96:Declare=Glow=2"
 
 if [ "${1:-}" = --goldens ]; then
 	$ZAP bolt tests/golden/small.zap -o tests/golden/small.inc || exit 1
 	$ZAP bolt scenes/light.zap -o "$T/light.inc" || exit 1
-	render scenes/default.pov tests/golden/default.png 160 120 "$T" || { cat tests/golden/default.png.log; exit 1; }
+	for g in $GOLDEN_IMAGES; do
+		IFS=: read -r name scene w h opt <<EOF
+$g
+EOF
+		render "$scene" "tests/golden/$name.png" "$w" "$h" "$T" "$opt" || { cat "tests/golden/$name.png.log"; exit 1; }
+		echo "zap: rewrote tests/golden/$name.png"
+	done
 	rm -f tests/golden/*.log
-	echo "zap: rewrote tests/golden/small.inc and tests/golden/default.png; look at them before committing"
+	echo "zap: rewrote tests/golden/small.inc; look at every golden before committing"
 	exit 0
 fi
 
@@ -136,19 +148,23 @@ fi
 
 echo "# POV-Ray"
 $ZAP bolt scenes/light.zap -o "$T/light.inc"
-if render scenes/default.pov "$T/default.png" 160 120 "$T"; then
-	ok "the default scene renders"
-	idiff $IDIFF tests/golden/default.png "$T/default.png" >"$T/idiff.out" 2>&1
-	case $? in
-	0 | 1) ok "the default scene matches its golden (idiff)" ;;
-	*)
-		idiff -abs -scale 16 -od -o "$T/default-diff.png" tests/golden/default.png "$T/default.png" >/dev/null 2>&1
-		bad "the default scene matches its golden (idiff)" "$(cat "$T/idiff.out"); difference: $T/default-diff.png"
-		;;
-	esac
-else
-	bad "the default scene renders" "$(tail -20 "$T/default.png.log")"
-fi
+for g in $GOLDEN_IMAGES; do
+	IFS=: read -r name scene w h opt <<EOF
+$g
+EOF
+	if render "$scene" "$T/$name.png" "$w" "$h" "$T" "$opt"; then
+		idiff $IDIFF "tests/golden/$name.png" "$T/$name.png" >"$T/idiff.out" 2>&1
+		case $? in
+		0 | 1) ok "$name renders and matches its golden (idiff)" ;;
+		*)
+			idiff -abs -scale 16 -od -o "$T/$name-diff.png" "tests/golden/$name.png" "$T/$name.png" >/dev/null 2>&1
+			bad "$name renders and matches its golden (idiff)" "$(cat "$T/idiff.out"); difference: $T/$name-diff.png"
+			;;
+		esac
+	else
+		bad "$name renders and matches its golden (idiff)" "$(tail -20 "$T/$name.png.log")"
+	fi
+done
 # Two bolts in one scene: each include under its own prefix.
 $ZAP bolt tests/golden/small.zap --prefix Left -o "$T/left.inc"
 $ZAP bolt tests/golden/small.zap --prefix Right --seed 9 -o "$T/right.inc"
@@ -164,6 +180,54 @@ if render tests/arrays.pov "$T/arrays.png" 8 8 "$T" && grep -q "arrays agree" "$
 else
 	bad "POV-Ray reads the arrays back (count, ground, joins)" "$(grep -i -A3 'error\|arrays' "$T/arrays.png.log" | head -20)"
 fi
+
+echo "# shading: POV-Ray's media against zap render (the paper's algorithm)"
+S=$T/shade
+mkdir -p "$S"
+# against SPEC W H CAMERA...: the bolt rendered both ways at W x H, linear
+# and unclamped, without anti-aliasing (zap render samples pixel centres);
+# leaves $S/ref.txt and $S/pov.txt for build/imgcmp.
+against() {
+	spec=$1 w=$2 h=$3
+	shift 3
+	rm -f "$S/ref.txt" "$S/pov.txt"
+	$ZAP bolt "$spec" -o "$S/bolt.inc" &&
+		$ZAP render "$spec" -o "$S/ref.pfm" --width "$w" --height "$h" "$@" --pov-camera "$S/camera.inc" &&
+		$POVRAY +Itests/media.pov +O"$S/pov.exr" +FE +W"$w" +H"$h" +Q9 -A -J -D +WT2 \
+			+L"$S" +Ltemplates +Ltests >"$S/pov.log" 2>&1 &&
+		oiiotool --dumpdata "$S/ref.pfm" >"$S/ref.txt" && oiiotool --dumpdata "$S/pov.exr" >"$S/pov.txt"
+}
+# compare NAME MODE LIMITS...: build/imgcmp on the last pair
+compare() {
+	name=$1 mode=$2
+	shift 2
+	if [ -s "$S/ref.txt" ] && [ -s "$S/pov.txt" ] &&
+		build/imgcmp "$mode" "$S/ref.txt" "$S/pov.txt" "$@" >"$S/cmp.out" 2>&1; then
+		ok "$name: $(tr '\n' ';' <"$S/cmp.out")"
+	else
+		bad "$name" "$(cat "$S/cmp.out" 2>/dev/null; tail -5 "$S/pov.log")"
+	fi
+}
+against tests/shade/segment.zap 240 24 --orthographic --location 0,0.5,-5 --look-at 0,0.5,0 \
+	--right 1.2,0,0 --up 0,0.12,0
+compare "one segment side on, n = 10, 4, 2: within 0.02 of the peak, sum within 1%" profile 12 0.02 0.01
+against tests/shade/bent.zap 120 120 --orthographic --location 0.15,0.8,-5 --look-at 0.15,0.8,0 \
+	--right 1.8,0,0 --up 0,1.8,0
+compare "a 30-degree joint: 99% of pixels within max(3%, 0.01)" match 0.03 0.01 0.99
+against tests/shade/plane.zap 90 360 --orthographic --location 831.66,1102.5,3700 \
+	--look-at 831.66,1102.5,3800 --right 30,0,0 --up 0,120,0
+compare "Figure 4 in a plane: 99% of pixels within max(3%, 0.01)" match 0.03 0.01 0.99
+# The worst views for POV-Ray's limits: straight up the main channel from
+# ground zero, for Figure 4 and for ten times its segments.
+for spec in scenes/light.zap tests/shade/tenfold.zap; do
+	$ZAP bolt $spec -o "$S/bolt.inc"
+	if $POVRAY +Itests/upward.pov +O"$S/up.png" +W16 +H12 +Q9 -A -J -D +WT2 +L"$S" +Ltemplates >"$S/up.log" 2>&1 &&
+		! grep -qi 'limit\|exceeded' "$S/up.log"; then
+		ok "$spec renders looking up the channel from ground zero"
+	else
+		bad "$spec renders looking up the channel from ground zero" "$(tail -5 "$S/up.log")"
+	fi
+done
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -1,6 +1,7 @@
 /*
-** Known answers for the generator: the distributions of section 3, the width
-** and life rules of section 4, and the branching modes. Prints "ok - name"
+** Known answers for the generator (the distributions of section 3, the width
+** and life rules of section 4, the branching modes) and for the shading
+** (the density tables reproduce eq. (1), zap render computes eq. (1)-(3)). Prints "ok - name"
 ** or "not ok - name: why" per check; tests/run.sh counts them.
 */
 #include <math.h>
@@ -10,7 +11,9 @@
 #include <string.h>
 
 #include "../gen/bolt.h"
+#include "../gen/ref.h"
 #include "../gen/rng.h"
+#include "../gen/shade.h"
 #include "../gen/spec.h"
 
 static int failures;
@@ -332,6 +335,84 @@ test_target(void)
 	bolt_free(&b);
 }
 
+/* The Abel transform of each tabulated density, integrated along lines at
+ * distance d with the table interpolated linearly as POV-Ray's colour map
+ * does, is exp(-d^n): the profile eq. (1) asks for. */
+static void
+test_abel_tables(void)
+{
+	static const double ns[] = {2, 4, 10};
+	double tab[SHADE_TABLE], ext, peak;
+	int i;
+
+	for (i = 0; i < 3; i++) {
+		double worst = 0, d;
+		char name[80];
+		shade_abel_table(ns[i], tab, &ext, &peak);
+		for (d = 0; d < 1.6; d += 0.05) {
+			double sum = 0, h = ext / 4000, t;
+			for (t = -ext; t <= ext; t += h) {
+				double r = sqrt(d * d + t * t) / ext * (SHADE_TABLE - 1), f;
+				int k = (int)r;
+				if (k >= SHADE_TABLE - 1)
+					continue;
+				f = r - k;
+				sum += (tab[k] * (1 - f) + tab[k + 1] * f) * h;
+			}
+			worst = fmax(worst, fabs(sum * peak - exp(-pow(d, ns[i]))));
+		}
+		snprintf(name, sizeof name, "the n = %g density's line integrals are exp(-d^n) to 2e-3", ns[i]);
+		check(worst < 2e-3, name, "worst %g", worst);
+	}
+}
+
+/* zap render of one straight segment seen side on: every pixel of a row is
+ * m exp(-(d/w)^n) + g exp(-(d/W)^2) (eq. (1) + eq. (3), l = 1). */
+static void
+test_reference_segment(void)
+{
+	Spec s;
+	Bolt b;
+	Camera cam;
+	RefOptions o = {1, 1, {0, 0, 0}};
+	float *img;
+	double worst = 0;
+	int x, c;
+
+	must_parse(&s, "LIGHTNING(POINT{0,1,0},1,0,VECTOR{0.1,0.1,0.1},VECTOR{1,0.8,0.6},"
+	               "VECTOR{10,4,2},COLOUR{0.2,0.3,0.4},0.15,NORMAL{0,0},UNIFORM{2,2},"
+	               "DISC_UNIFORM{1,1},UNIFORM{0.2,0.3},UNIFORM{0.5,0.5},0,)");
+	if (bolt_grow(&b, &s) != ZAP_OK) {
+		check(0, "zap render of one segment", "bolt_grow failed");
+		return;
+	}
+	o.glow_colour = s.glow_colour;
+	ref_camera_default(&cam, 101, 3);
+	cam.orthographic = 1;
+	cam.location = vec(0, 0.5, -5);
+	cam.look_at = vec(0, 0.5, 0);
+	cam.right = vec(1.01, 0, 0);
+	cam.up = vec(0, 0.03, 0);
+	img = ref_render(&b, &s, &cam, &o);
+	if (!img) {
+		check(0, "zap render of one segment", "out of memory");
+		bolt_free(&b);
+		return;
+	}
+	for (x = 0; x < 101; x++) {
+		double d = fabs((x + 0.5) / 101 - 0.5) * 1.01;
+		for (c = 0; c < 3; c++) {
+			double m = c == 0 ? 1 : c == 1 ? 0.8 : 0.6, n = c == 0 ? 10 : c == 1 ? 4 : 2;
+			double g = 0.2 + 0.1 * c;
+			double want = m * exp(-pow(d / 0.1, n)) + g * exp(-pow(d / 0.15, 2));
+			worst = fmax(worst, fabs(img[(1 * 101 + x) * 3 + c] - want));
+		}
+	}
+	check(worst < 2e-4, "zap render of one segment is eq. (1) + eq. (3) to 2e-4", "worst %g", worst);
+	free(img);
+	bolt_free(&b);
+}
+
 int
 main(void)
 {
@@ -344,5 +425,7 @@ main(void)
 	test_streams();
 	test_probability_and_depth();
 	test_target();
+	test_abel_tables();
+	test_reference_segment();
 	return failures ? 1 : 0;
 }
