@@ -212,13 +212,6 @@ width_scale(const Segment *g, const Spec *s)
 	return g->w.x / s->w.x;
 }
 
-/* Eq. (1) for one section and one channel group c: the density is
- * sum_i (1/s_i) rho_c(d_i / (s_i w_c)), s_i the segment's width scale,
- * divided by its bound D so that POV-Ray's function stays in [0, 1]; the
- * emission carries D back. The container is the merge of the segments'
- * capsules, just wide enough for group c's profile: POV-Ray samples each
- * interval between container walls evenly, and a profile that fills its
- * interval is sampled finely enough. */
 typedef struct {
 	const Bolt *b;
 	const Spec *s;
@@ -240,6 +233,13 @@ channel_term(FILE *f, int k, const void *ctx)
 	fprintf(f, NUM ")\n", seg_args(f, sg->a, sg->b, 1 / (sc * t->wc * t->extent)));
 }
 
+/* Eq. (1) for one section and one channel group c: the density is
+ * sum_i (1/s_i) rho_c(d_i / (s_i w_c)), s_i the segment's width scale,
+ * divided by its bound D so that POV-Ray's function stays in [0, 1]; the
+ * emission carries D back. The container is the merge of the segments'
+ * capsules, just wide enough for group c's profile: POV-Ray samples each
+ * interval between container walls evenly, and a profile that fills its
+ * interval is sampled finely enough. */
 static void
 write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n,
               int g, const int group[3], double extent, double peak, double grow, Span *sp)
@@ -327,11 +327,6 @@ glow_pieces(const Bolt *b, const int *idx, int n, double W, Piece *pc)
 	return np;
 }
 
-/* Eq. (3) for one section. A piece of one segment is its own capsule with
- * the Gaussian density exp(-(r/W)^2) / (W sqrt(pi)), whose line integrals
- * are exactly eq. (3). A piece of several short segments is the paper's sum
- * as a line integral: the segments' Gaussians convolved along the chord,
- * exp(-(r/W)^2) (erf(t/W) - erf((t-C)/W)) / 2 times sum l / C. */
 typedef struct {
 	const Piece *pc;
 	double total, W, reach;
@@ -352,6 +347,11 @@ glow_term(FILE *f, int k, const void *ctx)
 	}
 }
 
+/* Eq. (3) for one section. A piece of one segment is its own capsule with
+ * the Gaussian density exp(-(r/W)^2) / (W sqrt(pi)), whose line integrals
+ * are exactly eq. (3). A piece of several short segments is the paper's sum
+ * as a line integral: the segments' Gaussians convolved along the chord
+ * with their life (Zap_Glow_Piece in templates/zap.inc). */
 static void
 write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, Piece *pc,
            int *owner, double grow, Span *sp)

@@ -32,8 +32,8 @@ for n in 10000 100000 1000000; do
 	printf '%-28s %12s %8.3f %-5s %14.0f\n' "" "$segs" "$m" "($(spread3 $t))" "$(awk "BEGIN{print $segs / $m}")"
 done
 echo
-printf '%-28s %12s %14s %16s\n' "POV-Ray parse (include)" segments "seconds" "s per 10k"
-for n in 1000 10000 100000; do
+printf '%-28s %12s %14s %16s\n' "POV-Ray parse (shaded)" segments "seconds" "s per 10k"
+for n in 1000 4000 10000; do
 	spec $n
 	build/zap bolt "$B/n$n.zap" -o "$B/bolt.inc"
 	segs=$(sed -n 's/^#declare Zap_Count = \(.*\);/\1/p' "$B/bolt.inc")

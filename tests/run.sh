@@ -208,9 +208,12 @@ compare() {
 		bad "$name" "$(cat "$S/cmp.out" 2>/dev/null; tail -5 "$S/pov.log")"
 	fi
 }
-against tests/shade/segment.zap 240 24 --orthographic --location 0,0.5,-5 --look-at 0,0.5,0 \
-	--right 1.2,0,0 --up 0,0.12,0
-compare "one segment side on, n = 10, 4, 2: within 0.02 of the peak, sum within 1%" profile 12 0.02 0.01
+# one segment with n = 10, 4, 2 in r, g, b, then rotated: every n in every channel
+for seg in segment:10,4,2 segment-b:4,2,10 segment-c:2,10,4; do
+	against "tests/shade/${seg%%:*}.zap" 240 24 --orthographic --location 0,0.5,-5 --look-at 0,0.5,0 \
+		--right 1.2,0,0 --up 0,0.12,0
+	compare "one segment side on, n = ${seg#*:}: within 0.02 of the peak, sum within 1%" profile 12 0.02 0.01
+done
 against tests/shade/bent.zap 120 120 --orthographic --location 0.15,0.8,-5 --look-at 0.15,0.8,0 \
 	--right 1.8,0,0 --up 0,1.8,0
 compare "a 30-degree joint: 99% of pixels within max(3%, 0.01)" match 0.03 0.01 0.99
