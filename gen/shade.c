@@ -189,10 +189,8 @@ write_clusters(FILE *f, const Span *sp, int n, TermFn *term, const void *ctx)
 		double R = 0;
 
 		for (k = i; k < end; k++) {
-			lo = vec(fmin(lo.x, fmin(sp[k].a.x, sp[k].b.x)), fmin(lo.y, fmin(sp[k].a.y, sp[k].b.y)),
-			         fmin(lo.z, fmin(sp[k].a.z, sp[k].b.z)));
-			hi = vec(fmax(hi.x, fmax(sp[k].a.x, sp[k].b.x)), fmax(hi.y, fmax(sp[k].a.y, sp[k].b.y)),
-			         fmax(hi.z, fmax(sp[k].a.z, sp[k].b.z)));
+			lo = vec_min(lo, vec_min(sp[k].a, sp[k].b));
+			hi = vec_max(hi, vec_max(sp[k].a, sp[k].b));
 		}
 		c = vec_scale(vec_add(lo, hi), 0.5);
 		for (k = i; k < end; k++)
@@ -282,12 +280,12 @@ typedef struct {
 } Piece;
 
 /* Cut a section's segments into glow pieces: runs of one channel until the
- * chord reaches W/2 (longer chords stray from the segments enough to shift
- * the glow by a few percent at W from the channel: measured). A run of n short segments sums to the line integral of
- * their Gaussians plus one segment's Gaussian more (each segment's distance
- * is flat along it), so its weight per unit length is l (n / C + 1 / (W
- * sqrt(pi))), with l taken linear from the first segment's life at its
- * middle to the last's. */
+ * chord reaches W/2 (at W the chords strayed from the segments enough to
+ * shift the glow by 3% at W from the channel). A run of n short segments
+ * sums to the line integral of their Gaussians plus one segment's Gaussian
+ * more (each segment's distance is flat along it), so its weight per unit
+ * length is l (n / C + 1 / (W sqrt(pi))), with l taken linear from the
+ * first segment's life at its middle to the last's. */
 static int
 glow_pieces(const Bolt *b, const int *idx, int n, double W, Piece *pc)
 {

@@ -17,6 +17,8 @@ static inline Vec vec_scale(Vec a, double s) { return vec(a.x * s, a.y * s, a.z 
 static inline double vec_dot(Vec a, Vec b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 static inline double vec_len(Vec a) { return sqrt(vec_dot(a, a)); }
 static inline Vec vec_unit(Vec a) { return vec_scale(a, 1.0 / vec_len(a)); }
+static inline Vec vec_min(Vec a, Vec b) { return vec(fmin(a.x, b.x), fmin(a.y, b.y), fmin(a.z, b.z)); }
+static inline Vec vec_max(Vec a, Vec b) { return vec(fmax(a.x, b.x), fmax(a.y, b.y), fmax(a.z, b.z)); }
 static inline Vec
 vec_cross(Vec a, Vec b)
 {
