@@ -87,7 +87,7 @@ shade_sections(const Bolt *b, int *section, double *seclen)
 {
 	const Channel *m = &b->chan[0];
 	double total = 0, arc = 0, len;
-	int *root, i, nsec;
+	int *root, i, k, n, nsec, used[SHADE_SECTIONS];
 
 	for (i = m->first; i < m->first + m->count; i++)
 		total += vec_len(vec_sub(b->seg[i].b, b->seg[i].a));
@@ -101,8 +101,8 @@ shade_sections(const Bolt *b, int *section, double *seclen)
 		const Segment *g = &b->seg[i];
 		if (g->level == 0) {
 			double l = vec_len(vec_sub(g->b, g->a)), mid = arc + l / 2;
-			int k = len > 0 ? (int)(mid / len) : 0;
-			section[i] = k < nsec ? k : nsec - 1;
+			int sec = len > 0 ? (int)(mid / len) : 0;
+			section[i] = sec < nsec ? sec : nsec - 1;
 			arc += l;
 			root[i] = i;
 		} else {
@@ -111,7 +111,18 @@ shade_sections(const Bolt *b, int *section, double *seclen)
 		}
 	}
 	free(root);
-	return nsec;
+	/* a segment longer than a section can leave one empty: number the
+	 * sections that hold segments consecutively */
+	for (k = 0; k < nsec; k++)
+		used[k] = -1;
+	for (i = 0; i < b->nseg; i++)
+		used[section[i]] = 0;
+	for (k = 0, n = 0; k < nsec; k++)
+		if (used[k] == 0)
+			used[k] = n++;
+	for (i = 0; i < b->nseg; i++)
+		section[i] = used[section[i]];
+	return n;
 }
 
 static void

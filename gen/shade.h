@@ -27,7 +27,8 @@ int shade_groups(const Spec *s, int group[3]);
 
 /* Section of every segment: main-channel segments by arc length, branch
  * segments with the main segment their level-1 ancestor leaves from;
- * *seclen is a section's length. */
+ * *seclen is a section's length. Returns the number of sections, every
+ * one holding segments; -1 when out of memory. */
 int shade_sections(const Bolt *b, int *section, double *seclen);
 
 /* The channel, glow and bolt objects for a bolt include; -1 when out of

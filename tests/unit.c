@@ -413,6 +413,41 @@ test_reference_segment(void)
 	bolt_free(&b);
 }
 
+/* Sections for the media containers: segments up to 200 times longer than
+ * others still leave no section empty, and a branch goes with the main
+ * segment it leaves from. */
+static void
+test_sections(void)
+{
+	Spec s;
+	Bolt b;
+	int *section, nsec, i, empty = 0, apart = 0, *count;
+	double seclen;
+
+	must_parse(&s, "LIGHTNING(POINT{0, 100, 0}, 3, 0, segment_length = UNIFORM{0.1, 20},"
+	               " branch_probability = 0.3)");
+	if (bolt_grow(&b, &s) != ZAP_OK) {
+		check(0, "sections", "bolt_grow failed");
+		return;
+	}
+	section = malloc((size_t)b.nseg * sizeof *section);
+	count = calloc(SHADE_SECTIONS, sizeof *count);
+	nsec = section && count ? shade_sections(&b, section, &seclen) : -1;
+	for (i = 0; i < b.nseg && nsec > 0; i++) {
+		count[section[i]]++;
+		if (b.seg[i].level == 1 && b.seg[i].pos == 0 && section[i] != section[b.seg[i].parent])
+			apart++;
+	}
+	for (i = 0; i < nsec; i++)
+		empty += count[i] == 0;
+	check(nsec > 1 && !empty, "uneven segment lengths leave no section empty", "%d sections, %d empty", nsec,
+	      empty);
+	check(!apart, "a branch shares the section of the main segment it leaves", "%d apart", apart);
+	free(section);
+	free(count);
+	bolt_free(&b);
+}
+
 int
 main(void)
 {
@@ -427,5 +462,6 @@ main(void)
 	test_target();
 	test_abel_tables();
 	test_reference_segment();
+	test_sections();
 	return failures ? 1 : 0;
 }
