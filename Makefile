@@ -17,16 +17,16 @@ HEIGHT  = 480
 # FORMAT=exr writes build/default.exr (linear half float with alpha) instead.
 FORMAT  = png
 
-SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/util.c gen/pov.c gen/shade.c gen/ref.c gen/stats.c
-HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/util.h gen/pov.h gen/shade.h gen/ref.h gen/stats.h gen/vec.h
-LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/util.c gen/shade.c gen/ref.c
+SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/ref.c gen/stats.c
+HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/ref.h gen/stats.h gen/vec.h
+LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/util.c gen/shade.c gen/light.c gen/ref.c
 TEMPLATES = templates/zap.inc
 PACKAGES  = povray openimageio-tools
 SEEDS = 1 2 3 4 5 6 7 8
 
 .DELETE_ON_ERROR:
 .SECONDARY:
-.PHONY: all deps test goldens figure2 figure5 pictures install bench clean
+.PHONY: all deps test goldens figure2 figure5 figure8 strike pictures install bench clean
 
 all: build/default.$(FORMAT)
 	@echo "zap: rendered build/default.$(FORMAT)"
@@ -115,10 +115,27 @@ build/figure5.png: $(FIGURE5:%=build/figure5/%.png)
 
 figure5: build/figure5.png
 
+# Figure 8: lightning over water, lit by its own line lights; and a bolt
+# aimed at a pole by its target, lighting a shed that casts a shadow.
+build/strike.inc: scenes/strike.zap build/zap
+	build/zap bolt scenes/strike.zap -o $@
+
+build/figure8.png: scenes/figure8.pov build/light.inc $(TEMPLATES)
+	$(call render,scenes/figure8.pov,$@,$(WIDTH),$(HEIGHT),build)
+	@echo "zap: wrote $@"
+
+build/strike.png: scenes/strike.pov build/strike.inc $(TEMPLATES)
+	$(call render,scenes/strike.pov,$@,$(WIDTH),$(HEIGHT),build)
+	@echo "zap: wrote $@"
+
+figure8: build/figure8.png
+strike: build/strike.png
+
 # The pictures the README shows, rendered afresh.
-pictures: build/default.png build/figure2.png build/figure5.png
+PICTURES = default figure2 figure5 figure8 strike
+pictures: $(PICTURES:%=build/%.png)
 	mkdir -p scenes/pictures
-	cp build/default.png build/figure2.png build/figure5.png scenes/pictures/
+	cp $^ scenes/pictures/
 
 test: build/zap build/O0/zap build/asan/zap build/unit build/asan/unit build/imgcmp
 	sh tests/run.sh
@@ -133,7 +150,7 @@ install: build/zap
 	cp build/zap $(DESTDIR)$(PREFIX)/bin/zap
 	cp $(TEMPLATES) $(DESTDIR)$(PREFIX)/share/zap/
 
-bench: build/zap
+bench: build/zap build/imgcmp
 	sh tests/bench.sh
 
 clean:

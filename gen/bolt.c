@@ -344,16 +344,27 @@ bounds(Bolt *b)
 
 	b->lo = b->hi = b->seg[0].a;
 	for (i = 0; i < b->nseg; i++) {
-		const Vec *p[2] = {&b->seg[i].a, &b->seg[i].b};
-		int k;
-		for (k = 0; k < 2; k++) {
-			b->lo.x = fmin(b->lo.x, p[k]->x);
-			b->lo.y = fmin(b->lo.y, p[k]->y);
-			b->lo.z = fmin(b->lo.z, p[k]->z);
-			b->hi.x = fmax(b->hi.x, p[k]->x);
-			b->hi.y = fmax(b->hi.y, p[k]->y);
-			b->hi.z = fmax(b->hi.z, p[k]->z);
-		}
+		b->lo = vec_min(b->lo, vec_min(b->seg[i].a, b->seg[i].b));
+		b->hi = vec_max(b->hi, vec_max(b->seg[i].a, b->seg[i].b));
+	}
+}
+
+/* A given target is hit: the whole bolt is sheared sideways, in proportion
+ * to the height fallen from the seed point, until the main channel's end
+ * lies on the target. The branches move with the points they leave from. */
+static void
+aim(Bolt *b, const Spec *s)
+{
+	const Segment *last = &b->seg[b->chan[0].count - 1];
+	Vec miss = vec_sub(s->target, last->b);
+	double drop = s->seed_point.y - s->target.y;
+	int i;
+
+	miss.y = 0;
+	for (i = 0; i < b->nseg; i++) {
+		Segment *g = &b->seg[i];
+		g->a = vec_add(g->a, vec_scale(miss, (s->seed_point.y - g->a.y) / drop));
+		g->b = vec_add(g->b, vec_scale(miss, (s->seed_point.y - g->b.y) / drop));
 	}
 }
 
@@ -375,6 +386,8 @@ bolt_grow(Bolt *b, const Spec *s)
 		bolt_free(b);
 		return g.failed;
 	}
+	if (s->aim)
+		aim(b, s);
 	bounds(b);
 	return ZAP_OK;
 }

@@ -2,6 +2,7 @@
 #include <string.h>
 
 #include "pov.h"
+#include "light.h"
 #include "shade.h"
 
 /* 10 significant digits: 1e-7 of a 1000-unit scene, and stable text. */
@@ -105,8 +106,7 @@ pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	fprintf(f, "#declare %s_G = rgb %s;\n", P, buf);
 	fprintf(f, "#declare %s_Glow_Width = " NUM ";\n", P, s->glow_width);
 	fprintf(f, "#declare %s_Frames = %.0f;\n", P, s->frames);
-	fprintf(f, "#declare %s_Fps = " NUM ";\n", P, s->fps);
-	fprintf(f, "#declare %s_Lights = %.0f;\n\n", P, s->lights);
+	fprintf(f, "#declare %s_Fps = " NUM ";\n\n", P, s->fps);
 	write_array(f, b, P, "Start", A_START);
 	write_array(f, b, P, "End", A_END);
 	write_array(f, b, P, "W", A_W);
@@ -119,6 +119,9 @@ pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	write_skeleton(f, b, P);
 	fputc('\n', f);
 	if (shade_write(f, b, s, P) < 0)
+		return -1;
+	fputc('\n', f);
+	if (light_write(f, b, s, P) < 0)
 		return -1;
 	fprintf(f, "\n#version %s_Bolt_Inc_Temp;\n#end\n", P);
 	return 0;

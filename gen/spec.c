@@ -79,7 +79,9 @@ static const Field fields[] = {
 	F("max_segments", T_INT, max_segments, 1, 10000000, 0, "limit on segments"),
 	F("frames", T_INT, frames, 1, 100000, 0, "animation frames"),
 	F("fps", T_REAL, fps, 0, 1000, LO_OPEN, "frames per second"),
-	F("lights", T_INT, lights, 1, 10000, 0, "line lights per bolt"),
+	F("lights", T_INT, lights, 0, 10000, 0, "line lights K; 0: one per segment"),
+	F("fade_distance", T_REAL, fade_distance, 0, INF, LO_OPEN, "light falloff distance (default 4 glow_width)"),
+	F("light_colour", T_COLOUR, light_colour, 0, INF, 0, "light at fade_distance (default: the channel's)"),
 	F("flat", T_INT, flat, 0, 1, 0, "1: grow in the plane z = seed_point.z"),
 };
 #define NFIELDS (int)(sizeof fields / sizeof fields[0])
@@ -442,6 +444,20 @@ defaults(Spec *s)
 	s->frames = 30;
 	s->fps = 30;
 	s->lights = 16;
+	s->light_colour = vec(-1, -1, -1);   /* unset: the channel's colour */
+}
+
+/* The colour of the channel's light: eq. (1) integrated across the channel,
+ * m w 2 Gamma(1 + 1/n) per r, g, b, scaled so that its largest part is 4,
+ * a flash that lights the ground of scenes/strike.pov well. */
+Vec
+spec_channel_colour(const Spec *s)
+{
+	Vec c = vec(s->m.x * s->w.x * tgamma(1 + 1 / s->n.x), s->m.y * s->w.y * tgamma(1 + 1 / s->n.y),
+	            s->m.z * s->w.z * tgamma(1 + 1 / s->n.z));
+	double top = fmax(c.x, fmax(c.y, c.z));
+
+	return top > 0 ? vec_scale(c, 4 / top) : vec(4, 4, 4);
 }
 
 /* Relations between fields, checked once all are known. */
@@ -452,6 +468,11 @@ check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 
 	if (!target_given)
 		s->target = vec(s->seed_point.x, s->ground, s->seed_point.z);
+	s->aim = target_given;
+	if (s->fade_distance == 0)
+		s->fade_distance = 4 * s->glow_width;
+	if (s->light_colour.x < 0)
+		s->light_colour = spec_channel_colour(s);
 	if (!(s->seed_point.y > s->ground)) {
 		error_at(lx, line[sp], col[sp], "expected seed_point above the ground (y > %g), found y = %g",
 		         s->ground, s->seed_point.y);

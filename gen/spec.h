@@ -35,8 +35,11 @@ typedef struct {
 	double max_segments;
 	double frames;
 	double fps;
-	double lights;
+	double lights;                   /* K line lights; 0: one per segment */
+	double fade_distance;
+	Vec light_colour;
 	double flat;                     /* 1: the bolt lies in the plane z = seed_point.z */
+	int aim;                         /* target given: the main channel ends there */
 	const char *file;                /* for messages */
 } Spec;
 
@@ -46,5 +49,6 @@ enum { ZAP_OK = 0, ZAP_EINPUT = 1, ZAP_EUSAGE = 2, ZAP_EIO = 3 };
 int spec_parse(Spec *s, const char *file, const char *text);
 int spec_load(Spec *s, const char *path);
 void spec_fields_help(void);
+Vec spec_channel_colour(const Spec *s);
 
 #endif

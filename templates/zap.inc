@@ -86,6 +86,32 @@
       + B * 0.28209479177 * (exp(-(S + H) * (S + H)) - exp(-(S - H) * (S - H)))), 0)
 }
 
+// Lights (README, "Lights"). A bolt include's P_Lights() calls this once per
+// line light. POV-Ray puts an area light's N samples on its axis from end to
+// end, each with 1/N of the light; the axis here is (N-1)/N of the segment,
+// so the samples stand at the middles of N equal parts (the midpoint rule).
+// Each sample shades on its own (area_illumination) and falls off as
+// 2 / (1 + (d / Fade)^2), the paper's 1/d^2 made finite at the channel.
+// The lights leave media alone unless Zap_Light_Media is on: the bolt's
+// own media only emits, and scattering media in a scene would multiply
+// the cost by the light count.
+// Input:  A, B     the line's ends, e.g. <0, 10, 0>, <1, 0, 0>
+//         Colour   its whole light, e.g. rgb 0.3
+//         Fade     fade_distance, e.g. 15
+//         Spacing  the longest stretch one sample stands for, e.g. 3.84
+#ifndef (Zap_Light_Media) #declare Zap_Light_Media = off; #end
+#macro Zap_Line_Light(A, B, Colour, Fade, Spacing)
+  #local Zap_N = max(2, ceil(vlength(B - A) / Spacing));
+  light_source { (A + B) / 2, Colour
+    #if (vlength(B - A) > 0)
+      area_light (B - A) * (Zap_N - 1) / Zap_N, <0, 0, 0>, Zap_N, 1
+      area_illumination on
+    #end
+    fade_distance Fade fade_power 2
+    media_interaction Zap_Light_Media
+  }
+#end
+
 // Camera that frames a bolt's bounding box from the front (looking along +z),
 // with a margin.
 // Input:  Lo, Hi     the box, e.g. Zap_Min, Zap_Max

@@ -45,3 +45,27 @@ for n in 1000 4000 10000; do
 	m=$(median3 $t)
 	printf '%-28s %12s %8.3f %-5s %16.3f\n' "" "$segs" "$m" "($(spread3 $t))" "$(awk "BEGIN{print $m / $segs * 10000}")"
 done
+echo
+# Lights: Figure 4's K lights against one per segment, lighting a white
+# plane 200 units wide seen from above (tests/lights.pov), 160x160; the
+# runs alternate so drift hits both sides alike.
+printf '%-28s %12s %14s %16s\n' "lights on a plane (trace)" lights "seconds" "vs per segment"
+{ sed '$d' scenes/light.zap; printf 'lights = 0,\n)\n'; } >"$B/each.zap"
+mkdir -p "$B/each" "$B/k"
+build/zap bolt "$B/each.zap" -o "$B/each/bolt.inc"
+build/zap bolt scenes/light.zap -o "$B/k/bolt.inc"
+te="" tk=""
+for i in 1 2 3; do
+	for d in each k; do
+		povray +Itests/lights.pov +O"$B/$d/plane.exr" +FE +W160 +H160 +Q9 -A -J -D +WT2 +L"$B/$d" +Ltemplates \
+			Declare=View_S=200 >"$B/$d/pov.log" 2>&1
+		v=$(sed -n 's/.*Trace Time:.*(\([0-9.]*\) seconds).*/\1/p' "$B/$d/pov.log")
+		if [ $d = each ]; then te="$te $v"; else tk="$tk $v"; fi
+	done
+done
+oiiotool --dumpdata "$B/each/plane.exr" >"$B/each/plane.txt"
+oiiotool --dumpdata "$B/k/plane.exr" >"$B/k/plane.txt"
+me=$(median3 $te) mk=$(median3 $tk)
+printf '%-28s %12s %8.3f %-5s\n' "" "$(sed -n 's/^#declare Zap_Light_Count = \(.*\);/\1/p' "$B/each/bolt.inc")" "$me" "($(spread3 $te))"
+printf '%-28s %12s %8.3f %-5s %15.1fx\n' "" "$(sed -n 's/^#declare Zap_Light_Count = \(.*\);/\1/p' "$B/k/bolt.inc")" "$mk" "($(spread3 $tk))" "$(awk "BEGIN{print $me / $mk}")"
+echo "  image difference: $(build/imgcmp mean "$B/each/plane.txt" "$B/k/plane.txt" 1)"

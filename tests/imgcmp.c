@@ -3,6 +3,7 @@
 ** zap render or an EXR from POV-Ray), for the shading tests:
 **   imgcmp match REF TEST REL ABS MINFRAC   pixels within max(REL |ref|, ABS)
 **   imgcmp profile REF TEST ROW TOL SUMTOL  one row: max |diff| / peak, sums
+**   imgcmp mean REF TEST TOL                 mean |diff| / mean |ref|
 ** Prints what it measured; exits 0 when within the limits, 1 when not.
 */
 #include <math.h>
@@ -57,9 +58,11 @@ main(int argc, char **argv)
 	Image a, b;
 	int x, y, c;
 
-	if (argc != 7 || (strcmp(argv[1], "match") && strcmp(argv[1], "profile"))) {
+	if (argc < 2 || argc != (strcmp(argv[1], "mean") ? 7 : 5) ||
+	    (strcmp(argv[1], "match") && strcmp(argv[1], "profile") && strcmp(argv[1], "mean"))) {
 		fprintf(stderr, "usage: imgcmp match REF TEST REL ABS MINFRAC\n"
-		                "       imgcmp profile REF TEST ROW TOL SUMTOL\n");
+		                "       imgcmp profile REF TEST ROW TOL SUMTOL\n"
+		                "       imgcmp mean REF TEST TOL\n");
 		return 2;
 	}
 	if (load(argv[2], &a) < 0 || load(argv[3], &b) < 0 || a.w != b.w || a.h != b.h) {
@@ -83,6 +86,19 @@ main(int argc, char **argv)
 		printf("%ld of %ld pixels (%.2f%%) within max(%g |ref|, %g); worst %.2f x tolerance\n", good,
 		       total, 100.0 * good / total, rel, abs_, worst);
 		return (double)good / total >= minfrac ? 0 : 1;
+	}
+	if (!strcmp(argv[1], "mean")) {
+		double tol = atof(argv[4]), sd = 0, sr = 0, worst = 0;
+		for (y = 0; y < a.h; y++)
+			for (x = 0; x < a.w; x++)
+				for (c = 0; c < 3; c++) {
+					double r = at(&a, x, y, c), d = fabs(r - at(&b, x, y, c));
+					sd += d;
+					sr += fabs(r);
+					worst = fmax(worst, d / fmax(fabs(r), 1e-30));
+				}
+		printf("mean |diff| %.4f of the mean; worst pixel %.4f of its value\n", sd / sr, worst);
+		return sr > 0 && sd <= tol * sr ? 0 : 1;
 	}
 	{
 		int row = atoi(argv[4]), bad = 0;

@@ -35,15 +35,18 @@ render() {
 	$POVRAY +I"$1" +O"$2" +W"$3" +H"$4" $POVFLAGS +L"$5" +Ltemplates ${6:-} >"$2.log" 2>&1
 }
 # The golden images, NAME:SCENE:W:H:OPTION, rendered with build/test as the
-# library directory (it holds light.inc).
+# library directory (it holds light.inc and strike.inc).
 GOLDEN_IMAGES="default:scenes/default.pov:160:120:
 figure5-none:scenes/figure5.pov:48:96:Declare=Glow=0
 figure5-blue:scenes/figure5.pov:48:96:Declare=Glow=1
-figure5-red:scenes/figure5.pov:48:96:Declare=Glow=2"
+figure5-red:scenes/figure5.pov:48:96:Declare=Glow=2
+figure8:scenes/figure8.pov:96:72:
+strike:scenes/strike.pov:96:72:"
 
 if [ "${1:-}" = --goldens ]; then
 	$ZAP bolt tests/golden/small.zap -o tests/golden/small.inc || exit 1
 	$ZAP bolt scenes/light.zap -o "$T/light.inc" || exit 1
+	$ZAP bolt scenes/strike.zap -o "$T/strike.inc" || exit 1
 	for g in $GOLDEN_IMAGES; do
 		IFS=: read -r name scene w h opt <<EOF
 $g
@@ -148,6 +151,7 @@ fi
 
 echo "# POV-Ray"
 $ZAP bolt scenes/light.zap -o "$T/light.inc"
+$ZAP bolt scenes/strike.zap -o "$T/strike.inc"
 for g in $GOLDEN_IMAGES; do
 	IFS=: read -r name scene w h opt <<EOF
 $g
@@ -231,6 +235,53 @@ for spec in scenes/light.zap tests/shade/tenfold.zap; do
 		bad "$spec renders looking up the channel from ground zero" "$(tail -5 "$S/up.log")"
 	fi
 done
+
+echo "# lights: POV-Ray's line lights against the integral they stand for"
+L=$T/light
+mkdir -p "$L/line" "$L/each" "$L/k"
+# lit DIR SIZE W H OPTIONS...: tests/lights.pov for DIR/bolt.inc, dumped to DIR/plane.txt
+lit() {
+	dir=$1 w=$2 h=$3
+	shift 3
+	$POVRAY +Itests/lights.pov +O"$dir/plane.exr" +FE +W"$w" +H"$h" +Q9 -A -J -D +WT2 +L"$dir" +Ltemplates \
+		"$@" >"$dir/pov.log" 2>&1 && oiiotool --dumpdata "$dir/plane.exr" >"$dir/plane.txt"
+}
+$ZAP bolt tests/light/line.zap -o "$L/line/bolt.inc"
+if lit "$L/line" 12 2 Declare=View_X0=-4 Declare=View_Z0=1 Declare=View_S=12 Declare=Plane_Y=-1 &&
+	awk -v ax=0 -v ay=5 -v az=0 -v bx=3 -v by=0 -v bz=0 -v py=-1 -v fd=2 -v x0=-4 -v z0=1 -v s=12 -v w=12 \
+		-f tests/light/expect.awk "$L/line/plane.txt" >"$L/line/cmp.out" &&
+	awk '/^worst/ { exit !($2 < 0.01) }' "$L/line/cmp.out"; then
+	ok "a line light on a plane is the integral of its attenuation and cosine within 1% ($(tail -1 "$L/line/cmp.out"))"
+else
+	bad "a line light on a plane is the integral of its attenuation and cosine within 1%" \
+		"$(cat "$L/line/cmp.out" 2>/dev/null; tail -5 "$L/line/pov.log")"
+fi
+# Figure 4's bolt over a diffuse plane 200 units wide: the default K lights
+# against one light per segment (the paper's reference).
+{ sed '$d' scenes/light.zap; printf 'lights = 0,\n)\n'; } >"$L/each.zap"
+$ZAP bolt "$L/each.zap" -o "$L/each/bolt.inc"
+$ZAP bolt scenes/light.zap -o "$L/k/bolt.inc"
+if lit "$L/each" 64 64 Declare=View_S=200 && lit "$L/k" 64 64 Declare=View_S=200 &&
+	[ "$(grep -c '^Zap_Line_Light' "$L/each/bolt.inc")" -gt 1000 ] &&
+	build/imgcmp mean "$L/each/plane.txt" "$L/k/plane.txt" 0.02 >"$L/cmp.out"; then
+	ok "Figure 4 on a plane: K lights within 2% of one per segment ($(cat "$L/cmp.out"))"
+else
+	bad "Figure 4 on a plane: K lights within 2% of one per segment" "$(cat "$L/cmp.out" 2>/dev/null; tail -5 "$L/k/pov.log")"
+fi
+# Light groups: the square inside Zap_Light_Group is lit and the one
+# outside is not; the bolt's media and skeleton above them cast no shadow.
+for B in 0 1; do
+	$POVRAY +Itests/light-group.pov +O"$L/group$B.exr" +FE +W2 +H1 +Q9 -A -J -D +WT2 +L"$L/k" +Ltemplates \
+		Declare=Bolt=$B >"$L/group.log" 2>&1 && oiiotool --dumpdata "$L/group$B.exr" >"$L/group$B.txt"
+done
+if awk '/Pixel \(0/ { lit[FILENAME] = $4 } /Pixel \(1/ { dark[FILENAME] = $4 }
+	END { for (f in lit) { if (!(lit[f] > 0.1 && dark[f] < 1e-4)) exit 1; v[++n] = lit[f] }
+	      exit !(n == 2 && v[1] == v[2]) }' "$L/group0.txt" "$L/group1.txt"; then
+	ok "Zap_Light_Group lights its object only; the bolt casts no shadow of its own light"
+else
+	bad "Zap_Light_Group lights its object only; the bolt casts no shadow of its own light" \
+		"$(cat "$L/group0.txt" "$L/group1.txt" 2>/dev/null; tail -5 "$L/group.log")"
+fi
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -11,10 +11,13 @@
 #include <string.h>
 
 #include "../gen/bolt.h"
+#include "../gen/light.h"
 #include "../gen/ref.h"
 #include "../gen/rng.h"
 #include "../gen/shade.h"
 #include "../gen/spec.h"
+
+#define PI_2 1.57079632679489661923
 
 static int failures;
 
@@ -331,7 +334,69 @@ test_target(void)
 	dir = vec_unit(vec_sub(s.target, s.seed_point));
 	check(vec_eq(b.chan[0].dir, dir), "the seed segment points at the target", "");
 	check(end.y == 10, "the main channel ends on the target's plane", "end y %g", end.y);
-	check(fabs(end.x - 60) < 5, "a straight-ish channel lands near the target", "end x %g", end.x);
+	check(fabs(end.x - 60) < 1e-9 && fabs(end.z) < 1e-9, "a given target is hit to 1e-9", "end %g %g",
+	      end.x, end.z);
+	bolt_free(&b);
+	/* a wild channel and its branches: still hit, still joined */
+	must_parse(&s, "LIGHTNING(POINT{0, 100, 0}, 4, 0, target = POINT{-20, 30, 7},"
+	               " twist = NORMAL{0.6, 0.3}, branch_probability = 0.2)");
+	must_grow(&b, &s);
+	{
+		int i, gaps = 0;
+		end = b.seg[b.chan[0].count - 1].b;
+		for (i = 0; i < b.nseg; i++)
+			gaps += b.seg[i].pos > 0 && !vec_eq(b.seg[i].a, b.seg[b.seg[i].parent].b);
+		check(vec_len(vec_sub(end, s.target)) < 1e-9 && !gaps && b.nchan > 1,
+		      "a tortuous branching bolt hits its target, joints intact", "miss %g, %d gaps, %d channels",
+		      vec_len(vec_sub(end, s.target)), gaps, b.nchan);
+	}
+	bolt_free(&b);
+}
+
+/* Lights: the light constant is the line integral it names; K lights carry
+ * all the light in runs of consecutive segments; the default colour is
+ * eq. (1)'s integral across the channel. */
+static void
+test_lights(void)
+{
+	Spec s;
+	Bolt b;
+	Light *L;
+	double e = 0, total = 0, carried = 0;
+	int n, i, k, bad = 0, ks[] = {1, 4, 16, 64};
+
+	/* illuminance at distance D = 1 facing an infinite line: the integral
+	 * of 2 / (1 + 1 + t^2) / sqrt(1 + t^2), t = tan(u) */
+	for (i = 0; i < 100000; i++) {
+		double u = -PI_2 + (i + 0.5) * PI_2 * 2 / 100000, t = tan(u);
+		e += 2 / (2 + t * t) / sqrt(1 + t * t) * (1 + t * t) * PI_2 * 2 / 100000;
+	}
+	check(fabs(e - LIGHT_LINE_GAIN) < 1e-6, "LIGHT_LINE_GAIN is the long line's illuminance", "%.9f", e);
+	must_parse(&s, "LIGHTNING()");
+	must_grow(&b, &s);
+	for (i = 0; i < b.nseg; i++)
+		total += b.seg[i].life * vec_len(vec_sub(b.seg[i].b, b.seg[i].a));
+	for (k = 0; k < 4; k++) {
+		n = light_runs(&b, ks[k], &L);
+		carried = 0;
+		for (i = 0; i < n; i++) {
+			int c = b.seg[L[i].first].channel;
+			carried += L[i].power;
+			bad += L[i].last < L[i].first || b.seg[L[i].last].channel != c ||
+			       (i > 0 && L[i].first <= L[i - 1].last);
+		}
+		check(n >= 1 && n <= ks[k] && fabs(carried - total) < 1e-9 * total && !bad,
+		      "K lights: at most K, all the light, runs within a channel", "K %d: %d lights, %g of %g, %d bad",
+		      ks[k], n, carried, total, bad);
+		free(L);
+	}
+	n = light_runs(&b, 0, &L);
+	check(n == b.nseg && L[7].first == 7 && L[7].last == 7, "lights = 0: one light per segment", "%d", n);
+	free(L);
+	check(fabs(s.light_colour.x - 4 * 0.656) < 4e-3 && fabs(s.light_colour.y - 4 * 0.937) < 4e-3 &&
+	      s.light_colour.z == 4 && s.fade_distance == 4 * s.glow_width,
+	      "default light: the channel's integrated colour at fade_distance 4 W", "%g %g %g, %g",
+	      s.light_colour.x, s.light_colour.y, s.light_colour.z, s.fade_distance);
 	bolt_free(&b);
 }
 
@@ -460,6 +525,7 @@ main(void)
 	test_streams();
 	test_probability_and_depth();
 	test_target();
+	test_lights();
 	test_abel_tables();
 	test_reference_segment();
 	test_sections();

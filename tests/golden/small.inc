@@ -19,7 +19,6 @@
 #declare Zap_Glow_Width = 0.5;
 #declare Zap_Frames = 30;
 #declare Zap_Fps = 30;
-#declare Zap_Lights = 16;
 
 #declare Zap_Start = array[27] {
 <0,3,0>,
@@ -759,6 +758,34 @@ density{function{max(0,0
 )}}}}}
 }
 #declare Zap_Bolt = union{object{Zap_Channel} object{Zap_Glow}}
+
+// Lights (README, "Lights"): line lights carrying l |S| each, as the
+// illuminance Zap_Light_Color at Zap_Fade_Distance from a long main channel.
+#ifndef (Zap_Light_Color) #declare Zap_Light_Color = rgb <2.623974432,3.748534902,4>; #end
+#ifndef (Zap_Light_Spacing) #declare Zap_Light_Spacing = 0.5; #end
+#declare Zap_Fade_Distance = 2;
+#declare Zap_Light_Count = 16;
+#macro Zap_Lights()
+Zap_Line_Light(<0,3,0>,<0,2.739105833,0>,Zap_Light_Color*0.05232742323,Zap_Fade_Distance,Zap_Light_Spacing)
+Zap_Line_Light(<0,2.739105833,0>,<0.1108257104,2.497433544,0.04392065683>,Zap_Light_Color*0.0540485073,Zap_Fade_Distance,Zap_Light_Spacing)
+Zap_Line_Light(<0.1108257104,2.497433544,0.04392065683>,<0.1768073178,2.291093886,0.1401696309>,Zap_Light_Color*0.04754534359,Zap_Fade_Distance,Zap_Light_Spacing)
+Zap_Line_Light(<0.1768073178,2.291093886,0.1401696309>,<0.2598978598,2.030343027,0.2889675711>,Zap_Light_Color*0.06247857903,Zap_Fade_Distance,Zap_Light_Spacing)
+Zap_Line_Light(<0.2598978598,2.030343027,0.2889675711>,<0.3610703107,1.654015554,0.2139696367>,Zap_Light_Color*0.07959425314,Zap_Fade_Distance,Zap_Light_Spacing)
+Zap_Line_Light(<0.3610703107,1.654015554,0.2139696367>,<0.2853611434,1.304073586,0.1248415769>,Zap_Light_Color*0.07400311287,Zap_Fade_Distance,Zap_Light_Spacing)
+Zap_Line_Light(<0.2853611434,1.304073586,0.1248415769>,<0.3998791804,1.029678043,0.02565685435>,Zap_Light_Color*0.06286660339,Zap_Fade_Distance,Zap_Light_Spacing)
+Zap_Line_Light(<0.3998791804,1.029678043,0.02565685435>,<0.5019805694,0.7267795032,0.1269079644>,Zap_Light_Color*0.06725034364,Zap_Fade_Distance,Zap_Light_Spacing)
+Zap_Line_Light(<0.5019805694,0.7267795032,0.1269079644>,<0.4489578827,0.3911132595,0.02141471752>,Zap_Light_Color*0.07136783341,Zap_Fade_Distance,Zap_Light_Spacing)
+Zap_Line_Light(<0.4489578827,0.3911132595,0.02141471752>,<0.500910631,0.08043314627,-0.01402319258>,Zap_Light_Color*0.06966854608,Zap_Fade_Distance,Zap_Light_Spacing)
+Zap_Line_Light(<0.500910631,0.08043314627,-0.01402319258>,<0.4790330129,0,-0.03464126608>,Zap_Light_Color*0.01722240337,Zap_Fade_Distance,Zap_Light_Spacing)
+Zap_Line_Light(<0.1768073178,2.291093886,0.1401696309>,<0.5770969861,1.918913397,0.385580378>,Zap_Light_Color*0.02539205777,Zap_Fade_Distance,Zap_Light_Spacing)
+Zap_Line_Light(<0.2598978598,2.030343027,0.2889675711>,<0.6521566906,1.60085247,0.6587809525>,Zap_Light_Color*0.03578404584,Zap_Fade_Distance,Zap_Light_Spacing)
+Zap_Line_Light(<0.2853611434,1.304073586,0.1248415769>,<0.2531841794,0.9622157866,0.2510725773>,Zap_Light_Color*0.025615112,Zap_Fade_Distance,Zap_Light_Spacing)
+Zap_Line_Light(<0.2531841794,0.9622157866,0.2510725773>,<-0.0007643487066,0.3802702595,0.2230435244>,Zap_Light_Color*0.06054801048,Zap_Fade_Distance,Zap_Light_Spacing)
+Zap_Line_Light(<-0.0007643487066,0.3802702595,0.2230435244>,<-0.06115104956,0.1074552119,0.2319199704>,Zap_Light_Color*0.016782394,Zap_Fade_Distance,Zap_Light_Spacing)
+#end
+#macro Zap_Light_Group(Zap_Object, Zap_Global)
+  light_group { Zap_Lights() object { Zap_Object } global_lights Zap_Global }
+#end
 
 #version Zap_Bolt_Inc_Temp;
 #end

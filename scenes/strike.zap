@@ -1,0 +1,7 @@
+-- The Figure 4 bolt aimed at the top of a 12-unit pole standing at
+-- (838, 1055, 3800) (scenes/strike.pov): every field is Figure 4's but the
+-- target, so the main channel ends on the pole while the branches still
+-- stop at the ground.
+LIGHTNING(
+  target = POINT{838, 1067, 3800},
+)
