@@ -17,16 +17,17 @@ HEIGHT  = 480
 # FORMAT=exr writes build/default.exr (linear half float with alpha) instead.
 FORMAT  = png
 
-SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/ref.c gen/stats.c
-HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/ref.h gen/stats.h gen/vec.h
-LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/util.c gen/shade.c gen/light.c gen/ref.c
+SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/ref.c gen/stats.c
+HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/ref.h gen/stats.h gen/vec.h
+LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/util.c gen/shade.c gen/light.c gen/anim.c gen/ref.c
 TEMPLATES = templates/zap.inc
-PACKAGES  = povray openimageio-tools
+PACKAGES  = povray openimageio-tools ffmpeg
 SEEDS = 1 2 3 4 5 6 7 8
 
 .DELETE_ON_ERROR:
 .SECONDARY:
-.PHONY: all deps test goldens figure2 figure5 figure8 strike pictures install bench clean
+.PHONY: all deps test goldens figure2 figure5 figure8 strike pictures install bench clean \
+	anim anim-includes
 
 all: build/default.$(FORMAT)
 	@echo "zap: rendered build/default.$(FORMAT)"
@@ -37,6 +38,7 @@ deps:
 	command -v $(CC) >/dev/null 2>&1 || missing="$$missing gcc libc6-dev"; \
 	command -v $(POVRAY) >/dev/null 2>&1 || missing="$$missing povray"; \
 	{ command -v idiff && command -v oiiotool; } >/dev/null 2>&1 || missing="$$missing openimageio-tools"; \
+	command -v ffmpeg >/dev/null 2>&1 || missing="$$missing ffmpeg"; \
 	[ -z "$$missing" ] && exit 0; \
 	if [ "$$(id -u)" != 0 ]; then \
 		echo "zap: missing packages; run: sudo apt-get install -y$$missing"; exit 1; \
@@ -80,7 +82,8 @@ build/light.inc: scenes/light.zap build/zap
 # failure make stops with POV-Ray's own log and the scene that failed.
 render = $(POVRAY) +I$(1) +O$(2).tmp$(suffix $(2)) +W$(3) +H$(4) $(POVFLAGS) \
 	$(if $(filter .exr,$(suffix $(2))),+FE +UA,+FN) +L$(5) +Ltemplates $(6) \
-	>$(2).log 2>&1 || { cat $(2).log; echo "zap: povray failed rendering $(1) to $(2)"; exit 1; }; \
+	>$(2).log 2>&1 || { cat $(2).log; rm -f $(2).tmp$(suffix $(2)); \
+	echo "zap: povray failed rendering $(1) to $(2)$(if $(7), (frame $(7)))"; exit 1; }; \
 	mv $(2).tmp$(suffix $(2)) $(2)
 
 build/default.$(FORMAT): scenes/default.pov build/light.inc $(TEMPLATES)
@@ -131,11 +134,71 @@ build/strike.png: scenes/strike.pov build/strike.inc $(TEMPLATES)
 figure8: build/figure8.png
 strike: build/strike.png
 
+# Animation (README, "Animation"): make anim SCENE=name renders
+# scenes/name.pov frame by frame, each frame its own target with its own
+# include from `zap bolt --frame N`, then the GIF, the MP4 and a contact
+# sheet. The scene's spec is scenes/$(SPEC_name).zap, else scenes/name.zap.
+SCENE       = figure8
+SPEC_figure8 = light
+ANIM_POV    = scenes/$(SCENE).pov
+ANIM_SPEC   = scenes/$(or $(SPEC_$(SCENE)),$(SCENE)).zap
+ANIM_INC    = $(basename $(notdir $(ANIM_SPEC)))
+ANIM_DIR    = build/anim/$(SCENE)
+ANIM_WIDTH  = 320
+ANIM_HEIGHT = 240
+
+# The frame list, the frame rate and the contact sheet's frames (four of
+# the leader's, up to the contact, then the trough after it and the next
+# three strokes), from the spec's timeline; make rebuilds this file first
+# and then reads it.
+ifneq ($(filter anim anim-includes $(ANIM_DIR)/%,$(MAKECMDGOALS)),)
+-include $(ANIM_DIR)/frames.mk
+endif
+$(ANIM_DIR)/frames.mk: $(ANIM_SPEC) build/zap
+	@mkdir -p $(ANIM_DIR)
+	build/zap timeline $(ANIM_SPEC) | awk 'NR == 1 { c = $$3; p = $$5; fps = $$9 } /^#/ { next } \
+		{ f[++n] = sprintf("%03d", $$1) } \
+		END { printf "ANIM_FPS = %s\nANIM_FRAMES =", fps; for (i = 1; i <= n; i++) printf " %s", f[i]; \
+		      for (k = 1; k <= 4; k++) s[k] = int(k * c / 4 + 0.5); \
+		      s[5] = c + int(p / 2); s[6] = c + p; s[7] = c + 2 * p; s[8] = c + 3 * p; \
+		      printf "\nANIM_SHEET ="; \
+		      for (k = 1; k <= 8; k++) if (s[k] >= 1 && s[k] <= n && s[k] > last) { printf " %s", f[s[k]]; last = s[k] } \
+		      print "" }' >$@.tmp && mv $@.tmp $@
+
+$(ANIM_DIR)/$(ANIM_INC)-%.inc: $(ANIM_SPEC) build/zap
+	build/zap bolt $(ANIM_SPEC) --frame $* -o $@
+
+$(ANIM_DIR)/frame-%.png: $(ANIM_POV) $(ANIM_DIR)/$(ANIM_INC)-%.inc $(TEMPLATES)
+	$(call render,$(ANIM_POV),$@,$(ANIM_WIDTH),$(ANIM_HEIGHT),$(ANIM_DIR),Declare=Zap_Frame=$*,$*)
+
+ANIM_PNGS = $(ANIM_FRAMES:%=$(ANIM_DIR)/frame-%.png)
+
+$(ANIM_DIR)/$(SCENE).mp4: $(ANIM_PNGS)
+	ffmpeg -nostdin -y -loglevel error -framerate $(ANIM_FPS) -start_number 1 -i $(ANIM_DIR)/frame-%03d.png \
+		-c:v libx264 -pix_fmt yuv420p -movflags +faststart $@.tmp.mp4 && mv $@.tmp.mp4 $@
+
+$(ANIM_DIR)/$(SCENE).gif: $(ANIM_PNGS)
+	ffmpeg -nostdin -y -loglevel error -framerate $(ANIM_FPS) -start_number 1 -i $(ANIM_DIR)/frame-%03d.png \
+		-vf "split[a][b];[a]palettegen[p];[b][p]paletteuse" $@.tmp.gif && mv $@.tmp.gif $@
+
+$(ANIM_DIR)/sheet.png: $(ANIM_PNGS)
+	oiiotool $(ANIM_SHEET:%=$(ANIM_DIR)/frame-%.png) \
+		--mosaic $(if $(filter 8,$(words $(ANIM_SHEET))),4x2,$(words $(ANIM_SHEET))x1) -o $@.tmp.png && mv $@.tmp.png $@
+
+anim: $(ANIM_DIR)/$(SCENE).gif $(ANIM_DIR)/$(SCENE).mp4 $(ANIM_DIR)/sheet.png
+	@echo "zap: wrote $(ANIM_DIR)/$(SCENE).gif, $(SCENE).mp4, sheet.png and $(words $(ANIM_FRAMES)) frames"
+
+# The frame includes alone, for POV-Ray's own loop (scenes/SCENE.ini).
+anim-includes: $(ANIM_FRAMES:%=$(ANIM_DIR)/$(ANIM_INC)-%.inc)
+
 # The pictures the README shows, rendered afresh.
 PICTURES = default figure2 figure5 figure8 strike
 pictures: $(PICTURES:%=build/%.png)
 	mkdir -p scenes/pictures
 	cp $^ scenes/pictures/
+	$(MAKE) anim SCENE=figure8
+	cp build/anim/figure8/sheet.png scenes/pictures/anim-figure8.png
+	cp build/anim/figure8/figure8.gif scenes/pictures/anim-figure8.gif
 
 test: build/zap build/O0/zap build/asan/zap build/unit build/asan/unit build/imgcmp
 	sh tests/run.sh

@@ -182,6 +182,7 @@ grow_main(Grow *g)
 		return;
 	proto.w = s->w;
 	proto.life = 1;
+	proto.bright = 1;
 	proto.parent = -1;
 	proto.channel = ch;
 	while (!hit) {
@@ -306,6 +307,7 @@ grow_branch(Grow *g, const Pending *pd)
 		return;
 	proto.w = pd->level == 1 ? vec_scale(parent.w, c) : parent.w;
 	proto.life = c * c * parent.life;
+	proto.bright = 1;
 	proto.level = pd->level;
 	proto.parent = pd->parent;
 	proto.age = parent.age + 1;
@@ -337,8 +339,8 @@ grow_branch(Grow *g, const Pending *pd)
 			queue_branch(g, j, pd->level + 1);
 }
 
-static void
-bounds(Bolt *b)
+void
+bolt_bounds(Bolt *b)
 {
 	int i;
 
@@ -388,7 +390,7 @@ bolt_grow(Bolt *b, const Spec *s)
 	}
 	if (s->aim)
 		aim(b, s);
-	bounds(b);
+	bolt_bounds(b);
 	return ZAP_OK;
 }
 

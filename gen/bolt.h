@@ -18,6 +18,7 @@ typedef struct {
 	int parent;        /* predecessor, or the segment a branch leaves; -1 */
 	int age;           /* leader step that created it */
 	int channel;
+	double bright;     /* intensity this frame (anim.h); 1 in a still */
 } Segment;
 
 /* A channel's segments are consecutive in the bolt. */
@@ -41,5 +42,6 @@ int bolt_grow(Bolt *b, const Spec *s);
 void bolt_free(Bolt *b);
 double bolt_branch_p(const Spec *s, double y);
 void bolt_frame(Vec d, Vec *u, Vec *v);
+void bolt_bounds(Bolt *b);
 
 #endif

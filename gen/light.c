@@ -8,7 +8,7 @@
 static double
 seg_power(const Segment *g)
 {
-	return g->life * vec_len(vec_sub(g->b, g->a));
+	return g->life * g->bright * vec_len(vec_sub(g->b, g->a));
 }
 
 /* Runs of about q light along every channel; out may be NULL (count only).

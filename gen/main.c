@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "anim.h"
 #include "bolt.h"
 #include "pov.h"
 #include "ref.h"
@@ -13,8 +14,9 @@
 #include "util.h"
 
 static const char usage[] =
-	"usage: zap bolt SPEC [-o FILE.inc] [--seed N] [--prefix NAME]\n"
+	"usage: zap bolt SPEC [-o FILE.inc] [--seed N] [--prefix NAME] [--frame N]\n"
 	"       zap stats SPEC [--seed N] [--json]\n"
+	"       zap timeline SPEC [--seed N]\n"
 	"       zap render SPEC -o FILE.pfm [--seed N] [camera options] [--no-glow]\n"
 	"                  [--no-channel] [--glow-colour R,G,B] [--pov-camera FILE]\n"
 	"       zap --help | --version\n";
@@ -26,7 +28,9 @@ help(void)
 	fputs("\n"
 	      "  bolt    grow the bolt SPEC describes and write a POV-Ray include\n"
 	      "          (-o - or no -o: standard output; the file appears whole or not at all)\n"
+	      "          --frame N: frame N of the animation (1 .. the spec's frames)\n"
 	      "  stats   print segment counts, angles and branch heights of the bolt\n"
+	      "  timeline  per frame: main and branch intensity, segments reached, light\n"
 	      "  render  the paper's algorithm (eq. 1 + eq. 3 summed per ray) as a linear\n"
 	      "          float PFM image, through POV-Ray's camera:\n"
 	      "          --width N --height N (320x240), --orthographic, --location X,Y,Z,\n"
@@ -103,7 +107,7 @@ parse_size(const char *arg, int *n)
 
 typedef struct {
 	const char *cmd, *spec, *out, *prefix, *pov_camera;
-	double seed;
+	double seed, frame;
 	int json;
 	Camera cam;
 	int right_given;
@@ -120,6 +124,11 @@ parse_option(Args *a, const char *opt, const char *val)
 	if (!strcmp(opt, "--seed")) {
 		if (parse_seed(val, &a->seed) < 0)
 			return usage_error("expected --seed 0 .. 9007199254740991, found '%s'", val);
+		return 0;
+	}
+	if (!strcmp(opt, "--frame") && bolt) {
+		if (parse_seed(val, &a->frame) < 0 || a->frame < 1)
+			return usage_error("expected --frame as a frame number from 1, found '%s'", val);
 		return 0;
 	}
 	if (!strcmp(opt, "-o") && (bolt || render)) {
@@ -220,7 +229,8 @@ main(int argc, char **argv)
 		puts("zap " ZAP_VERSION);
 		return ZAP_OK;
 	}
-	if (strcmp(a.cmd, "bolt") && strcmp(a.cmd, "stats") && strcmp(a.cmd, "render"))
+	if (strcmp(a.cmd, "bolt") && strcmp(a.cmd, "stats") && strcmp(a.cmd, "render") &&
+	    strcmp(a.cmd, "timeline"))
 		return usage_error("unknown command '%s'", a.cmd);
 	for (i = 2; i < argc; i++) {
 		const char *opt = argv[i];
@@ -254,9 +264,33 @@ main(int argc, char **argv)
 		spec.seed = a.seed;
 	if (a.ref.glow_colour.x < 0)
 		a.ref.glow_colour = spec.glow_colour;
+	if (a.frame > spec.frames) {
+		char buf[160];
+		snprintf(buf, sizeof buf, "expected --frame from 1 to %.0f (the frames of %.80s), found %.0f",
+		         spec.frames, a.spec, a.frame);
+		return usage_error("%s", buf);
+	}
 	rc = bolt_grow(&bolt, &spec);
 	if (rc != ZAP_OK)
 		return rc;
+	if (!strcmp(a.cmd, "timeline")) {
+		anim_timeline(stdout, &bolt, &spec);
+		bolt_free(&bolt);
+		if (fflush(stdout) != 0) {
+			warnf("cannot write standard output:");
+			return ZAP_EIO;
+		}
+		return ZAP_OK;
+	}
+	if (a.frame > 0) {
+		Bolt full = bolt;
+		rc = anim_frame(&full, &spec, (int)a.frame, &bolt);
+		bolt_free(&full);
+		if (rc < 0) {
+			warnf("out of memory making frame %.0f", a.frame);
+			return ZAP_EIO;
+		}
+	}
 	if (!strcmp(a.cmd, "stats")) {
 		stats_write(stdout, &bolt, &spec, a.json);
 		bolt_free(&bolt);
@@ -273,7 +307,7 @@ main(int argc, char **argv)
 	}
 	rc = out_open(&out, a.out);
 	if (rc == ZAP_OK) {
-		if (pov_write_bolt(out.f, &bolt, &spec, a.prefix) < 0) {
+		if (pov_write_bolt(out.f, &bolt, &spec, a.prefix, (int)a.frame) < 0) {
 			out_abandon(&out);
 			rc = ZAP_EIO;
 		} else {

@@ -2,6 +2,7 @@
 #include <string.h>
 
 #include "pov.h"
+#include "anim.h"
 #include "light.h"
 #include "shade.h"
 
@@ -77,7 +78,7 @@ write_skeleton(FILE *f, const Bolt *b, const char *P)
 }
 
 int
-pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P)
+pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P, int frame)
 {
 	char buf[128];
 
@@ -106,7 +107,11 @@ pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	fprintf(f, "#declare %s_G = rgb %s;\n", P, buf);
 	fprintf(f, "#declare %s_Glow_Width = " NUM ";\n", P, s->glow_width);
 	fprintf(f, "#declare %s_Frames = %.0f;\n", P, s->frames);
-	fprintf(f, "#declare %s_Fps = " NUM ";\n\n", P, s->fps);
+	fprintf(f, "#declare %s_Fps = " NUM ";\n", P, s->fps);
+	fprintf(f, "#declare %s_Frame = %d;\n", P, frame);
+	fprintf(f, "#declare %s_Contact_Frame = %.0f;\n", P, s->leader_frames);
+	fprintf(f, "#declare %s_Main_Intensity = " NUM ";\n", P, frame ? anim_main(s, frame) : 1.0);
+	fprintf(f, "#declare %s_Branch_Intensity = " NUM ";\n\n", P, frame ? anim_branch(s, frame) : 1.0);
 	write_array(f, b, P, "Start", A_START);
 	write_array(f, b, P, "End", A_END);
 	write_array(f, b, P, "W", A_W);

@@ -13,6 +13,7 @@
 #define ZAP_VERSION "0.1.0"
 
 int pov_prefix_ok(const char *prefix);
-int pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *prefix);
+/* frame: 0 for a still, else the animation frame b shows (anim_frame). */
+int pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *prefix, int frame);
 
 #endif

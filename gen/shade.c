@@ -238,7 +238,7 @@ channel_term(FILE *f, int k, const void *ctx)
 	double sc = width_scale(sg, t->s);
 
 	/* distances in units of the segment's profile extent */
-	fprintf(f, "+" NUM "*%s_Term_%d(", 1 / sc / t->D, t->P, t->g);
+	fprintf(f, "+" NUM "*%s_Term_%d(", sg->bright / sc / t->D, t->P, t->g);
 	fprintf(f, NUM ")\n", seg_args(f, sg->a, sg->b, 1 / (sc * t->wc * t->extent)));
 }
 
@@ -261,7 +261,9 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 		if (group[c] == g)
 			wc = comp(s->w, c);
 	for (i = 0; i < n; i++)
-		D += 1 / width_scale(&b->seg[idx[i]], s);
+		D += b->seg[idx[i]].bright / width_scale(&b->seg[idx[i]], s);
+	if (D <= 0)
+		return;
 	fprintf(f, "merge{\n");
 	for (i = 0; i < n; i++) {
 		const Segment *sg = &b->seg[idx[i]];
@@ -315,8 +317,8 @@ glow_pieces(const Bolt *b, const int *idx, int n, double W, Piece *pc)
 		p->last = j;
 		p->a = b->seg[idx[i]].a;
 		p->b = b->seg[idx[j]].b;
-		lf = b->seg[idx[i]].life;
-		ll = b->seg[idx[j]].life;
+		lf = b->seg[idx[i]].life * b->seg[idx[i]].bright;
+		ll = b->seg[idx[j]].life * b->seg[idx[j]].bright;
 		cnt = j - i + 1;
 		i = j + 1;
 		if (cnt == 1) {

@@ -79,6 +79,13 @@ static const Field fields[] = {
 	F("max_segments", T_INT, max_segments, 1, 10000000, 0, "limit on segments"),
 	F("frames", T_INT, frames, 1, 100000, 0, "animation frames"),
 	F("fps", T_REAL, fps, 0, 1000, LO_OPEN, "frames per second"),
+	F("leader_frames", T_INT, leader_frames, 1, 100000, 0, "frame the leader reaches ground zero"),
+	F("leader_brightness", T_REAL, leader_brightness, 0, 1, LO_OPEN, "intensity of the leader's channel"),
+	F("return_strokes", T_WORD, return_strokes, 0, 1, 0, "sinusoid | strokes"),
+	F("strokes", T_INT, strokes, 1, 100, 0, "return strokes (peaks of the flicker)"),
+	F("stroke_interval", T_REAL, stroke_interval, 0, 10, LO_OPEN, "seconds between strokes"),
+	F("slow_motion", T_REAL, slow_motion, 0, 1000, LO_OPEN, "how much slower than life"),
+	F("later_strokes", T_REAL, later_strokes, 0, 1, LO_OPEN, "later strokes' peak, first = 1"),
 	F("lights", T_INT, lights, 0, 10000, 0, "line lights K; 0: one per segment"),
 	F("fade_distance", T_REAL, fade_distance, 0, INF, LO_OPEN, "light falloff distance (default 4 glow_width)"),
 	F("light_colour", T_COLOUR, light_colour, 0, INF, 0, "light at fade_distance (default: the channel's)"),
@@ -95,7 +102,8 @@ static const char *const ctor_names[] = {
 	[T_REAL] = "a number", [T_INT] = "an integer", [T_WORD] = "a word",
 };
 
-static const char *const branching_words[] = {"random", "controlled"};
+static const char *const branching_words[] = {"random", "controlled", NULL};
+static const char *const stroke_words[] = {"sinusoid", "strokes", NULL};
 
 static void
 error_at(const Lexer *lx, int line, int col, const char *fmt, ...)
@@ -296,7 +304,7 @@ parse_value(Lexer *lx, const Field *f, Value *v)
 		return expect_number(lx, v, what);
 	if (f->type == T_WORD) {
 		if (lx->tok.kind != TK_IDENT) {
-			error_at(lx, lx->tok.line, lx->tok.col, "expected random or controlled, found %s",
+			error_at(lx, lx->tok.line, lx->tok.col, "expected %s %s, found %s", f->name, f->what,
 			         found(&lx->tok));
 			return -1;
 		}
@@ -352,12 +360,13 @@ store(Lexer *lx, const Field *f, const Value *v, Spec *s)
 	int i;
 
 	if (f->type == T_WORD) {
-		for (i = 0; i < 2; i++)
-			if (is_word(&v->word, branching_words[i])) {
+		const char *const *w = f->off == offsetof(Spec, branching) ? branching_words : stroke_words;
+		for (i = 0; w[i]; i++)
+			if (is_word(&v->word, w[i])) {
 				*(int *)dst = i;
 				return 0;
 			}
-		error_at(lx, v->word.line, v->word.col, "expected random or controlled, found %s",
+		error_at(lx, v->word.line, v->word.col, "expected %s %s or %s, found %s", f->name, w[0], w[1],
 		         found(&v->word));
 		return -1;
 	}
@@ -443,6 +452,12 @@ defaults(Spec *s)
 	s->max_segments = 1000000;
 	s->frames = 30;
 	s->fps = 30;
+	s->leader_frames = 8;
+	s->leader_brightness = 0.5;
+	s->strokes = 4;
+	s->stroke_interval = 0.06;
+	s->slow_motion = 2;
+	s->later_strokes = 0.5;
 	s->lights = 16;
 	s->light_colour = vec(-1, -1, -1);   /* unset: the channel's colour */
 }
@@ -464,7 +479,17 @@ spec_channel_colour(const Spec *s)
 static int
 check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given)
 {
-	int sp = 0, tg = F_TARGET;
+	int sp = 0, tg = F_TARGET, lf = 0;
+
+	while (fields[lf].off != offsetof(Spec, leader_frames))
+		lf++;
+	if (!line[lf] && s->leader_frames > s->frames)
+		s->leader_frames = s->frames;
+	if (s->leader_frames > s->frames) {
+		error_at(lx, line[lf], col[lf], "expected leader_frames at most frames (%.0f), found %.0f",
+		         s->frames, s->leader_frames);
+		return -1;
+	}
 
 	if (!target_given)
 		s->target = vec(s->seed_point.x, s->ground, s->seed_point.z);

@@ -35,6 +35,13 @@ typedef struct {
 	double max_segments;
 	double frames;
 	double fps;
+	double leader_frames;            /* the frame the leader reaches ground zero */
+	double leader_brightness;
+	int return_strokes;              /* STROKES_SINUSOID or STROKES_DISCRETE */
+	double strokes;
+	double stroke_interval;          /* seconds of real time */
+	double slow_motion;
+	double later_strokes;
 	double lights;                   /* K line lights; 0: one per segment */
 	double fade_distance;
 	Vec light_colour;

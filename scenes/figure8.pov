@@ -8,7 +8,8 @@ global_settings { assumed_gamma 1.0 max_trace_level 6 }
 // a glow a tenth of Figure 4's, as in Figure 5, so the channel stays visible
 #declare Zap_Glow_Color = rgb <0.006, 0.01, 0.03>;
 #ifndef (Flash) #declare Flash = 1; #end
-#include "light.inc"
+#include "zap.inc"
+Zap_Include("light")  // light.inc, or frame Zap_Frame's light-NNN.inc
 #declare Zap_Light_Color = Zap_Light_Color * Flash;
 #declare Strike = Zap_End[Zap_Count - 1];
 #for (I, 0, Zap_Count - 1)

@@ -6,7 +6,8 @@
 global_settings { assumed_gamma 1.0 }
 #declare Zap_Glow_Color = rgb <0.006, 0.01, 0.03>;
 #ifndef (Flash) #declare Flash = 1; #end
-#include "strike.inc"
+#include "zap.inc"
+Zap_Include("strike")  // strike.inc, or frame Zap_Frame's strike-NNN.inc
 #declare Zap_Light_Color = Zap_Light_Color * Flash;
 #declare Base = <Zap_Target.x, Zap_Ground, Zap_Target.z>;
 #declare Height = Zap_Target.y - Zap_Ground;

@@ -112,6 +112,21 @@
   }
 #end
 
+// Animation (README, "Animation"). Zap_Frame is the frame being rendered:
+// make passes Declare=Zap_Frame=N; in POV-Ray's own animation loop
+// (+KFI/+KFF, the scenes' .ini files) it is frame_number; in a still, 0.
+// Zap_Include("light") then includes light.inc in a still and frame N's
+// light-NNN.inc (from zap bolt --frame N) in an animation.
+// Input:  Name  the include's name without ".inc", e.g. "light"
+#ifndef (Zap_Frame) #declare Zap_Frame = (clock_on ? frame_number : 0); #end
+#macro Zap_Include(Name)
+  #if (Zap_Frame > 0)
+    #include concat(Name, "-", str(Zap_Frame, -3, 0), ".inc")
+  #else
+    #include concat(Name, ".inc")
+  #end
+#end
+
 // Camera that frames a bolt's bounding box from the front (looking along +z),
 // with a margin.
 // Input:  Lo, Hi     the box, e.g. Zap_Min, Zap_Max

@@ -114,6 +114,17 @@ expect "a bad spec exits 1" 1 $ZAP bolt tests/spec/nan.zap -o "$T/keep.inc"
 cmp -s "$T/keep.inc" "$T/keep.orig" && [ -z "$(ls "$T" | grep 'keep.inc.tmp')" ] &&
 	ok "a failed run leaves the previous output intact and no temporary" ||
 	bad "a failed run leaves the previous output intact and no temporary"
+expect "a frame past the spec's frames is a usage error" 2 $ZAP bolt scenes/light.zap --frame 31
+expect "frame 0 is a usage error" 2 $ZAP bolt scenes/light.zap --frame 0
+expect "timeline runs" 0 $ZAP timeline scenes/light.zap
+[ "$(grep -vc '^#' "$T/out")" -eq 30 ] && grep -q '^# contact_frame 8 stroke_period 4 strokes 4 fps 30$' "$T/out" &&
+	ok "timeline prints 30 frames and the contact" || bad "timeline prints 30 frames and the contact" "$(head -3 "$T/out")"
+# frame 30 is 22 frames after the contact: the sinusoid's envelope 0.5^(22/4)
+$ZAP bolt scenes/light.zap --frame 30 -o "$T/f30.inc"
+[ "$(sed -n 's/^#declare Zap_Count = \(.*\);/\1/p' "$T/f30.inc")" = "$(sed -n 's/^#declare Zap_Count = \(.*\);/\1/p' "$T/keep.orig")" ] &&
+	grep -q '^#declare Zap_Frame = 30;$' "$T/f30.inc" && grep -q '^#declare Zap_Main_Intensity = 0.02209708691;$' "$T/f30.inc" &&
+	ok "frame 30 holds every segment at the timeline's intensity" ||
+	bad "frame 30 holds every segment at the timeline's intensity" "$(grep 'Zap_Frame\|Intensity\|Zap_Count' "$T/f30.inc")"
 expect "stats runs" 0 $ZAP stats scenes/light.zap
 grep -q '^level 1 ' "$T/out" && grep -q '^deviation_deg ' "$T/out" && grep -q '^branch_height ' "$T/out" &&
 	ok "stats prints levels, deviation and branch heights" || bad "stats prints levels, deviation and branch heights"
@@ -281,6 +292,92 @@ if awk '/Pixel \(0/ { lit[FILENAME] = $4 } /Pixel \(1/ { dark[FILENAME] = $4 }
 else
 	bad "Zap_Light_Group lights its object only; the bolt casts no shadow of its own light" \
 		"$(cat "$L/group0.txt" "$L/group1.txt" 2>/dev/null; tail -5 "$L/group.log")"
+fi
+
+echo "# animation: frames through make"
+A=$T/anim
+mkdir -p "$A"
+cp tests/anim/tiny.zap "$A/tiny.zap"
+# anim DIR [MAKE ARGS]: tests/anim/tiny.pov as a 6-frame animation at 80x60
+anim() {
+	dir=$1
+	shift
+	${MAKE:-make} --no-print-directory anim SCENE=tiny ANIM_POV=tests/anim/tiny.pov ANIM_SPEC="$A/tiny.zap" \
+		ANIM_DIR="$dir" ANIM_WIDTH=80 ANIM_HEIGHT=60 "$@"
+}
+renders() { grep -c '^povray' "$1"; }
+if anim "$A/out" >"$A/run1.log" 2>&1 && [ "$(ls "$A"/out/frame-*.png | wc -l)" -eq 6 ] &&
+	[ -s "$A/out/tiny.gif" ] && [ -s "$A/out/tiny.mp4" ] && [ -s "$A/out/sheet.png" ]; then
+	ok "make anim renders 6 frames, the GIF, the MP4 and the contact sheet"
+else
+	bad "make anim renders 6 frames, the GIF, the MP4 and the contact sheet" "$(tail -20 "$A/run1.log")"
+fi
+want=$($ZAP timeline "$A/tiny.zap" | awk '!/^#/ && $5 > best { best = $5; f = sprintf("%03d", $1) } END { print f }')
+got=$(for f in "$A"/out/frame-*.png; do
+	oiiotool "$f" --printstats | awk -v f="$f" '/Stats Avg/ { print f, $3 + $4 + $5 }'
+done | awk '$2 > best { best = $2; f = $1 } END { print f }')
+if [ "$got" = "$A/out/frame-$want.png" ]; then
+	ok "the brightest frame is the timeline's brightest, frame $want"
+else
+	bad "the brightest frame is the timeline's brightest, frame $want" "brightest rendered: $got"
+fi
+anim "$A/out" >"$A/run2.log" 2>&1
+if [ "$(renders "$A/run2.log")" -eq 0 ]; then
+	ok "a second make anim renders nothing"
+else
+	bad "a second make anim renders nothing" "$(cat "$A/run2.log")"
+fi
+sleep 1
+touch "$A/tiny.zap"
+anim "$A/out" >"$A/run3.log" 2>&1
+if [ "$(renders "$A/run3.log")" -eq 6 ]; then
+	ok "touching the spec re-renders every frame"
+else
+	bad "touching the spec re-renders every frame" "$(cat "$A/run3.log")"
+fi
+# POV-Ray's own animation loop over the same includes renders the same frames.
+same=0
+if $POVRAY tests/anim/tiny.ini >"$A/ini.log" 2>&1; then
+	for i in 1 2 3 4 5 6; do
+		idiff -fail 0 "$A/out/frame-00$i.png" "$A/out/pov-$i.png" >/dev/null 2>&1 && same=$((same + 1))
+	done
+fi
+if [ $same -eq 6 ]; then
+	ok "tests/anim/tiny.ini (+KFI/+KFF) renders the 6 frames make renders, pixel for pixel"
+else
+	bad "tests/anim/tiny.ini (+KFI/+KFF) renders the 6 frames make renders, pixel for pixel" \
+		"$same of 6 the same; $(tail -5 "$A/ini.log")"
+fi
+# A frame that fails stops make with POV-Ray's message, the scene and the
+# frame, and leaves no frame behind.
+sed 's|^Zap_Include("tiny").*|&\n#if (Zap_Frame = 3) #error "frame 3 is broken on purpose" #end|' tests/anim/tiny.pov >"$A/broken.pov"
+${MAKE:-make} --no-print-directory anim SCENE=tiny ANIM_POV="$A/broken.pov" ANIM_SPEC="$A/tiny.zap" \
+	ANIM_DIR="$A/broken" ANIM_WIDTH=80 ANIM_HEIGHT=60 -j1 >"$A/broken.log" 2>&1
+st=$?
+if [ $st -ne 0 ] && grep -q 'frame 3 is broken on purpose' "$A/broken.log" &&
+	grep -q "failed rendering $A/broken.pov to $A/broken/frame-003.png (frame 003)" "$A/broken.log" &&
+	[ ! -e "$A/broken/frame-003.png" ] && [ ! -e "$A/broken/frame-003.png.tmp.png" ]; then
+	ok "a failing frame stops make with POV-Ray's message and names the scene and frame"
+else
+	bad "a failing frame stops make with POV-Ray's message and names the scene and frame" "exit $st: $(tail -8 "$A/broken.log")"
+fi
+# Interrupted in the middle of a frame: what is left counts as done only
+# if it is whole, and the next run renders the rest.
+setsid ${MAKE:-make} --no-print-directory anim SCENE=tiny ANIM_POV=tests/anim/tiny.pov ANIM_SPEC="$A/tiny.zap" \
+	ANIM_DIR="$A/int" ANIM_WIDTH=80 ANIM_HEIGHT=60 -j1 >"$A/int.log" 2>&1 &
+pid=$!
+i=0
+while [ ! -e "$A/int/frame-002.png.log" ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
+kill -INT -$pid 2>/dev/null
+wait $pid
+left=$(ls "$A"/int/frame-*.png 2>/dev/null | wc -l)
+anim "$A/int" >"$A/int2.log" 2>&1
+if [ "$left" -lt 6 ] && [ "$(renders "$A/int2.log")" -eq $((6 - left)) ] &&
+	[ "$(ls "$A"/int/frame-*.png | wc -l)" -eq 6 ] && ! ls "$A"/int/*.tmp.* >/dev/null 2>&1; then
+	ok "an interrupted make anim leaves $left whole frames and the next run renders the other $((6 - left))"
+else
+	bad "an interrupted make anim leaves whole frames and the next run renders the rest" \
+		"left $left; $(tail -5 "$A/int2.log")"
 fi
 
 echo "$pass passed, $fail failed"

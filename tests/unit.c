@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../gen/anim.h"
 #include "../gen/bolt.h"
 #include "../gen/light.h"
 #include "../gen/ref.h"
@@ -513,6 +514,96 @@ test_sections(void)
 	bolt_free(&b);
 }
 
+/* Peaks of the main channel's curve from the contact on: frames brighter
+ * than both neighbours (the contact counts against the leader before it). */
+static int
+count_peaks(const Spec *s, double *worst_rise)
+{
+	int f, n = 0, c = (int)s->leader_frames, last = (int)s->frames;
+	double prev_peak = HUGE_VAL;
+
+	*worst_rise = 0;
+	for (f = c; f <= last; f++) {
+		double v = anim_main(s, f);
+		if (v > anim_main(s, f - 1) && (f == last || v > anim_main(s, f + 1))) {
+			n++;
+			*worst_rise = fmax(*worst_rise, v - prev_peak);
+			prev_peak = v;
+		}
+	}
+	return n;
+}
+
+static void
+test_curves(void)
+{
+	static const char *const specs[] = {
+		"LIGHTNING()",
+		"LIGHTNING(return_strokes = strokes)",
+		"LIGHTNING(return_strokes = strokes, strokes = 3, later_strokes = 0.8, frames = 60)",
+		"LIGHTNING(strokes = 6, stroke_interval = 0.1, frames = 90, leader_frames = 20)",
+		"LIGHTNING(strokes = 1, fps = 24, frames = 24)",
+	};
+	char name[160];
+	int i, f;
+
+	for (i = 0; i < (int)(sizeof specs / sizeof specs[0]); i++) {
+		Spec s;
+		double rise, low = HUGE_VAL, climb = 0;
+		int peaks;
+
+		must_parse(&s, specs[i]);
+		peaks = count_peaks(&s, &rise);
+		for (f = 1; f <= (int)s.frames; f++) {
+			low = fmin(low, fmin(anim_main(&s, f), anim_branch(&s, f)));
+			if (f > s.leader_frames)
+				climb = fmax(climb, anim_branch(&s, f) - anim_branch(&s, f - 1));
+		}
+		snprintf(name, sizeof name, "%s: never negative, %.0f peaks, each no higher than the last, "
+		         "branches only fading after the contact", specs[i], s.strokes);
+		check(low > 0 && peaks == (int)s.strokes && rise <= 0 && climb <= 0 &&
+		      anim_main(&s, (int)s.leader_frames) == 1, name,
+		      "lowest %g, %d peaks, a peak rose by %g, branches rose by %g", low, peaks, rise, climb);
+	}
+}
+
+/* Frames: the leader reaches ground zero at leader_frames and not before;
+ * a frame's bolt is its reached segments, joined, with their intensity. */
+static void
+test_frames(void)
+{
+	Spec s;
+	Bolt b, fb;
+	int f, bad = 0, grew = 1, prev = 0, i;
+
+	must_parse(&s, "LIGHTNING(leader_frames = 10)");
+	must_grow(&b, &s);
+	for (f = 1; f <= (int)s.frames; f++) {
+		int main_end = b.chan[0].count - 1, hit;
+		if (anim_frame(&b, &s, f, &fb) < 0) {
+			check(0, "anim_frame", "out of memory");
+			return;
+		}
+		hit = anim_reached(&b, &s, main_end, f);
+		bad += hit != (f >= 10);
+		grew &= fb.nseg >= prev;
+		prev = fb.nseg;
+		for (i = 0; i < fb.nseg; i++) {
+			const Segment *g = &fb.seg[i];
+			double want = g->level == 0 ? anim_main(&s, f) : anim_branch(&s, f);
+			bad += g->bright != want;
+			bad += g->pos > 0 && !vec_eq(g->a, fb.seg[g->parent].b);
+			bad += g->pos == 0 && g->parent >= 0 && !vec_eq(g->a, fb.seg[g->parent].b);
+			bad += fb.chan[g->channel].first > i || fb.chan[g->channel].first + fb.chan[g->channel].count <= i;
+		}
+		bolt_free(&fb);
+	}
+	check(!bad && grew && prev == b.nseg, "the leader reaches ground zero at leader_frames = 10 exactly; "
+	      "each frame's segments joined, growing, with their curve's intensity",
+	      "%d wrong, grew %d, last frame %d of %d", bad, grew, prev, b.nseg);
+	bolt_free(&b);
+}
+
 int
 main(void)
 {
@@ -526,6 +617,8 @@ main(void)
 	test_probability_and_depth();
 	test_target();
 	test_lights();
+	test_curves();
+	test_frames();
 	test_abel_tables();
 	test_reference_segment();
 	test_sections();

@@ -19,6 +19,10 @@
 #declare Zap_Glow_Width = 0.5;
 #declare Zap_Frames = 30;
 #declare Zap_Fps = 30;
+#declare Zap_Frame = 0;
+#declare Zap_Contact_Frame = 8;
+#declare Zap_Main_Intensity = 1;
+#declare Zap_Branch_Intensity = 1;
 
 #declare Zap_Start = array[27] {
 <0,3,0>,

@@ -1,0 +1,12 @@
+// File: tiny.pov
+// Description: the animation test's scene (tests/run.sh): a frame of
+//   tiny.zap's bolt over a white plane it lights, seen from the front.
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#include "zap.inc"
+Zap_Include("tiny")
+camera { location <0, 1.5, -8> look_at <0, 1.2, 0> angle 40 }
+background { rgb 0 }
+object { Zap_Bolt }
+Zap_Lights()
+plane { y, 0 pigment { rgb 1 } finish { ambient 0 emission 0 diffuse 1 } }

@@ -1,0 +1,1 @@
+LIGHTNING(fade_distance = 0)

@@ -1,0 +1,1 @@
+LIGHTNING(frames = 10, leader_frames = 12)

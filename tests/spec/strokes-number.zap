@@ -1,0 +1,1 @@
+LIGHTNING(return_strokes = 3)
