@@ -17,16 +17,16 @@ HEIGHT  = 480
 # FORMAT=exr writes build/default.exr (linear half float with alpha) instead.
 FORMAT  = png
 
-SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/ref.c gen/stats.c
-HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/ref.h gen/stats.h gen/vec.h
-LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/util.c gen/shade.c gen/light.c gen/anim.c gen/ref.c
+SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/ref.c gen/stats.c
+HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/stats.h gen/vec.h
+LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/ref.c
 TEMPLATES = templates/zap.inc
 PACKAGES  = povray openimageio-tools ffmpeg
 SEEDS = 1 2 3 4 5 6 7 8
 
 .DELETE_ON_ERROR:
 .SECONDARY:
-.PHONY: all deps test goldens figure2 figure5 figure8 strike pictures install bench clean \
+.PHONY: all deps deps-fuzz fuzz test goldens figure2 figure5 figure6 figure7 figure8 strike negative pictures install bench clean \
 	anim anim-includes
 
 all: build/default.$(FORMAT)
@@ -134,12 +134,40 @@ build/strike.png: scenes/strike.pov build/strike.inc $(TEMPLATES)
 figure8: build/figure8.png
 strike: build/strike.png
 
+# Glowing objects (README, "Glowing objects"): an implicit model's include
+# is named after it and declares under its name, capitalised.
+build/%.inc: scenes/%.soft build/zap
+	build/zap model $< --prefix $$(echo $* | sed 's/./\U&/') -o $@
+
+# Figure 7: two soft spheres blending, glowing; Figure 6's still: the
+# train at the frame the coach is struck.
+build/figure7.png: scenes/figure7.pov build/figure7.inc $(TEMPLATES)
+	$(call render,scenes/figure7.pov,$@,$(WIDTH),$(HEIGHT),build)
+	@echo "zap: wrote $@"
+
+build/figure6.inc: scenes/figure6.zap build/zap
+	build/zap bolt scenes/figure6.zap -o $@
+
+build/figure6.png: scenes/figure6.pov build/figure6.inc build/coach.inc build/loco.inc $(TEMPLATES)
+	$(call render,scenes/figure6.pov,$@,$(WIDTH),$(HEIGHT),build)
+	@echo "zap: wrote $@"
+
+build/negative.png: scenes/negative.pov build/negative.inc $(TEMPLATES)
+	$(call render,scenes/negative.pov,$@,$(WIDTH),$(HEIGHT),build)
+	@echo "zap: wrote $@"
+
+figure6: build/figure6.png
+figure7: build/figure7.png
+negative: build/negative.png
+
 # Animation (README, "Animation"): make anim SCENE=name renders
 # scenes/name.pov frame by frame, each frame its own target with its own
 # include from `zap bolt --frame N`, then the GIF, the MP4 and a contact
 # sheet. The scene's spec is scenes/$(SPEC_name).zap, else scenes/name.zap.
-SCENE       = figure8
+SCENE       = figure6
 SPEC_figure8 = light
+# what a scene needs besides its bolt's frames (found through +Lbuild)
+NEEDS_figure6 = build/coach.inc build/loco.inc
 ANIM_POV    = scenes/$(SCENE).pov
 ANIM_SPEC   = scenes/$(or $(SPEC_$(SCENE)),$(SCENE)).zap
 ANIM_INC    = $(basename $(notdir $(ANIM_SPEC)))
@@ -168,8 +196,8 @@ $(ANIM_DIR)/frames.mk: $(ANIM_SPEC) build/zap
 $(ANIM_DIR)/$(ANIM_INC)-%.inc: $(ANIM_SPEC) build/zap
 	build/zap bolt $(ANIM_SPEC) --frame $* -o $@
 
-$(ANIM_DIR)/frame-%.png: $(ANIM_POV) $(ANIM_DIR)/$(ANIM_INC)-%.inc $(TEMPLATES)
-	$(call render,$(ANIM_POV),$@,$(ANIM_WIDTH),$(ANIM_HEIGHT),$(ANIM_DIR),Declare=Zap_Frame=$*,$*)
+$(ANIM_DIR)/frame-%.png: $(ANIM_POV) $(ANIM_DIR)/$(ANIM_INC)-%.inc $(NEEDS_$(SCENE)) $(TEMPLATES)
+	$(call render,$(ANIM_POV),$@,$(ANIM_WIDTH),$(ANIM_HEIGHT),$(ANIM_DIR),Declare=Zap_Frame=$* +Lbuild,$*)
 
 ANIM_PNGS = $(ANIM_FRAMES:%=$(ANIM_DIR)/frame-%.png)
 
@@ -193,12 +221,16 @@ anim-includes: $(ANIM_FRAMES:%=$(ANIM_DIR)/$(ANIM_INC)-%.inc)
 
 # The pictures the README shows, rendered afresh.
 PICTURES = default figure2 figure5 figure8 strike
-pictures: $(PICTURES:%=build/%.png)
+pictures: $(PICTURES:%=build/%.png) build/figure7.png build/negative.png
 	mkdir -p scenes/pictures
-	cp $^ scenes/pictures/
+	cp $(PICTURES:%=build/%.png) scenes/pictures/
+	oiiotool build/figure7.png build/negative.png --mosaic 2x1 -o scenes/pictures/figure7-negative.png
 	$(MAKE) anim SCENE=figure8
 	cp build/anim/figure8/sheet.png scenes/pictures/anim-figure8.png
 	cp build/anim/figure8/figure8.gif scenes/pictures/anim-figure8.gif
+	$(MAKE) anim SCENE=figure6
+	cp build/anim/figure6/sheet.png scenes/pictures/anim-figure6.png
+	cp build/anim/figure6/figure6.gif scenes/pictures/anim-figure6.gif
 
 test: build/zap build/O0/zap build/asan/zap build/unit build/asan/unit build/imgcmp
 	sh tests/run.sh
@@ -207,6 +239,37 @@ test: build/zap build/O0/zap build/asan/zap build/unit build/asan/unit build/img
 # and open the images) before committing.
 goldens: build/zap
 	sh tests/run.sh --goldens
+
+# Fuzzing (README, "Fuzzing"): a libFuzzer target per parser, built with
+# clang under AddressSanitizer and UBSan, each run for FUZZ_TIME seconds
+# from a corpus seeded with the test cases; crashes land in build/fuzz/.
+FUZZ_TIME  = 180
+FUZZ_CC    = clang
+FUZZFLAGS  = -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+FUZZ_LIB   = gen/spec.c gen/lex.c gen/util.c gen/model.c
+SEEDS_spec = tests/spec/*.zap scenes/*.zap tests/anim/*.zap tests/light/*.zap tests/shade/*.zap
+SEEDS_model = tests/model/*.soft tests/glow/*.soft scenes/*.soft
+
+deps-fuzz:
+	@command -v $(FUZZ_CC) >/dev/null 2>&1 && exit 0; \
+	if [ "$$(id -u)" != 0 ]; then echo "zap: missing clang; run: sudo apt-get install -y clang"; exit 1; fi; \
+	DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends clang
+
+build/fuzz/%: tests/fuzz/%.c $(FUZZ_LIB) $(HDR) | deps-fuzz
+	@mkdir -p build/fuzz
+	$(FUZZ_CC) $(FUZZFLAGS) -o $@ $< $(FUZZ_LIB) -lm
+
+fuzz: build/fuzz/spec build/fuzz/model
+	@for t in spec model; do \
+		mkdir -p build/fuzz/$$t-corpus; \
+		case $$t in spec) seeds="$(SEEDS_spec)";; model) seeds="$(SEEDS_model)";; esac; \
+		cp $$seeds build/fuzz/$$t-corpus/; \
+		echo "zap: fuzzing the $$t parser for $(FUZZ_TIME) s"; \
+		build/fuzz/$$t -max_total_time=$(FUZZ_TIME) -close_fd_mask=2 -print_final_stats=1 \
+			-artifact_prefix=build/fuzz/$$t- build/fuzz/$$t-corpus >build/fuzz/$$t.log 2>&1 || \
+			{ tail -40 build/fuzz/$$t.log; echo "zap: the $$t fuzzer found a failure (build/fuzz/$$t-*)"; exit 1; }; \
+		grep -E '^stat::number_of_executed_units|^#[0-9]+.*DONE' build/fuzz/$$t.log | tail -2; \
+	done
 
 install: build/zap
 	mkdir -p $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/zap

@@ -7,6 +7,7 @@
 
 #include "anim.h"
 #include "bolt.h"
+#include "model.h"
 #include "pov.h"
 #include "ref.h"
 #include "spec.h"
@@ -17,6 +18,7 @@ static const char usage[] =
 	"usage: zap bolt SPEC [-o FILE.inc] [--seed N] [--prefix NAME] [--frame N]\n"
 	"       zap stats SPEC [--seed N] [--json]\n"
 	"       zap timeline SPEC [--seed N]\n"
+	"       zap model MODEL.soft [-o FILE.inc] [--prefix NAME] [--bolt NAME]\n"
 	"       zap render SPEC -o FILE.pfm [--seed N] [camera options] [--no-glow]\n"
 	"                  [--no-channel] [--glow-colour R,G,B] [--pov-camera FILE]\n"
 	"       zap --help | --version\n";
@@ -31,6 +33,9 @@ help(void)
 	      "          --frame N: frame N of the animation (1 .. the spec's frames)\n"
 	      "  stats   print segment counts, angles and branch heights of the bolt\n"
 	      "  timeline  per frame: main and branch intensity, segments reached, light\n"
+	      "  model   read an implicit model (.soft) and write its blob and glow include\n"
+	      "          (--prefix default Model; --bolt NAME: the bolt it follows, default Zap);\n"
+	      "          zap render MODEL.soft renders its glow, eq. (5)-(6)\n"
 	      "  render  the paper's algorithm (eq. 1 + eq. 3 summed per ray) as a linear\n"
 	      "          float PFM image, through POV-Ray's camera:\n"
 	      "          --width N --height N (320x240), --orthographic, --location X,Y,Z,\n"
@@ -106,7 +111,7 @@ parse_size(const char *arg, int *n)
 }
 
 typedef struct {
-	const char *cmd, *spec, *out, *prefix, *pov_camera;
+	const char *cmd, *spec, *out, *prefix, *pov_camera, *bolt_prefix;
 	double seed, frame;
 	int json;
 	Camera cam;
@@ -118,7 +123,7 @@ typedef struct {
 static int
 parse_option(Args *a, const char *opt, const char *val)
 {
-	int bolt = !strcmp(a->cmd, "bolt"), render = !strcmp(a->cmd, "render");
+	int bolt = !strcmp(a->cmd, "bolt"), render = !strcmp(a->cmd, "render"), model = !strcmp(a->cmd, "model");
 	Vec *v = NULL;
 
 	if (!strcmp(opt, "--seed")) {
@@ -131,11 +136,18 @@ parse_option(Args *a, const char *opt, const char *val)
 			return usage_error("expected --frame as a frame number from 1, found '%s'", val);
 		return 0;
 	}
-	if (!strcmp(opt, "-o") && (bolt || render)) {
+	if (!strcmp(opt, "--bolt") && model) {
+		a->bolt_prefix = val;
+		if (!pov_prefix_ok(val))
+			return usage_error("expected --bolt as a capitalised POV-Ray name of at most 24 "
+			                   "letters, digits and '_', found '%s'", val);
+		return 0;
+	}
+	if (!strcmp(opt, "-o") && (bolt || render || model)) {
 		a->out = val;
 		return 0;
 	}
-	if (!strcmp(opt, "--prefix") && bolt) {
+	if (!strcmp(opt, "--prefix") && (bolt || model)) {
 		a->prefix = val;
 		if (!pov_prefix_ok(val))
 			return usage_error("expected --prefix as a capitalised POV-Ray name of at most 24 "
@@ -201,6 +213,53 @@ write_render(const Args *a, const Bolt *bolt, const Spec *spec)
 	return rc;
 }
 
+static int
+is_soft(const char *path)
+{
+	size_t n = strlen(path);
+
+	return n > 5 && !strcmp(path + n - 5, ".soft");
+}
+
+/* zap model, and zap render of a .soft model */
+static int
+run_model(Args *a)
+{
+	Model m;
+	Out out;
+	int rc = model_load(&m, a->spec);
+
+	if (rc != ZAP_OK)
+		return rc;
+	if (!strcmp(a->cmd, "render")) {
+		float *img = ref_render_model(&m, &a->cam);
+		if (!img) {
+			model_free(&m);
+			warnf("out of memory rendering %dx%d", a->cam.width, a->cam.height);
+			return ZAP_EIO;
+		}
+		rc = out_open(&out, a->out);
+		if (rc == ZAP_OK) {
+			ref_write_pfm(out.f, img, a->cam.width, a->cam.height);
+			rc = out_close(&out);
+		}
+		free(img);
+		if (rc == ZAP_OK && a->pov_camera && (rc = out_open(&out, a->pov_camera)) == ZAP_OK) {
+			ref_write_pov_camera(out.f, &a->cam);
+			rc = out_close(&out);
+		}
+		model_free(&m);
+		return rc;
+	}
+	rc = out_open(&out, a->out);
+	if (rc == ZAP_OK) {
+		model_write(out.f, &m, a->prefix, a->bolt_prefix);
+		rc = out_close(&out);
+	}
+	model_free(&m);
+	return rc;
+}
+
 int
 main(int argc, char **argv)
 {
@@ -211,7 +270,8 @@ main(int argc, char **argv)
 	Out out;
 
 	a.out = "-";
-	a.prefix = "Zap";
+	a.prefix = NULL;
+	a.bolt_prefix = "Zap";
 	a.seed = -1;
 	a.ref.channel = a.ref.glow = 1;
 	a.ref.glow_colour = vec(-1, -1, -1);
@@ -230,7 +290,7 @@ main(int argc, char **argv)
 		return ZAP_OK;
 	}
 	if (strcmp(a.cmd, "bolt") && strcmp(a.cmd, "stats") && strcmp(a.cmd, "render") &&
-	    strcmp(a.cmd, "timeline"))
+	    strcmp(a.cmd, "timeline") && strcmp(a.cmd, "model"))
 		return usage_error("unknown command '%s'", a.cmd);
 	for (i = 2; i < argc; i++) {
 		const char *opt = argv[i];
@@ -257,6 +317,10 @@ main(int argc, char **argv)
 		return usage_error("%s", "missing SPEC file");
 	if (!strcmp(a.cmd, "render") && !a.right_given)
 		a.cam.right = vec((double)a.cam.width / a.cam.height, 0, 0);
+	if (!a.prefix)
+		a.prefix = strcmp(a.cmd, "model") ? "Zap" : "Model";
+	if (!strcmp(a.cmd, "model") || (!strcmp(a.cmd, "render") && is_soft(a.spec)))
+		return run_model(&a);
 	rc = spec_load(&spec, a.spec);
 	if (rc != ZAP_OK)
 		return rc;

@@ -73,6 +73,22 @@ ref_write_pov_camera(FILE *f, const Camera *c)
 
 /* Closest distance between segment a-b and the ray o + t d, t in [0, FAR]
  * (Ericson, Real-Time Collision Detection, 5.1.9). */
+/* POV-Ray's pixel centres: screen x from -1/2 at the left edge, y from
+ * +1/2 at the top. */
+static void
+pixel_ray(const Camera *cam, Vec dir, Vec right, Vec up, int x, int y, Vec *org, Vec *d)
+{
+	double sx = (x + 0.5) / cam->width - 0.5, sy = 0.5 - (y + 0.5) / cam->height;
+
+	if (cam->orthographic) {
+		*org = vec_add(cam->location, vec_add(vec_scale(right, sx), vec_scale(up, sy)));
+		*d = vec_unit(dir);
+	} else {
+		*org = cam->location;
+		*d = vec_unit(vec_add(dir, vec_add(vec_scale(right, sx), vec_scale(up, sy))));
+	}
+}
+
 static double
 seg_ray_dist(Vec a, Vec b, Vec o, Vec d)
 {
@@ -275,18 +291,9 @@ ref_render(const Bolt *b, const Spec *s, const Camera *cam, const RefOptions *o)
 	camera_vectors(cam, &dir, &right, &up);
 	for (y = 0; y < cam->height; y++)
 		for (x = 0; x < cam->width; x++) {
-			/* POV-Ray's pixel centres: screen x from -1/2 at the
-			 * left edge, y from +1/2 at the top */
-			double sx = (x + 0.5) / cam->width - 0.5, sy = 0.5 - (y + 0.5) / cam->height;
 			double px[3] = {0, 0, 0};
 			Vec org, d;
-			if (cam->orthographic) {
-				org = vec_add(cam->location, vec_add(vec_scale(right, sx), vec_scale(up, sy)));
-				d = vec_unit(dir);
-			} else {
-				org = cam->location;
-				d = vec_unit(vec_add(dir, vec_add(vec_scale(right, sx), vec_scale(up, sy))));
-			}
+			pixel_ray(cam, dir, right, up, x, y, &org, &d);
 			trace(&sc, org, d, px);
 			for (c = 0; c < 3; c++)
 				img[((size_t)y * cam->width + x) * 3 + c] = (float)px[c];
@@ -297,6 +304,34 @@ done:
 	free(sc.lo);
 	free(sc.hi);
 	free(sc.mid);
+	return img;
+}
+
+/* Eq. (5)-(6): for each pixel's ray, v_i = c_i F_i at the ray's point
+ * closest to primitive i, G = m clamp(max v_i, 0, k). */
+float *
+ref_render_model(const Model *m, const Camera *cam)
+{
+	float *img = malloc((size_t)cam->width * cam->height * 3 * sizeof *img);
+	Vec dir, right, up;
+	int x, y, i;
+
+	if (!img)
+		return NULL;
+	camera_vectors(cam, &dir, &right, &up);
+	for (y = 0; y < cam->height; y++)
+		for (x = 0; x < cam->width; x++) {
+			double v = -HUGE_VAL;
+			float *px = &img[((size_t)y * cam->width + x) * 3];
+			Vec org, d;
+			pixel_ray(cam, dir, right, up, x, y, &org, &d);
+			for (i = 0; i < m->n; i++)
+				v = fmax(v, prim_ray_max(&m->prim[i], org, d));
+			v = fmin(fmax(v, 0), m->threshold);
+			px[0] = (float)(m->glow.x * v);
+			px[1] = (float)(m->glow.y * v);
+			px[2] = (float)(m->glow.z * v);
+		}
 	return img;
 }
 

@@ -9,6 +9,7 @@
 #include <stdio.h>
 
 #include "bolt.h"
+#include "model.h"
 #include "spec.h"
 
 typedef struct {
@@ -26,6 +27,8 @@ typedef struct {
 void ref_camera_default(Camera *c, int width, int height);
 /* The image as width x height RGB floats, top row first; NULL on failure. */
 float *ref_render(const Bolt *b, const Spec *s, const Camera *c, const RefOptions *o);
+/* The glow of an implicit model, eq. (5)-(6) with the model's m. */
+float *ref_render_model(const Model *m, const Camera *c);
 void ref_write_pfm(FILE *f, const float *img, int width, int height);
 void ref_write_pov_camera(FILE *f, const Camera *c);
 

@@ -127,6 +127,22 @@
   #end
 #end
 
+// Glowing objects (README, "Glowing objects"). A model include's glow is
+// nested blob shells; each is a surface almost wholly transparent whose
+// emission adds Colour to every ray that crosses it: POV-Ray scales a
+// surface's emission by its opacity, 1 - Zap_Shell_Transmit, so the
+// emission is divided by it, and what lies behind a shell is dimmed by
+// that opacity (1e-4) per crossing. Each crossing costs a trace level.
+// Input:  Colour  the light a crossing adds, e.g. rgb 0.01
+#ifndef (Zap_Shell_Transmit) #declare Zap_Shell_Transmit = 1 - 1e-4; #end
+#macro Zap_Shell_Texture(Colour)
+  texture {
+    pigment { rgbt <1, 1, 1, Zap_Shell_Transmit> }
+    finish { emission Colour / (1 - Zap_Shell_Transmit) ambient 0 diffuse 0 specular 0 phong 0 }
+  }
+#end
+#macro Zap_Shell(Colour) hollow no_shadow Zap_Shell_Texture(Colour) #end
+
 // Camera that frames a bolt's bounding box from the front (looking along +z),
 // with a margin.
 // Input:  Lo, Hi     the box, e.g. Zap_Min, Zap_Max

@@ -41,12 +41,25 @@ figure5-none:scenes/figure5.pov:48:96:Declare=Glow=0
 figure5-blue:scenes/figure5.pov:48:96:Declare=Glow=1
 figure5-red:scenes/figure5.pov:48:96:Declare=Glow=2
 figure8:scenes/figure8.pov:96:72:
-strike:scenes/strike.pov:96:72:"
+strike:scenes/strike.pov:96:72:
+figure7:scenes/figure7.pov:96:72:
+figure6-006:scenes/figure6.pov:96:72:Declare=Zap_Frame=6
+figure6-008:scenes/figure6.pov:96:72:Declare=Zap_Frame=8"
+
+# the models and Figure 6's frames 6 (before the contact) and 8 (at it)
+golden_includes() {
+	$ZAP model scenes/figure7.soft --prefix Figure7 -o "$T/figure7.inc" &&
+		$ZAP model scenes/coach.soft --prefix Coach -o "$T/coach.inc" &&
+		$ZAP model scenes/loco.soft --prefix Loco -o "$T/loco.inc" &&
+		$ZAP bolt scenes/figure6.zap --frame 6 -o "$T/figure6-006.inc" &&
+		$ZAP bolt scenes/figure6.zap --frame 8 -o "$T/figure6-008.inc"
+}
 
 if [ "${1:-}" = --goldens ]; then
 	$ZAP bolt tests/golden/small.zap -o tests/golden/small.inc || exit 1
 	$ZAP bolt scenes/light.zap -o "$T/light.inc" || exit 1
 	$ZAP bolt scenes/strike.zap -o "$T/strike.inc" || exit 1
+	golden_includes || exit 1
 	for g in $GOLDEN_IMAGES; do
 		IFS=: read -r name scene w h opt <<EOF
 $g
@@ -85,6 +98,26 @@ for z in build/zap build/asan/zap; do
 				bad "$z: $f is rejected with its message" "exit $status; $(cat "$T/case.diff")"
 			fi
 		elif [ $status -eq 0 ] && [ ! -s "$T/case.err" ] && grep -q '^#declare Zap_Count = ' "$T/case.inc"; then
+			ok "$z: $f is valid"
+		else
+			bad "$z: $f is valid" "exit $status: $(cat "$T/case.err")"
+		fi
+	done
+done
+
+echo "# model cases: implicit models (.soft), a .err beside means invalid"
+for z in build/zap build/asan/zap; do
+	for f in tests/model/*.soft tests/glow/*.soft scenes/*.soft; do
+		dir=$(dirname "$f") base=$(basename "$f" .soft)
+		(cd "$dir" && "$TOP/$z" model "$base.soft" -o -) >"$T/case.inc" 2>"$T/case.err"
+		status=$?
+		if [ -f "$dir/$base.err" ]; then
+			if [ $status -eq 1 ] && diff -u "$dir/$base.err" "$T/case.err" >"$T/case.diff"; then
+				ok "$z: $f is rejected with its message"
+			else
+				bad "$z: $f is rejected with its message" "exit $status; $(cat "$T/case.diff")"
+			fi
+		elif [ $status -eq 0 ] && [ ! -s "$T/case.err" ] && grep -q '^#macro Model_Components()' "$T/case.inc"; then
 			ok "$z: $f is valid"
 		else
 			bad "$z: $f is valid" "exit $status: $(cat "$T/case.err")"
@@ -163,6 +196,7 @@ fi
 echo "# POV-Ray"
 $ZAP bolt scenes/light.zap -o "$T/light.inc"
 $ZAP bolt scenes/strike.zap -o "$T/strike.inc"
+golden_includes
 for g in $GOLDEN_IMAGES; do
 	IFS=: read -r name scene w h opt <<EOF
 $g
@@ -294,6 +328,51 @@ else
 		"$(cat "$L/group0.txt" "$L/group1.txt" 2>/dev/null; tail -5 "$L/group.log")"
 fi
 
+echo "# glowing objects: POV-Ray's shells against zap render's eq. (5)-(6)"
+G=$T/glow
+mkdir -p "$G"
+# glow [OPTIONS]: tests/glow.pov for $G/model.inc at 240x3, dumped to $G/pov.txt
+glow() {
+	$POVRAY +Itests/glow.pov +O"$G/pov.exr" +FE +W240 +H3 +Q9 -A -J -D +WT2 +L"$G" +Ltemplates "$@" \
+		>"$G/pov.log" 2>&1 && oiiotool --dumpdata "$G/pov.exr" >"$G/pov.txt"
+}
+$ZAP model tests/glow/sphere.soft -o "$G/model.inc"
+if $ZAP render tests/glow/sphere.soft -o "$G/ref.pfm" --width 240 --height 3 --orthographic \
+	--location 0,0,-10 --look-at 0,0,0 --right 6,0,0 --up 0,0.075,0 --pov-camera "$G/camera.inc" &&
+	oiiotool --dumpdata "$G/ref.pfm" >"$G/ref.txt" && glow &&
+	build/imgcmp profile "$G/ref.txt" "$G/pov.txt" 1 0.06 0.03 >"$G/cmp.out"; then
+	# 0.06 of the peak k m is 0.03 of m
+	ok "one sphere's glow across its silhouette: within 0.03 of m ($(tr '\n' ';' <"$G/cmp.out"))"
+else
+	bad "one sphere's glow across its silhouette: within 0.03 of m" "$(cat "$G/cmp.out" 2>/dev/null; tail -5 "$G/pov.log")"
+fi
+# A rotated ellipsoid in perspective: the blob's matrix is the one zap
+# render inverts.
+$ZAP model tests/glow/ellipsoid.soft -o "$G/model.inc"
+if $ZAP render tests/glow/ellipsoid.soft -o "$G/ref.pfm" --width 90 --height 60 --location 0,0,-10 \
+	--look-at 0,0,0 --angle 40 --pov-camera "$G/camera.inc" &&
+	oiiotool --dumpdata "$G/ref.pfm" >"$G/ref.txt" &&
+	$POVRAY +Itests/glow.pov +O"$G/pov.exr" +FE +W90 +H60 +Q9 -A -J -D +WT2 +L"$G" +Ltemplates >"$G/pov.log" 2>&1 &&
+	oiiotool --dumpdata "$G/pov.exr" >"$G/pov.txt" &&
+	build/imgcmp match "$G/ref.txt" "$G/pov.txt" 0 0.03 1 >"$G/cmp.out"; then
+	ok "a rotated ellipsoid's glow: every pixel within 0.03 of m ($(cat "$G/cmp.out"))"
+else
+	bad "a rotated ellipsoid's glow: every pixel within 0.03 of m" "$(cat "$G/cmp.out" 2>/dev/null; tail -5 "$G/pov.log")"
+fi
+$ZAP model tests/glow/sphere.soft -o "$G/model.inc"
+# Struck by tests/anim/tiny.zap (contact at frame 2): dark at frame 1, then
+# the main channel's intensity (0.1768 at frame 3) times k m at the middle.
+centre() { awk '/Pixel \(120, 1\)/ { print $4 }' "$G/pov.txt"; }
+$ZAP bolt tests/anim/tiny.zap --frame 1 -o "$G/bolt.inc" && glow Declare=Bolt=1 && before=$(awk '/Pixel/ && $4 > m { m = $4 } END { print m + 0 }' "$G/pov.txt")
+$ZAP bolt tests/anim/tiny.zap --frame 3 -o "$G/bolt.inc" && glow Declare=Bolt=1 && after=$(centre)
+main3=$($ZAP timeline tests/anim/tiny.zap | awk '$1 == 3 { print $2 }')
+if awk -v b="${before:-1}" -v a="${after:-0}" -v m="$main3" 'BEGIN { exit !(b == 0 && a > 0 && (a / (0.5 * m) - 1) ^ 2 < 1e-4) }'; then
+	ok "the struck glow is dark before the contact and follows the main channel after ($after = 0.5 x $main3)"
+else
+	bad "the struck glow is dark before the contact and follows the main channel after" \
+		"before $before, after $after, main $main3; $(tail -5 "$G/pov.log")"
+fi
+
 echo "# animation: frames through make"
 A=$T/anim
 mkdir -p "$A"
@@ -362,8 +441,9 @@ else
 	bad "a failing frame stops make with POV-Ray's message and names the scene and frame" "exit $st: $(tail -8 "$A/broken.log")"
 fi
 # Interrupted in the middle of a frame: what is left counts as done only
-# if it is whole, and the next run renders the rest.
-setsid ${MAKE:-make} --no-print-directory anim SCENE=tiny ANIM_POV=tests/anim/tiny.pov ANIM_SPEC="$A/tiny.zap" \
+# if it is whole, and the next run renders the rest. (A background job of a
+# shell without job control starts with SIGINT ignored: env restores it.)
+setsid env --default-signal=INT ${MAKE:-make} --no-print-directory anim SCENE=tiny ANIM_POV=tests/anim/tiny.pov ANIM_SPEC="$A/tiny.zap" \
 	ANIM_DIR="$A/int" ANIM_WIDTH=80 ANIM_HEIGHT=60 -j1 >"$A/int.log" 2>&1 &
 pid=$!
 i=0

@@ -13,6 +13,7 @@
 #include "../gen/anim.h"
 #include "../gen/bolt.h"
 #include "../gen/light.h"
+#include "../gen/model.h"
 #include "../gen/ref.h"
 #include "../gen/rng.h"
 #include "../gen/shade.h"
@@ -604,6 +605,59 @@ test_frames(void)
 	bolt_free(&b);
 }
 
+/* Implicit models: the falloff at known points, an ellipsoid's matrix
+ * mapping its axes' ends onto the unit sphere, and each primitive's largest
+ * value along a ray equal to a brute-force search along it. */
+static void
+test_model(void)
+{
+	Model m;
+	Rng r;
+	double worst = 0;
+	int i, k, s;
+
+	if (model_parse(&m, "unit", "MODEL(SPHERE(centre = POINT{1, 2, 3}, radius = 2, strength = 0.8),"
+	                " ELLIPSOID(centre = POINT{0, 1, 0}, radii = VECTOR{3, 1, 0.5}, rotate = VECTOR{20, 35, -50}),"
+	                " CYLINDER(start = POINT{-1, 0, 0}, end = POINT{2, 1, 1}, radius = 0.7, strength = -1.5))") != 0) {
+		check(0, "model_parse", "failed");
+		return;
+	}
+	check(m.prim[0].strength == 0.8 && prim_field(&m.prim[0], vec(1, 2, 3)) == 0.8 &&
+	      fabs(prim_field(&m.prim[0], vec(2, 2, 3)) - 0.8 * 0.5625) < 1e-12 &&
+	      prim_field(&m.prim[0], vec(3, 2, 3)) == 0 && m.threshold == 0.5 && m.shells == 24,
+	      "sphere field s (1 - (r/R)^2)^2: s at the centre, 0.5625 s at R/2, 0 at R; defaults k 0.5, 24 shells", "");
+	{
+		/* the ends of the rotated axes, p = q m + c for q = +-e_i */
+		double far = 0;
+		for (i = 0; i < 3; i++) {
+			Vec axis = vec(m.prim[1].m[i][0], m.prim[1].m[i][1], m.prim[1].m[i][2]);
+			Vec c = m.prim[1].centre;
+			far = fmax(far, fabs(prim_field(&m.prim[1], vec_add(c, vec_scale(axis, 0.999999)))));
+			far = fmax(far, fabs(prim_field(&m.prim[1], vec_sub(c, vec_scale(axis, 0.5))) - 0.5625));
+		}
+		check(far < 1e-5, "ellipsoid: its field is 0 at the ends of its axes and 0.5625 halfway", "%g", far);
+	}
+	rng_init(&r, 7, 1);
+	for (k = 0; k < 300; k++) {
+		Vec o = vec(rng_range(&r, -6, 6), rng_range(&r, -6, 6), rng_range(&r, -6, 6));
+		Vec d = vec_unit(vec_sub(vec(rng_range(&r, -1, 2), rng_range(&r, 0, 2), rng_range(&r, -1, 1)), o));
+		for (i = 0; i < m.n; i++) {
+			double best = -HUGE_VAL, got = prim_ray_max(&m.prim[i], o, d);
+			for (s = 0; s <= 40000; s++) {
+				double v = prim_field(&m.prim[i], vec_add(o, vec_scale(d, s * 20.0 / 40000)));
+				best = fmax(best, m.prim[i].strength > 0 ? v : -v);
+			}
+			best = m.prim[i].strength > 0 ? best : -best;
+			/* negative: the paper's v_i is still the value at the
+			 * closest point, the most negative one */
+			worst = fmax(worst, fabs(got - best));
+		}
+	}
+	check(worst < 1e-4, "each primitive's value at the ray's closest point is its extreme along the ray",
+	      "worst %g", worst);
+	model_free(&m);
+}
+
 int
 main(void)
 {
@@ -619,6 +673,7 @@ main(void)
 	test_lights();
 	test_curves();
 	test_frames();
+	test_model();
 	test_abel_tables();
 	test_reference_segment();
 	test_sections();

@@ -1,0 +1,70 @@
+/*
+** The lexer and values the text formats share (the lightning spec, the
+** implicit models): tokens with line and column, "--" comments, values
+** written as numbers, words or CTOR{n, ...}, and fields with ranges.
+*/
+#ifndef ZAP_LEX_H
+#define ZAP_LEX_H
+
+#include <math.h>
+#include <stddef.h>
+
+enum { TK_EOF, TK_IDENT, TK_NUM, TK_PUNCT, TK_BAD };
+
+typedef struct {
+	int kind;
+	const char *p;       /* start in the text */
+	int len;
+	int line, col;
+	double num;
+} Token;
+
+typedef struct {
+	const char *file;
+	const char *p;       /* next character */
+	int line, col;
+	Token tok;           /* current token */
+} Lexer;
+
+/* A value as written: up to three numbers and where each one stood. */
+typedef struct {
+	const char *ctor;    /* constructor name, NULL for a bare number or word */
+	double v[3];
+	Token num[3];        /* each number as written, for messages */
+	int n;
+	Token word;
+} Value;
+
+enum { T_POINT, T_VECTOR, T_COLOUR, T_NORMAL, T_UNIFORM, T_DISC, T_REAL, T_INT, T_WORD };
+enum { LO_OPEN = 1, HI_OPEN = 2 };
+
+typedef struct {
+	const char *name;
+	int type;
+	size_t off;
+	double lo, hi;
+	int open;
+	const char *what;    /* for --help */
+	const char *const *words;  /* T_WORD: the words, NULL-terminated */
+} Field;
+
+#define INF HUGE_VAL
+
+extern const char *const lex_ctor_names[];
+
+/* "zap: file:line:col: fmt" */
+void lex_error(const Lexer *lx, int line, int col, const char *fmt, ...);
+/* The token as written, quoted, for "found ..." (a static buffer). */
+const char *lex_found(const Token *t);
+void lex_next(Lexer *lx);
+int lex_is_punct(const Token *t, int c);
+int lex_is_word(const Token *t, const char *w);
+/* Skip the punctuation c, or say what was expected; -1 on error. */
+int lex_expect_punct(Lexer *lx, int c, const char *what);
+int lex_number(Lexer *lx, Value *v, const char *what);
+/* A value of f's type; lex_store checks its range and stores it at
+ * base + f->off. Both -1 after printing the error. */
+int lex_value(Lexer *lx, const Field *f, Value *v);
+int lex_store(Lexer *lx, const Field *f, const Value *v, void *base);
+
+#endif

@@ -1,0 +1,5 @@
+-- Figure 6: the Figure 4 bolt aimed at the roof of the coach of
+-- scenes/coach.soft (scenes/figure6.pov); every other field is Figure 4's.
+LIGHTNING(
+  target = POINT{835, 1059.3, 3800},
+)
