@@ -185,14 +185,14 @@ parse_option(Args *a, const char *opt, const char *val)
 	return 0;
 }
 
+/* zap render's image (freed here; NULL when rendering ran out of memory)
+ * and, with --pov-camera, the camera. */
 static int
-write_render(const Args *a, const Bolt *bolt, const Spec *spec)
+write_image(const Args *a, float *img)
 {
 	Out out;
-	float *img;
 	int rc;
 
-	img = ref_render(bolt, spec, &a->cam, &a->ref);
 	if (!img) {
 		warnf("out of memory rendering %dx%d", a->cam.width, a->cam.height);
 		return ZAP_EIO;
@@ -214,6 +214,12 @@ write_render(const Args *a, const Bolt *bolt, const Spec *spec)
 }
 
 static int
+write_render(const Args *a, const Bolt *bolt, const Spec *spec)
+{
+	return write_image(a, ref_render(bolt, spec, &a->cam, &a->ref));
+}
+
+static int
 is_soft(const char *path)
 {
 	size_t n = strlen(path);
@@ -232,22 +238,7 @@ run_model(Args *a)
 	if (rc != ZAP_OK)
 		return rc;
 	if (!strcmp(a->cmd, "render")) {
-		float *img = ref_render_model(&m, &a->cam);
-		if (!img) {
-			model_free(&m);
-			warnf("out of memory rendering %dx%d", a->cam.width, a->cam.height);
-			return ZAP_EIO;
-		}
-		rc = out_open(&out, a->out);
-		if (rc == ZAP_OK) {
-			ref_write_pfm(out.f, img, a->cam.width, a->cam.height);
-			rc = out_close(&out);
-		}
-		free(img);
-		if (rc == ZAP_OK && a->pov_camera && (rc = out_open(&out, a->pov_camera)) == ZAP_OK) {
-			ref_write_pov_camera(out.f, &a->cam);
-			rc = out_close(&out);
-		}
+		rc = write_image(a, ref_render_model(&m, &a->cam));
 		model_free(&m);
 		return rc;
 	}

@@ -350,18 +350,11 @@ int
 model_load(Model *m, const char *path)
 {
 	char *text;
-	size_t len;
 	int rc;
 
 	memset(m, 0, sizeof *m);
-	rc = read_file(path, MAX_MODEL_BYTES, &text, &len);
-	if (rc != ZAP_OK)
+	if ((rc = read_text(path, MAX_MODEL_BYTES, &text)) != ZAP_OK)
 		return rc;
-	if (strlen(text) != len) {
-		locf(path, 0, 0, "expected a text file, found a NUL byte at offset %zu", strlen(text));
-		free(text);
-		return ZAP_EINPUT;
-	}
 	rc = model_parse(m, path, text);
 	free(text);
 	return rc;

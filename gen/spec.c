@@ -263,17 +263,10 @@ int
 spec_load(Spec *s, const char *path)
 {
 	char *text;
-	size_t len;
-	int rc;
+	int rc = read_text(path, MAX_SPEC_BYTES, &text);
 
-	rc = read_file(path, MAX_SPEC_BYTES, &text, &len);
 	if (rc != ZAP_OK)
 		return rc;
-	if (strlen(text) != len) {
-		locf(path, 0, 0, "expected a text file, found a NUL byte at offset %zu", strlen(text));
-		free(text);
-		return ZAP_EINPUT;
-	}
 	rc = spec_parse(s, path, text);
 	free(text);
 	return rc;

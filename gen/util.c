@@ -53,7 +53,7 @@ locf(const char *file, int line, int col, const char *fmt, ...)
 }
 
 int
-read_file(const char *path, size_t max, char **text, size_t *len)
+read_text(const char *path, size_t max, char **text)
 {
 	FILE *f = fopen(path, "rb");
 	char *buf;
@@ -83,8 +83,12 @@ read_file(const char *path, size_t max, char **text, size_t *len)
 		return ZAP_EINPUT;
 	}
 	buf[n] = '\0';
+	if (strlen(buf) != n) {
+		locf(path, 0, 0, "expected a text file, found a NUL byte at offset %zu", strlen(buf));
+		free(buf);
+		return ZAP_EINPUT;
+	}
 	*text = buf;
-	*len = n;
 	return ZAP_OK;
 }
 

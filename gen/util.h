@@ -15,7 +15,9 @@ void warnf(const char *fmt, ...);
 void locf(const char *file, int line, int col, const char *fmt, ...);
 void vlocf(const char *file, int line, int col, const char *fmt, va_list ap);
 
-int read_file(const char *path, size_t max, char **text, size_t *len);
+/* The whole file as a NUL-terminated string; a NUL byte in it, or more
+ * than max bytes, is bad input. */
+int read_text(const char *path, size_t max, char **text);
 
 /* Output that appears whole or not at all: out_open writes to a temporary
  * file beside path ("-" is standard output), out_close renames it into
