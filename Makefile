@@ -26,7 +26,7 @@ SEEDS = 1 2 3 4 5 6 7 8
 
 .DELETE_ON_ERROR:
 .SECONDARY:
-.PHONY: all deps deps-fuzz fuzz test goldens figure2 figure5 figure6 figure7 figure8 strike negative pictures install bench clean \
+.PHONY: all deps deps-test deps-fuzz fuzz fuzz-spec fuzz-model test goldens figure2 figure5 figure6 figure7 figure8 strike negative pictures install bench clean \
 	anim anim-includes
 
 all: build/default.$(FORMAT)
@@ -47,6 +47,17 @@ deps:
 	export DEBIAN_FRONTEND=noninteractive; \
 	apt-get install -y --no-install-recommends $$missing || \
 	{ apt-get update && apt-get install -y --no-install-recommends $$missing; }
+
+# need COMMAND,PACKAGE: a tool only some targets use, installed as root
+# when missing; otherwise the exact command to run is printed.
+need = command -v $(1) >/dev/null 2>&1 && exit 0; \
+	if [ "$$(id -u)" != 0 ]; then echo "zap: missing $(1); run: sudo apt-get install -y $(2)"; exit 1; fi; \
+	echo "zap: installing $(2)"; \
+	DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $(2)
+
+# make test also runs one generation under valgrind's memcheck.
+deps-test: deps
+	@$(call need,valgrind,valgrind)
 
 build/zap: gen/main.c $(SRC) $(HDR) | deps
 	@mkdir -p build
@@ -232,7 +243,7 @@ pictures: $(PICTURES:%=build/%.png) build/figure7.png build/negative.png
 	cp build/anim/figure6/sheet.png scenes/pictures/anim-figure6.png
 	cp build/anim/figure6/figure6.gif scenes/pictures/anim-figure6.gif
 
-test: build/zap build/O0/zap build/asan/zap build/unit build/asan/unit build/imgcmp
+test: build/zap build/O0/zap build/asan/zap build/unit build/asan/unit build/imgcmp | deps-test
 	sh tests/run.sh
 
 # Rewrite the golden files from the current build; review them (git diff,
@@ -246,37 +257,38 @@ goldens: build/zap
 FUZZ_TIME  = 180
 FUZZ_CC    = clang
 FUZZFLAGS  = -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
-FUZZ_LIB   = gen/spec.c gen/lex.c gen/util.c gen/model.c
+FUZZ_LIB   = $(LIB) gen/pov.c
 SEEDS_spec = tests/spec/*.zap scenes/*.zap tests/anim/*.zap tests/light/*.zap tests/shade/*.zap
 SEEDS_model = tests/model/*.soft tests/glow/*.soft scenes/*.soft
 
 deps-fuzz:
-	@command -v $(FUZZ_CC) >/dev/null 2>&1 && exit 0; \
-	if [ "$$(id -u)" != 0 ]; then echo "zap: missing clang; run: sudo apt-get install -y clang"; exit 1; fi; \
-	DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends clang
+	@$(call need,$(FUZZ_CC),clang)
 
-build/fuzz/%: tests/fuzz/%.c $(FUZZ_LIB) $(HDR) | deps-fuzz
+build/fuzz/%: tests/fuzz/%.c tests/fuzz/fuzz.h $(FUZZ_LIB) $(HDR) | deps-fuzz
 	@mkdir -p build/fuzz
 	$(FUZZ_CC) $(FUZZFLAGS) -o $@ $< $(FUZZ_LIB) -lm
 
-fuzz: build/fuzz/spec build/fuzz/model
-	@for t in spec model; do \
-		mkdir -p build/fuzz/$$t-corpus; \
-		case $$t in spec) seeds="$(SEEDS_spec)";; model) seeds="$(SEEDS_model)";; esac; \
-		cp $$seeds build/fuzz/$$t-corpus/; \
-		echo "zap: fuzzing the $$t parser for $(FUZZ_TIME) s"; \
-		build/fuzz/$$t -max_total_time=$(FUZZ_TIME) -close_fd_mask=2 -print_final_stats=1 \
-			-artifact_prefix=build/fuzz/$$t- build/fuzz/$$t-corpus >build/fuzz/$$t.log 2>&1 || \
-			{ tail -40 build/fuzz/$$t.log; echo "zap: the $$t fuzzer found a failure (build/fuzz/$$t-*)"; exit 1; }; \
-		grep -E '^stat::number_of_executed_units|^#[0-9]+.*DONE' build/fuzz/$$t.log | tail -2; \
-	done
+fuzz: fuzz-spec fuzz-model
+
+fuzz-spec fuzz-model: fuzz-%: build/fuzz/%
+	@mkdir -p build/fuzz/$*-corpus
+	@cp $(SEEDS_$*) build/fuzz/$*-corpus/
+	@echo "zap: fuzzing the $* parser for $(FUZZ_TIME) s"
+	@build/fuzz/$* -max_total_time=$(FUZZ_TIME) -close_fd_mask=2 -print_final_stats=1 \
+		-artifact_prefix=build/fuzz/$*- build/fuzz/$*-corpus >build/fuzz/$*.log 2>&1 || \
+		{ tail -40 build/fuzz/$*.log; echo "zap: the $* fuzzer found a failure (build/fuzz/$*-*)"; exit 1; }
+	@echo "zap: $* fuzzer: $$(grep -E '^#[0-9]+.*DONE' build/fuzz/$*.log | tail -1)"
 
 install: build/zap
 	mkdir -p $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/zap
 	cp build/zap $(DESTDIR)$(PREFIX)/bin/zap
 	cp $(TEMPLATES) $(DESTDIR)$(PREFIX)/share/zap/
 
-bench: build/zap build/imgcmp
+build/peak: tests/bench/peak.c | deps
+	@mkdir -p build
+	$(CC) $(CFLAGS) -o $@ tests/bench/peak.c
+
+bench: build/zap build/imgcmp build/peak
 	sh tests/bench.sh
 
 clean:

@@ -105,24 +105,61 @@ anim_frame(const Bolt *full, const Spec *s, int f, Bolt *out)
 	return 0;
 }
 
-void
+/* The frame from which segment i shows: reached frames are the f >= it. */
+static int
+first_frame(const Bolt *b, const Spec *s, int i)
+{
+	double last = b->seg[b->chan[0].count - 1].age;
+	int f = (int)ceil((b->seg[i].age + 1) * s->leader_frames / (last + 1));
+
+	f = f < 1 ? 1 : f;
+	while (f > 1 && anim_reached(b, s, i, f - 1))
+		f--;
+	while (!anim_reached(b, s, i, f))
+		f++;
+	return f;
+}
+
+/* One pass over the segments, bucketing each by the frame it first shows,
+ * then one over the frames: time linear in segments plus frames. */
+int
 anim_timeline(FILE *f, const Bolt *b, const Spec *s)
 {
-	int fr, i;
+	int nf = (int)s->frames, fr, i, n = 0;
+	double *lm = calloc((size_t)nf + 2, sizeof *lm), *lb = calloc((size_t)nf + 2, sizeof *lb);
+	int *cnt = calloc((size_t)nf + 2, sizeof *cnt);
+	double sum_main = 0, sum_branch = 0;
 
+	if (!lm || !lb || !cnt) {
+		free(lm);
+		free(lb);
+		free(cnt);
+		return -1;
+	}
+	for (i = 0; i < b->nseg; i++) {
+		const Segment *g = &b->seg[i];
+		int k = first_frame(b, s, i);
+		double l = g->life * vec_len(vec_sub(g->b, g->a));
+		if (k > nf)
+			k = nf + 1;
+		cnt[k]++;
+		if (g->level == 0)
+			lm[k] += l;
+		else
+			lb[k] += l;
+	}
 	fprintf(f, "# contact_frame %.0f stroke_period %d strokes %.0f fps %g\n", s->leader_frames,
 	        anim_period(s), s->strokes, s->fps);
 	fprintf(f, "# frame main branch segments light\n");
-	for (fr = 1; fr <= (int)s->frames; fr++) {
-		double main = anim_main(s, fr), branch = anim_branch(s, fr), light = 0;
-		int n = 0;
-		for (i = 0; i < b->nseg; i++) {
-			const Segment *g = &b->seg[i];
-			if (!anim_reached(b, s, i, fr))
-				continue;
-			n++;
-			light += g->life * vec_len(vec_sub(g->b, g->a)) * (g->level == 0 ? main : branch);
-		}
-		fprintf(f, "%d %.6f %.6f %d %.6f\n", fr, main, branch, n, light);
+	for (fr = 1; fr <= nf; fr++) {
+		double main = anim_main(s, fr), branch = anim_branch(s, fr);
+		n += cnt[fr];
+		sum_main += lm[fr];
+		sum_branch += lb[fr];
+		fprintf(f, "%d %.6f %.6f %d %.6f\n", fr, main, branch, n, sum_main * main + sum_branch * branch);
 	}
+	free(lm);
+	free(lb);
+	free(cnt);
+	return 0;
 }

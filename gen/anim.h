@@ -33,6 +33,6 @@ int anim_frame(const Bolt *full, const Spec *s, int f, Bolt *out);
 
 /* zap timeline: one line per frame with the intensities, the reached
  * segments and the bolt's total light sum l |S| bright. */
-void anim_timeline(FILE *f, const Bolt *b, const Spec *s);
+int anim_timeline(FILE *f, const Bolt *b, const Spec *s);
 
 #endif

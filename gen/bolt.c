@@ -25,8 +25,9 @@ typedef struct {
 	int failed;        /* 0, or the exit code */
 } Grow;
 
+/* Room for need items, doubling, but never past most (> 0). */
 static int
-grow_array(void **p, int *cap, int need, size_t size)
+grow_array(void **p, int *cap, int need, int most, size_t size)
 {
 	void *np;
 	int nc;
@@ -35,7 +36,8 @@ grow_array(void **p, int *cap, int need, size_t size)
 		return 0;
 	nc = *cap ? *cap : 256;
 	while (nc < need)
-		nc *= 2;
+		nc = nc > most / 2 ? most : nc * 2;
+	nc = nc < need ? need : nc;
 	np = realloc(*p, (size_t)nc * size);
 	if (!np)
 		return -1;
@@ -95,14 +97,23 @@ twist(Rng *r, const Spec *s, Vec dir)
 	return vec_add(vec_scale(d1, cos(a2)), vec_scale(v, sin(a2)));
 }
 
+/* level: the branch level growing, 0 for the main channel */
 static int
-limit_reached(Grow *g)
+limit_reached(Grow *g, int level)
 {
-	if (g->b->nseg < g->s->max_segments)
+	const Spec *s = g->s;
+
+	if (g->b->nseg < s->max_segments)
 		return 0;
-	locf(g->s->file, 0, 0,
-	     "expected at most max_segments = %.0f segments, found more: raise max_segments or segment_length",
-	     g->s->max_segments);
+	if (level == 0)
+		locf(s->file, s->limit_line, s->limit_col,
+		     "expected a main channel within max_segments = %.0f, found it longer: "
+		     "raise segment_length or max_segments, or lower twist", s->max_segments);
+	else
+		locf(s->file, s->limit_line, s->limit_col,
+		     "expected at most max_segments = %.0f segments, found more at branch level %d: "
+		     "lower branch_probability, branch_growth or max_depth, or raise max_segments",
+		     s->max_segments, level);
 	g->failed = ZAP_EINPUT;
 	return 1;
 }
@@ -116,7 +127,7 @@ add_segment(Grow *g, Segment *proto, Vec a, Vec dir, double len, double floor_y)
 	Segment *sg;
 	int hit = 0;
 
-	if (grow_array((void **)&b->seg, &b->capseg, b->nseg + 1, sizeof *b->seg) < 0) {
+	if (grow_array((void **)&b->seg, &b->capseg, b->nseg + 1, (int)g->s->max_segments, sizeof *b->seg) < 0) {
 		warnf("out of memory at %d segments", b->nseg);
 		g->failed = ZAP_EIO;
 		return -1;
@@ -140,7 +151,7 @@ new_channel(Grow *g, Vec dir, int parent, double angle)
 	Bolt *b = g->b;
 	Channel *c;
 
-	if (grow_array((void **)&b->chan, &b->capchan, b->nchan + 1, sizeof *b->chan) < 0) {
+	if (grow_array((void **)&b->chan, &b->capchan, b->nchan + 1, (int)g->s->max_segments, sizeof *b->chan) < 0) {
 		warnf("out of memory at %d channels", b->nchan);
 		g->failed = ZAP_EIO;
 		return -1;
@@ -157,7 +168,7 @@ new_channel(Grow *g, Vec dir, int parent, double angle)
 static void
 queue_branch(Grow *g, int parent, int level)
 {
-	if (grow_array((void **)&g->q, &g->capq, g->nq + 1, sizeof *g->q) < 0) {
+	if (grow_array((void **)&g->q, &g->capq, g->nq + 1, (int)g->s->max_segments, sizeof *g->q) < 0) {
 		warnf("out of memory queueing branches");
 		g->failed = ZAP_EIO;
 		return;
@@ -188,7 +199,7 @@ grow_main(Grow *g)
 	while (!hit) {
 		double len = rng_range(&r, s->segment_length.lo, s->segment_length.hi);
 
-		if (limit_reached(g))
+		if (limit_reached(g, 0))
 			return;
 		if (proto.pos > 0)
 			d = twist(&r, s, dir);
@@ -315,7 +326,7 @@ grow_branch(Grow *g, const Pending *pd)
 	for (j = 0; j < count && !hit; j++) {
 		double len = rng_range(&r, s->segment_length.lo, s->segment_length.hi);
 
-		if (limit_reached(g))
+		if (limit_reached(g, pd->level))
 			return;
 		d = j == 0 ? dir : twist(&r, s, dir);
 		if (j > 0) {
@@ -392,6 +403,45 @@ bolt_grow(Bolt *b, const Spec *s)
 		aim(b, s);
 	bolt_bounds(b);
 	return ZAP_OK;
+}
+
+/* Cut every segment into n equal pieces: the same bolt, n times the
+ * segments, for make bench's scaling. Piece k of segment i is i n + k; it
+ * keeps i's width, life and level, and ages and positions count pieces. */
+int
+bolt_split(Bolt *b, int n)
+{
+	Segment *seg;
+	int i, k;
+
+	if (n <= 1)
+		return 0;
+	seg = malloc((size_t)b->nseg * (size_t)n * sizeof *seg);
+	if (!seg)
+		return -1;
+	for (i = 0; i < b->nseg; i++) {
+		const Segment *g = &b->seg[i];
+		for (k = 0; k < n; k++) {
+			Segment *p = &seg[i * n + k];
+			*p = *g;
+			p->a = vec_add(g->a, vec_scale(vec_sub(g->b, g->a), (double)k / n));
+			p->b = k == n - 1 ? g->b : vec_add(g->a, vec_scale(vec_sub(g->b, g->a), (double)(k + 1) / n));
+			p->parent = k > 0 ? i * n + k - 1 : g->parent >= 0 ? g->parent * n + n - 1 : -1;
+			p->pos = g->pos * n + k;
+			p->age = g->age * n + k;
+		}
+	}
+	for (i = 0; i < b->nchan; i++) {
+		Channel *c = &b->chan[i];
+		c->first *= n;
+		c->count *= n;
+		c->parent = c->parent >= 0 ? c->parent * n + n - 1 : -1;
+	}
+	free(b->seg);
+	b->seg = seg;
+	b->nseg *= n;
+	b->capseg = b->nseg;
+	return 0;
 }
 
 void

@@ -40,6 +40,7 @@ typedef struct {
 
 int bolt_grow(Bolt *b, const Spec *s);
 void bolt_free(Bolt *b);
+int bolt_split(Bolt *b, int n);
 double bolt_branch_p(const Spec *s, double y);
 void bolt_frame(Vec d, Vec *u, Vec *v);
 void bolt_bounds(Bolt *b);

@@ -164,22 +164,36 @@ lex_expect_punct(Lexer *lx, int c, const char *what)
 	return 0;
 }
 
-int
-lex_number(Lexer *lx, Value *v, const char *what)
+/* A number for field f, "what" describing it: "a number", "an integer". */
+static int
+lex_number(Lexer *lx, const Field *f, Value *v, const char *what)
 {
 	Token *t = &lx->tok;
 
 	if (t->kind != TK_NUM) {
 		if (t->kind == TK_BAD && t->len > 1)
-			lex_error(lx, t->line, t->col, "expected %s, found %s (out of range for a double)",
-			         what, lex_found(t));
+			lex_error(lx, t->line, t->col, "expected %s for %s, found %s (out of range for a double)",
+			         what, f->name, lex_found(t));
 		else
-			lex_error(lx, t->line, t->col, "expected %s, found %s", what, lex_found(t));
+			lex_error(lx, t->line, t->col, "expected %s for %s, found %s", what, f->name, lex_found(t));
 		return -1;
 	}
 	v->v[v->n] = t->num;
 	v->num[v->n] = *t;
 	v->n++;
+	lex_next(lx);
+	return 0;
+}
+
+/* Skip c inside f's value, or say what was expected for f. */
+static int
+expect_in(Lexer *lx, const Field *f, int c, const char *what)
+{
+	if (!lex_is_punct(&lx->tok, c)) {
+		lex_error(lx, lx->tok.line, lx->tok.col, "expected %s for %s, found %s", what, f->name,
+		         lex_found(&lx->tok));
+		return -1;
+	}
 	lex_next(lx);
 	return 0;
 }
@@ -213,7 +227,7 @@ lex_value(Lexer *lx, const Field *f, Value *v)
 
 	memset(v, 0, sizeof *v);
 	if (f->type == T_REAL || f->type == T_INT)
-		return lex_number(lx, v, what);
+		return lex_number(lx, f, v, what);
 	if (f->type == T_WORD) {
 		if (lx->tok.kind != TK_IDENT) {
 			lex_error(lx, lx->tok.line, lx->tok.col, "expected %s %s, found %s", f->name, f->what,
@@ -225,22 +239,23 @@ lex_value(Lexer *lx, const Field *f, Value *v)
 		return 0;
 	}
 	if (!ctor_matches(f->type, &lx->tok)) {
-		lex_error(lx, lx->tok.line, lx->tok.col, "expected %s, found %s", what, lex_found(&lx->tok));
+		lex_error(lx, lx->tok.line, lx->tok.col, "expected %s for %s, found %s", what, f->name,
+		         lex_found(&lx->tok));
 		return -1;
 	}
 	v->ctor = what;
 	lex_next(lx);
-	if (lex_expect_punct(lx, '{', "'{'") < 0)
+	if (expect_in(lx, f, '{', "'{'") < 0)
 		return -1;
 	k = ctor_arity(f->type);
 	for (i = 0; i < k; i++) {
-		if (i > 0 && lex_expect_punct(lx, ',', i == 1 && k == 3 ? "',' and two more numbers"
-		                                  : "',' and one more number") < 0)
+		if (i > 0 && expect_in(lx, f, ',', i == 1 && k == 3 ? "',' and two more numbers"
+		                                   : "',' and one more number") < 0)
 			return -1;
-		if (lex_number(lx, v, "a number") < 0)
+		if (lex_number(lx, f, v, "a number") < 0)
 			return -1;
 	}
-	return lex_expect_punct(lx, '}', "'}'");
+	return expect_in(lx, f, '}', "'}'");
 }
 
 static const char *
@@ -287,6 +302,12 @@ lex_store(Lexer *lx, const Field *f, const Value *v, void *base)
 		if (!in_bounds(f, v->v[i])) {
 			lex_error(lx, t->line, t->col, "expected %s%s %s, found %.*s", f->name,
 			         v->n > 1 ? " values" : "", bounds(f), t->len, t->p);
+			return -1;
+		}
+		if (f->type != T_INT && f->type != T_DISC && v->v[i] != 0 &&
+		    !(fabs(v->v[i]) >= LEX_TINY && fabs(v->v[i]) <= LEX_BIG)) {
+			lex_error(lx, t->line, t->col, "expected %s%s of magnitude 0 or %g to %g, found %.*s",
+			         f->name, v->n > 1 ? " values" : "", LEX_TINY, LEX_BIG, t->len, t->p);
 			return -1;
 		}
 		if ((f->type == T_INT || f->type == T_DISC) && v->v[i] != floor(v->v[i])) {

@@ -49,6 +49,11 @@ typedef struct {
 } Field;
 
 #define INF HUGE_VAL
+/* A real number other than 0 is accepted only between these magnitudes, so
+ * that no product, square or reciprocal zap forms overflows or underflows;
+ * a field's own range may be narrower. */
+#define LEX_TINY 1e-9
+#define LEX_BIG 1e9
 
 extern const char *const lex_ctor_names[];
 
@@ -61,7 +66,6 @@ int lex_is_punct(const Token *t, int c);
 int lex_is_word(const Token *t, const char *w);
 /* Skip the punctuation c, or say what was expected; -1 on error. */
 int lex_expect_punct(Lexer *lx, int c, const char *what);
-int lex_number(Lexer *lx, Value *v, const char *what);
 /* A value of f's type; lex_store checks its range and stores it at
  * base + f->off. Both -1 after printing the error. */
 int lex_value(Lexer *lx, const Field *f, Value *v);

@@ -7,6 +7,7 @@
 
 #include "anim.h"
 #include "bolt.h"
+#include "lex.h"
 #include "model.h"
 #include "pov.h"
 #include "ref.h"
@@ -15,12 +16,12 @@
 #include "util.h"
 
 static const char usage[] =
-	"usage: zap bolt SPEC [-o FILE.inc] [--seed N] [--prefix NAME] [--frame N]\n"
+	"usage: zap bolt SPEC [-o FILE.inc] [--seed N] [--prefix NAME] [--frame N] [--split N]\n"
 	"       zap stats SPEC [--seed N] [--json]\n"
 	"       zap timeline SPEC [--seed N]\n"
 	"       zap model MODEL.soft [-o FILE.inc] [--prefix NAME] [--bolt NAME]\n"
-	"       zap render SPEC -o FILE.pfm [--seed N] [camera options] [--no-glow]\n"
-	"                  [--no-channel] [--glow-colour R,G,B] [--pov-camera FILE]\n"
+	"       zap render SPEC -o FILE.pfm [--seed N] [--split N] [camera options]\n"
+	"                  [--no-glow] [--no-channel] [--glow-colour R,G,B] [--pov-camera FILE]\n"
 	"       zap --help | --version\n";
 
 static void
@@ -31,6 +32,7 @@ help(void)
 	      "  bolt    grow the bolt SPEC describes and write a POV-Ray include\n"
 	      "          (-o - or no -o: standard output; the file appears whole or not at all)\n"
 	      "          --frame N: frame N of the animation (1 .. the spec's frames)\n"
+	      "          --split N: cut every segment into N (the same bolt, N times the segments)\n"
 	      "  stats   print segment counts, angles and branch heights of the bolt\n"
 	      "  timeline  per frame: main and branch intensity, segments reached, light\n"
 	      "  model   read an implicit model (.soft) and write its blob and glow include\n"
@@ -88,7 +90,7 @@ parse_vec(const char *arg, Vec *v)
 	for (i = 0; i < 3; i++) {
 		errno = 0;
 		c[i] = strtod(arg, &end);
-		if (end == arg || errno || !isfinite(c[i]) || *end != (i < 2 ? ',' : '\0'))
+		if (end == arg || errno || !(fabs(c[i]) <= LEX_BIG) || *end != (i < 2 ? ',' : '\0'))
 			return -1;
 		arg = end + 1;
 	}
@@ -113,7 +115,7 @@ parse_size(const char *arg, int *n)
 typedef struct {
 	const char *cmd, *spec, *out, *prefix, *pov_camera, *bolt_prefix;
 	double seed, frame;
-	int json;
+	int json, split;
 	Camera cam;
 	int right_given;
 	RefOptions ref;
@@ -134,6 +136,11 @@ parse_option(Args *a, const char *opt, const char *val)
 	if (!strcmp(opt, "--frame") && bolt) {
 		if (parse_seed(val, &a->frame) < 0 || a->frame < 1)
 			return usage_error("expected --frame as a frame number from 1, found '%s'", val);
+		return 0;
+	}
+	if (!strcmp(opt, "--split") && (bolt || render)) {
+		if (parse_size(val, &a->split) < 0 || a->split > 1000)
+			return usage_error("expected --split as a count from 1 to 1000, found '%s'", val);
 		return 0;
 	}
 	if (!strcmp(opt, "--bolt") && model) {
@@ -181,7 +188,7 @@ parse_option(Args *a, const char *opt, const char *val)
 	else
 		return usage_error("unknown option '%s'", opt);
 	if (parse_vec(val, v) < 0)
-		return usage_error("expected X,Y,Z (three numbers), found '%s'", val);
+		return usage_error("expected X,Y,Z (three numbers of magnitude at most 1e9), found '%s'", val);
 	return 0;
 }
 
@@ -328,9 +335,25 @@ main(int argc, char **argv)
 	rc = bolt_grow(&bolt, &spec);
 	if (rc != ZAP_OK)
 		return rc;
-	if (!strcmp(a.cmd, "timeline")) {
-		anim_timeline(stdout, &bolt, &spec);
+	if (a.split > 1 && (double)bolt.nseg * a.split > spec.max_segments) {
+		char buf[160];
+		snprintf(buf, sizeof buf, "expected --split to give at most max_segments = %.0f segments, found %d x %d",
+		         spec.max_segments, bolt.nseg, a.split);
 		bolt_free(&bolt);
+		return usage_error("%s", buf);
+	}
+	if (a.split > 1 && bolt_split(&bolt, a.split) < 0) {
+		warnf("out of memory splitting %d segments %d ways", bolt.nseg, a.split);
+		bolt_free(&bolt);
+		return ZAP_EIO;
+	}
+	if (!strcmp(a.cmd, "timeline")) {
+		rc = anim_timeline(stdout, &bolt, &spec);
+		bolt_free(&bolt);
+		if (rc < 0) {
+			warnf("out of memory for the timeline's %.0f frames", spec.frames);
+			return ZAP_EIO;
+		}
 		if (fflush(stdout) != 0) {
 			warnf("cannot write standard output:");
 			return ZAP_EIO;

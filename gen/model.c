@@ -206,7 +206,8 @@ parse_prim(Lexer *lx, Model *m, int kind)
 	int i;
 
 	if (m->n >= MODEL_MAX_PRIMS) {
-		lex_error(lx, lx->tok.line, lx->tok.col, "expected at most %d primitives, found more",
+		lex_error(lx, lx->tok.line, lx->tok.col,
+		          "expected at most %d primitives, found more: split the model into several files",
 		          MODEL_MAX_PRIMS);
 		return -1;
 	}

@@ -145,14 +145,59 @@ spec_channel_colour(const Spec *s)
 	return top > 0 ? vec_scale(c, 4 / top) : vec(4, 4, 4);
 }
 
+static int
+field_index(size_t off)
+{
+	int i = 0;
+
+	while (fields[i].off != off)
+		i++;
+	return i;
+}
+
+/* Before anything grows: the main channel must reach ground zero within
+ * max_segments. Each step of mean length L advances along the line to the
+ * target by L E[cos a1] E[cos a2] (one factor when flat), and E[cos a] =
+ * cos(mean) e^(-sd^2/2) for a normal a. An estimate over twice the limit
+ * is an error, named at the field most likely to blame; one that grows past
+ * the limit anyway stops in bolt_grow. */
+static int
+check_main_length(Lexer *lx, Spec *s, const int *line, const int *col)
+{
+	static const size_t blame[] = {offsetof(Spec, segment_length), offsetof(Spec, twist_mean),
+	                               offsetof(Spec, max_segments), offsetof(Spec, target),
+	                               offsetof(Spec, seed_point), offsetof(Spec, ground)};
+	double len = (s->segment_length.lo + s->segment_length.hi) / 2;
+	double keep = cos(s->twist_mean) * exp(-s->twist_sd * s->twist_sd / 2);
+	double dist = vec_len(vec_sub(s->target, s->seed_point)), need;
+	int i, at = -1;
+
+	keep = s->flat ? keep : keep * keep;
+	need = dist / (len * keep);
+	if (need <= 2 * s->max_segments)
+		return 0;
+	for (i = 0; i < (int)(sizeof blame / sizeof blame[0]) && at < 0; i++)
+		if (line[field_index(blame[i])])
+			at = field_index(blame[i]);
+	lex_error(lx, at < 0 ? s->limit_line : line[at], at < 0 ? s->limit_col : col[at],
+	         "expected a main channel within max_segments = %.0f, found about %.3g segments needed "
+	         "for the %g to ground zero (segment_length %g on average, twist keeping %.3g of each): "
+	         "raise segment_length or max_segments, or lower twist",
+	         s->max_segments, need, dist, len, keep);
+	return -1;
+}
+
 /* Relations between fields, checked once all are known. */
 static int
 check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given)
 {
-	int sp = 0, tg = F_TARGET, lf = 0;
+	int sp = 0, tg = F_TARGET, lf = field_index(offsetof(Spec, leader_frames));
+	int ms = field_index(offsetof(Spec, max_segments));
 
-	while (fields[lf].off != offsetof(Spec, leader_frames))
-		lf++;
+	if (line[ms]) {
+		s->limit_line = line[ms];
+		s->limit_col = col[ms];
+	}
 	if (!line[lf] && s->leader_frames > s->frames)
 		s->leader_frames = s->frames;
 	if (s->leader_frames > s->frames) {
@@ -184,7 +229,7 @@ check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 		         s->ground, s->seed_point.y, s->target.y);
 		return -1;
 	}
-	return 0;
+	return check_main_length(lx, s, line, col);
 }
 
 /* spec := 'LIGHTNING' '(' [item (',' item)* [',']] ')' EOF
@@ -205,6 +250,8 @@ spec_parse(Spec *s, const char *file, const char *text)
 		lex_error(&lx, lx.tok.line, lx.tok.col, "expected LIGHTNING(, found %s", lex_found(&lx.tok));
 		return ZAP_EINPUT;
 	}
+	s->limit_line = lx.tok.line;
+	s->limit_col = lx.tok.col;
 	lex_next(&lx);
 	if (lex_expect_punct(&lx, '(', "'(' after LIGHTNING") < 0)
 		return ZAP_EINPUT;

@@ -48,6 +48,7 @@ typedef struct {
 	double flat;                     /* 1: the bolt lies in the plane z = seed_point.z */
 	int aim;                         /* target given: the main channel ends there */
 	const char *file;                /* for messages */
+	int limit_line, limit_col;       /* max_segments, or LIGHTNING if not given */
 } Spec;
 
 /* Exit codes shared by the whole program. */

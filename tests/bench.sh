@@ -1,71 +1,215 @@
 #!/bin/sh
-# make bench: generation speed and POV-Ray's parse time for generated
-# includes. Measures and prints; never fails the build. Each figure is the
-# median of 3 runs with the spread (min-max) beside it.
+# make bench: how fast zap and its scenes are, beside the alternatives.
+# Measures and prints one table; never fails the build. Every figure is the
+# median of RUNS runs (default 3) with the spread (min-max) beside it, and
+# the two sides of a comparison alternate run by run in this one
+# invocation, so that drift on a shared machine hits both alike.
+#
+# Images are the issue's sizes divided by DIV (default 4: the 640x480 still
+# is rendered at 160x120) so that the whole bench takes under 10 minutes on
+# 2 cores; DIV=1 renders the full sizes (about an hour). The animation runs
+# at 320x240 / (2 DIV).
 set -u
 cd "$(dirname "$0")/.." || exit 3
 B=build/bench
+RUNS=${RUNS:-3}
+DIV=${DIV:-4}
+POVFLAGS="+Q9 +A0.0 +AM1 +R3 -J -D +WT2"
+rm -rf "$B"
 mkdir -p "$B"
+t_start=$(date +%s)
 
-now() { date +%s.%N; }
-median3() { printf '%s\n' "$@" | sort -g | sed -n 2p; }
-spread3() { printf '%s\n' "$@" | sort -g | sed -n '1p;3p' | tr '\n' ' ' | awk '{printf "%.3g-%.3g", $1, $2}'; }
-
+# stats V...: "median (min-max)" of the values
+med() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { printf "%.3g", NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+stats() { printf '%s (%s-%s)' "$(med "$@")" "$(printf '%s\n' "$@" | sort -g | head -1)" "$(printf '%s\n' "$@" | sort -g | tail -1)"; }
+ratio() { awk "BEGIN { printf \"%.3g\", $1 / $2 }"; }
+row() { printf '| %s | %s | %s | %s |\n' "$1" "$2" "$3" "$4"; }
+# timed CMD...: run it, leave its exit status in $st, wall seconds in $secs,
+# peak KiB in $kib and its standard error in $B/last.err
+timed() {
+	build/peak "$@" >/dev/null 2>"$B/peak.err"
+	st=$?
+	sed '$d' "$B/peak.err" >"$B/last.err"
+	set -- $(tail -1 "$B/peak.err")
+	secs=$2 kib=$3
+}
+# pov SCENE OUT W H LIBDIR [OPTION...]: POV-Ray's wall time in $secs
+pov() {
+	scene=$1 out=$2 w=$3 h=$4 lib=$5
+	shift 5
+	timed povray +I"$scene" +O"$out" +W"$w" +H"$h" $POVFLAGS +L"$lib" +Ltemplates "$@"
+}
+# dump IMAGE: its pixels as text for build/imgcmp
+dump() { oiiotool --dumpdata "$1" >"$1.txt"; }
 # A main channel only, straight down, of about N segments of length 0.1.
 spec() {
 	drop=$(awk "BEGIN{print $1 * 0.1 * 0.955}")
 	printf 'LIGHTNING(POINT{0, %s, 0}, 1, 0, segment_length = UNIFORM{0.1, 0.1}, max_depth = 0, max_segments = 10000000)\n' "$drop" >"$B/n$1.zap"
 }
+count() { sed -n 's/^#declare Zap_Count = \(.*\);/\1/p' "$1"; }
 
 echo "machine: $(nproc) cores, $(awk '/MemTotal/{printf "%.0f GiB", $2/1048576}' /proc/meminfo), $(sed -n 's/^model name[^:]*: //p' /proc/cpuinfo | head -1)"
+echo "povray $(povray --version 2>&1 | sed -n 's/^POV-Ray \([0-9.]*\).*/\1/p' | head -1); $RUNS runs per figure; images at 1/$DIV of the issue's size"
 echo
-printf '%-28s %12s %14s %14s\n' "generation (zap bolt)" segments "seconds" "segments/s"
+row "measure" "size" "median (min-max)" "result"
+row "---" "---" "---" "---"
+
+# Generation: zap bolt writing the include, with its peak memory.
 for n in 10000 100000 1000000; do
 	spec $n
-	t=""
-	for i in 1 2 3; do
-		t0=$(now); build/zap bolt "$B/n$n.zap" -o "$B/n$n.inc"; t1=$(now)
-		t="$t $(awk "BEGIN{print $t1 - $t0}")"
+	t="" m=""
+	for i in $(seq "$RUNS"); do
+		timed build/zap bolt "$B/n$n.zap" -o "$B/n$n.inc"
+		t="$t $secs" m="$m $kib"
 	done
-	segs=$(sed -n 's/^#declare Zap_Count = \(.*\);/\1/p' "$B/n$n.inc")
-	m=$(median3 $t)
-	printf '%-28s %12s %8.3f %-5s %14.0f\n' "" "$segs" "$m" "($(spread3 $t))" "$(awk "BEGIN{print $segs / $m}")"
+	segs=$(count "$B/n$n.inc")
+	row "generation, zap bolt" "$segs segments" "$(stats $t) s" \
+		"$(awk "BEGIN{printf \"%.0f\", $segs / $(med $t)}") segments/s; peak $(awk "BEGIN{printf \"%.0f MiB, %.2f KiB per segment\", $(med $m) / 1024, $(med $m) / $segs}"); include $(awk "BEGIN{printf \"%.0f\", $(wc -c <"$B/n$n.inc") / $segs}") bytes per segment"
+	[ "$n" = 1000000 ] || cp "$B/n$n.inc" "$B/keep$n.inc"
+	rm -f "$B/n$n.inc"
 done
-echo
-printf '%-28s %12s %14s %16s\n' "POV-Ray parse (shaded)" segments "seconds" "s per 10k"
-for n in 1000 4000 10000; do
+
+# Parsing: POV-Ray's parse time for the whole include (tests/parse.pov).
+for n in 1000 10000 100000; do
 	spec $n
-	build/zap bolt "$B/n$n.zap" -o "$B/bolt.inc"
-	segs=$(sed -n 's/^#declare Zap_Count = \(.*\);/\1/p' "$B/bolt.inc")
+	mkdir -p "$B/p$n"
+	build/zap bolt "$B/n$n.zap" -o "$B/p$n/bolt.inc"
+	runs=$RUNS
+	[ "$n" = 100000 ] && runs=1
 	t=""
-	for i in 1 2 3; do
-		povray +Itests/parse.pov +O"$B/parse.png" +W1 +H1 -D +L"$B" +Ltemplates >"$B/parse.log" 2>&1
+	for i in $(seq "$runs"); do
+		povray +Itests/parse.pov +O"$B/parse.png" +W1 +H1 -D +L"$B/p$n" +Ltemplates >"$B/parse.log" 2>&1
 		t="$t $(sed -n 's/.*Parse Time:.*(\([0-9.]*\) seconds).*/\1/p' "$B/parse.log")"
 	done
-	m=$(median3 $t)
-	printf '%-28s %12s %8.3f %-5s %16.3f\n' "" "$segs" "$m" "($(spread3 $t))" "$(awk "BEGIN{print $m / $segs * 10000}")"
+	segs=$(count "$B/p$n/bolt.inc")
+	row "POV-Ray parse" "$segs segments" "$(stats $t) s$([ "$runs" = 1 ] && echo ", 1 run")" \
+		"$(awk "BEGIN{printf \"%.2f\", $(med $t) / $segs * 10000}") s per 10k segments"
+	rm -rf "$B/p$n"
 done
-echo
-# Lights: Figure 4's K lights against one per segment, lighting a white
-# plane 200 units wide seen from above (tests/lights.pov), 160x160; the
-# runs alternate so drift hits both sides alike.
-printf '%-28s %12s %14s %16s\n' "lights on a plane (trace)" lights "seconds" "vs per segment"
-{ sed '$d' scenes/light.zap; printf 'lights = 0,\n)\n'; } >"$B/each.zap"
-mkdir -p "$B/each" "$B/k"
-build/zap bolt "$B/each.zap" -o "$B/each/bolt.inc"
-build/zap bolt scenes/light.zap -o "$B/k/bolt.inc"
-te="" tk=""
-for i in 1 2 3; do
-	for d in each k; do
-		povray +Itests/lights.pov +O"$B/$d/plane.exr" +FE +W160 +H160 +Q9 -A -J -D +WT2 +L"$B/$d" +Ltemplates \
-			Declare=View_S=200 >"$B/$d/pov.log" 2>&1
-		v=$(sed -n 's/.*Trace Time:.*(\([0-9.]*\) seconds).*/\1/p' "$B/$d/pov.log")
-		if [ $d = each ]; then te="$te $v"; else tk="$tk $v"; fi
+
+# The default still and the alternatives a POV-Ray user would write by
+# hand (tests/bench/still.pov), the same segments through the same camera:
+# zap render writes the camera of Zap_Frame_Camera for POV-Ray to use.
+S=$B/still
+mkdir -p "$S"
+build/zap bolt scenes/light.zap -o "$S/bolt.inc"
+W=$((640 / DIV)) H=$((480 / DIV))
+cam=$(awk -v w=$W -v h=$H '
+	/^#declare Zap_Min/ { gsub(/[<>;]/, ""); split($4, lo, ",") }
+	/^#declare Zap_Max/ { gsub(/[<>;]/, ""); split($4, hi, ",") }
+	END {
+		a = w / h; t = sin(3.14159265358979 / 12) / cos(3.14159265358979 / 12)
+		for (i = 1; i <= 3; i++) { c[i] = (lo[i] + hi[i]) / 2; s[i] = (hi[i] - lo[i]) * 1.12 }
+		hh = s[2]; if (s[1] / a > hh) hh = s[1] / a
+		d = hh / 2 / t
+		printf "--location %.9g,%.9g,%.9g --look-at %.9g,%.9g,%.9g --right %.9g,0,0 --up 0,1,0 --angle %.9g",
+			c[1], c[2], c[3] - d - s[3] / 2, c[1], c[2], c[3], a, 2 * atan2(t * a, 1) * 180 / 3.14159265358979
+	}' "$S/bolt.inc")
+for kind in glow channel; do
+	opt=""
+	[ $kind = channel ] && opt=--no-glow
+	t=""
+	for i in $(seq "$RUNS"); do
+		timed build/zap render scenes/light.zap -o "$S/ref-$kind.pfm" --width $W --height $H $cam $opt --pov-camera "$S/camera.inc"
+		t="$t $secs"
+	done
+	eval "tref_$kind=\"$t\""
+	dump "$S/ref-$kind.pfm"
+done
+# each kind: antialiased as make renders (timed), and at pixel centres
+# (-A, linear EXR) to compare with zap render
+kinds="zap:0 naive:2 opaque:3 zap_channel:1"
+for k in $kinds; do eval "t_${k%:*}=''"; done
+for i in $(seq "$RUNS"); do
+	for k in $kinds; do
+		pov tests/bench/still.pov "$S/${k%:*}.png" $W $H "$S" Declare=Kind=${k#*:}
+		eval "t_${k%:*}=\"\$t_${k%:*} $secs\""
 	done
 done
-oiiotool --dumpdata "$B/each/plane.exr" >"$B/each/plane.txt"
-oiiotool --dumpdata "$B/k/plane.exr" >"$B/k/plane.txt"
-me=$(median3 $te) mk=$(median3 $tk)
-printf '%-28s %12s %8.3f %-5s\n' "" "$(sed -n 's/^#declare Zap_Light_Count = \(.*\);/\1/p' "$B/each/bolt.inc")" "$me" "($(spread3 $te))"
-printf '%-28s %12s %8.3f %-5s %15.1fx\n' "" "$(sed -n 's/^#declare Zap_Light_Count = \(.*\);/\1/p' "$B/k/bolt.inc")" "$mk" "($(spread3 $tk))" "$(awk "BEGIN{print $me / $mk}")"
-echo "  image difference: $(build/imgcmp mean "$B/each/plane.txt" "$B/k/plane.txt" 1)"
+for k in $kinds; do
+	povray +Itests/bench/still.pov +O"$S/${k%:*}.exr" +FE +W$W +H$H +Q9 -A -J -D +WT2 +L"$S" +Ltemplates \
+		Declare=Kind=${k#*:} >"$S/${k%:*}-exr.log" 2>&1
+	dump "$S/${k%:*}.exr"
+done
+acc() { build/imgcmp mean "$S/ref-$2.pfm.txt" "$S/$1.exr.txt" 1000 | sed 's/ of the mean.*//; s/mean |diff| //'; }
+row "default still, zap (channel and glow)" "${W}x$H, +A0.0" "$(stats $t_zap) s" \
+	"mean difference from zap render $(acc zap glow)"
+row "(a) naive: an emission-media cylinder per segment, default media" "${W}x$H, +A0.0" "$(stats $t_naive) s" \
+	"zap is $(ratio "$(med $t_naive)" "$(med $t_zap)")x faster; mean difference from zap render (no glow) $(acc naive channel)"
+row "zap, glow off (Zap_Channel)" "${W}x$H, +A0.0" "$(stats $t_zap_channel) s" \
+	"mean difference from zap render (no glow) $(acc zap_channel channel); the glow costs $(awk "BEGIN{printf \"%.3g\", $(med $t_zap) - $(med $t_zap_channel)}") s on top"
+row "(b) opaque cylinders, emission finish" "${W}x$H, +A0.0" "$(stats $t_opaque) s" \
+	"zap without glow takes $(ratio "$(med $t_zap_channel)" "$(med $t_opaque)")x as long; mean difference from zap render (no glow) $(acc opaque channel)"
+row "reference renderer, zap render (glow)" "${W}x$H, centres" "$(stats $tref_glow) s" \
+	"$(ratio "$(med $t_zap)" "$(med $tref_glow)")x faster than POV-Ray's still"
+
+# Scaling: the same bolt with every segment cut into 10 and 100 (zap bolt
+# --split), the same view; then the default still at three sizes (-A).
+t1=""
+for split in 1 10 100; do
+	mkdir -p "$S/s$split"
+	build/zap bolt scenes/light.zap --split $split -o "$S/s$split/bolt.inc"
+	cp "$S/camera.inc" "$S/s$split/"
+	t=""
+	for i in $(seq "$RUNS"); do
+		pov tests/bench/still.pov "$S/s$split/still.png" $((W / 2)) $((H / 2)) "$S/s$split" -A
+		t="$t $secs"
+		cp "$B/last.err" "$S/s$split/pov.log"
+	done
+	[ $split = 1 ] && t1=$t
+	res="$(awk "BEGIN{printf \"%.3g\", $(med $t) / $(med $t1)}")x the time of the uncut bolt"
+	[ "$st" = 0 ] || res="POV-Ray failed (exit $st): $(grep -i 'error\|limit\|fault' "$S/s$split/pov.log" | head -1)"
+	row "scaling: segments x$split" "$(count "$S/s$split/bolt.inc") segments, $((W / 2))x$((H / 2)), -A" "$(stats $t) s" "$res"
+done
+t0=""
+for size in 1 2 4; do
+	t=""
+	for i in $(seq "$RUNS"); do
+		pov tests/bench/still.pov "$S/size.png" $((W * size / 2)) $((H * size / 2)) "$S" -A
+		t="$t $secs"
+	done
+	[ $size = 1 ] && t0=$t
+	row "scaling: image size" "$((W * size / 2))x$((H * size / 2)), -A" "$(stats $t) s" \
+		"$(awk "BEGIN{printf \"%.3g\", $(med $t) / $(med $t0)}")x the time of the smallest, for $((size * size))x the pixels"
+done
+
+# Lights: Figure 8 (scenes/figure8.pov) lit by the default K lights and by
+# one line light per segment (the paper's reference), side by side.
+L=$B/lights
+mkdir -p "$L/each" "$L/k"
+{ sed '$d' scenes/light.zap; printf 'lights = 0,\n)\n'; } >"$L/each.zap"
+build/zap bolt "$L/each.zap" -o "$L/each/light.inc"
+build/zap bolt scenes/light.zap -o "$L/k/light.inc"
+te="" tk=""
+for i in $(seq "$RUNS"); do
+	for d in each k; do
+		pov scenes/figure8.pov "$L/$d/figure8.png" $W $H "$L/$d"
+		if [ $d = each ]; then te="$te $secs"; else tk="$tk $secs"; fi
+	done
+done
+for d in each k; do
+	povray +Iscenes/figure8.pov +O"$L/$d/figure8.exr" +FE +W$W +H$H +Q9 -A -J -D +WT2 +L"$L/$d" +Ltemplates >/dev/null 2>&1
+	dump "$L/$d/figure8.exr"
+done
+row "Figure 8, one line light per segment" "$(sed -n 's/^#declare Zap_Light_Count = \(.*\);/\1/p' "$L/each/light.inc") lights, ${W}x$H" "$(stats $te) s" ""
+row "Figure 8, K line lights" "$(sed -n 's/^#declare Zap_Light_Count = \(.*\);/\1/p' "$L/k/light.inc") lights, ${W}x$H" "$(stats $tk) s" \
+	"$(ratio "$(med $te)" "$(med $tk)")x faster; $(build/imgcmp mean "$L/each/figure8.exr.txt" "$L/k/figure8.exr.txt" 1000)"
+
+# Animation: the default animation (Figure 6, 30 frames) through make,
+# from nothing, one job and two.
+AW=$((320 / DIV / 2)) AH=$((240 / DIV / 2))
+for j in 1 2; do
+	t=""
+	for i in $(seq "$RUNS"); do
+		rm -rf "$B/anim"
+		timed make --no-print-directory -j$j anim ANIM_DIR="$B/anim" ANIM_WIDTH=$AW ANIM_HEIGHT=$AH
+		t="$t $secs"
+	done
+	frames=$(ls "$B"/anim/frame-*.png 2>/dev/null | wc -l)
+	eval "tj$j=\"$t\""
+	row "animation, make -j$j anim (Figure 6)" "$frames frames, ${AW}x$AH" "$(stats $t) s" \
+		"$(awk "BEGIN{printf \"%.1f\", $frames * 60 / $(med $t)}") frames per minute$([ $j = 2 ] && echo "; -j2 is $(ratio "$(med $tj1)" "$(med $tj2)")x faster")"
+done
+
+echo
+echo "bench: $(($(date +%s) - t_start)) s in all"

@@ -28,6 +28,7 @@ expect() {
 	shift 2
 	"$@" >"$T/out" 2>"$T/err"
 	got=$?
+	cat "$T/err" >>"$T/stderr"
 	if [ "$got" = "$want" ]; then ok "$name"; else bad "$name" "exit $got, want $want: $(cat "$T/err")"; fi
 }
 # render SCENE OUT W H LIBDIR [OPTION]
@@ -85,45 +86,35 @@ for u in build/unit build/asan/unit; do
 	fi
 done
 
+# cases COMMAND EXT MARKER FILE...: each FILE with a .err beside it must
+# fail with exactly that message and exit 1; the others must succeed
+# without a word and write an include holding MARKER; under both builds.
+cases() {
+	cmd=$1 ext=$2 marker=$3
+	shift 3
+	for z in build/zap build/asan/zap; do
+		for f in "$@"; do
+			dir=$(dirname "$f") base=$(basename "$f" ".$ext")
+			(cd "$dir" && "$TOP/$z" "$cmd" "$base.$ext" -o -) >"$T/case.inc" 2>"$T/case.err"
+			status=$?
+			if [ -f "$dir/$base.err" ]; then
+				if [ $status -eq 1 ] && diff -u "$dir/$base.err" "$T/case.err" >"$T/case.diff"; then
+					ok "$z: $f is rejected with its message"
+				else
+					bad "$z: $f is rejected with its message" "exit $status; $(cat "$T/case.diff")"
+				fi
+			elif [ $status -eq 0 ] && [ ! -s "$T/case.err" ] && grep -q "$marker" "$T/case.inc"; then
+				ok "$z: $f is valid"
+			else
+				bad "$z: $f is valid" "exit $status: $(cat "$T/case.err")"
+			fi
+		done
+	done
+}
 echo "# spec cases: a .err file holds the expected message; none means valid"
-for z in build/zap build/asan/zap; do
-	for f in tests/spec/*.zap scenes/*.zap; do
-		dir=$(dirname "$f") base=$(basename "$f" .zap)
-		(cd "$dir" && "$TOP/$z" bolt "$base.zap" -o -) >"$T/case.inc" 2>"$T/case.err"
-		status=$?
-		if [ -f "$dir/$base.err" ]; then
-			if [ $status -eq 1 ] && diff -u "$dir/$base.err" "$T/case.err" >"$T/case.diff"; then
-				ok "$z: $f is rejected with its message"
-			else
-				bad "$z: $f is rejected with its message" "exit $status; $(cat "$T/case.diff")"
-			fi
-		elif [ $status -eq 0 ] && [ ! -s "$T/case.err" ] && grep -q '^#declare Zap_Count = ' "$T/case.inc"; then
-			ok "$z: $f is valid"
-		else
-			bad "$z: $f is valid" "exit $status: $(cat "$T/case.err")"
-		fi
-	done
-done
-
+cases bolt zap '^#declare Zap_Count = ' tests/spec/*.zap scenes/*.zap
 echo "# model cases: implicit models (.soft), a .err beside means invalid"
-for z in build/zap build/asan/zap; do
-	for f in tests/model/*.soft tests/glow/*.soft scenes/*.soft; do
-		dir=$(dirname "$f") base=$(basename "$f" .soft)
-		(cd "$dir" && "$TOP/$z" model "$base.soft" -o -) >"$T/case.inc" 2>"$T/case.err"
-		status=$?
-		if [ -f "$dir/$base.err" ]; then
-			if [ $status -eq 1 ] && diff -u "$dir/$base.err" "$T/case.err" >"$T/case.diff"; then
-				ok "$z: $f is rejected with its message"
-			else
-				bad "$z: $f is rejected with its message" "exit $status; $(cat "$T/case.diff")"
-			fi
-		elif [ $status -eq 0 ] && [ ! -s "$T/case.err" ] && grep -q '^#macro Model_Components()' "$T/case.inc"; then
-			ok "$z: $f is valid"
-		else
-			bad "$z: $f is valid" "exit $status: $(cat "$T/case.err")"
-		fi
-	done
-done
+cases model soft '^#macro Model_Components()' tests/model/*.soft tests/glow/*.soft scenes/*.soft
 
 echo "# command line"
 expect "--help exits 0" 0 $ZAP --help
@@ -171,6 +162,137 @@ $ZAP bolt scenes/light.zap -o "$T/s2.inc"
 ! cmp -s "$T/s5.inc" "$T/s2.inc" && grep -q '^#declare Zap_Seed = 5;' "$T/s5.inc" &&
 	ok "--seed overrides the spec's seed" || bad "--seed overrides the spec's seed"
 
+echo "# files: bad inputs and outputs fail cleanly and lose nothing"
+F=$T/files
+mkdir -p "$F"
+$ZAP bolt scenes/light.zap -o "$F/keep.inc" && cp "$F/keep.inc" "$F/keep.orig"
+# kept FILE NAME: FILE is still the first output and no temporary is left
+kept() {
+	cmp -s "$1" "$F/keep.orig" && [ -z "$(ls "$F" | grep '\.tmp\.')" ] && ok "$2" || bad "$2"
+}
+expect "a directory as the spec is an I/O error" 3 $ZAP bolt tests
+grep -q "^zap: cannot read tests: Is a directory$" "$T/err" && ok "a directory as the spec says why" ||
+	bad "a directory as the spec says why" "$(cat "$T/err")"
+if [ "$(id -u)" != 0 ]; then
+	cp scenes/light.zap "$F/locked.zap" && chmod 000 "$F/locked.zap"
+	expect "an unreadable spec is an I/O error" 3 $ZAP bolt "$F/locked.zap"
+	grep -q "Permission denied" "$T/err" && ok "an unreadable spec says why" || bad "an unreadable spec says why"
+	rm -f "$F/locked.zap"
+	chmod 555 "$F" && expect "a read-only directory is an I/O error" 3 $ZAP bolt scenes/light.zap -o "$F/keep.inc"
+	chmod 755 "$F" && kept "$F/keep.inc" "a read-only directory keeps the old output"
+fi
+# /proc refuses new files even to root: a read-only target
+expect "a read-only target is an I/O error" 3 $ZAP bolt scenes/light.zap -o /proc/version
+grep -q "^zap: cannot write /proc/version: cannot create /proc/version.tmp.*; check that the directory exists and is writable$" "$T/err" &&
+	grep -q '^Linux' /proc/version && ok "a read-only target says why and is left alone" ||
+	bad "a read-only target says why and is left alone" "$(cat "$T/err")"
+expect "a directory as the output is an I/O error" 3 $ZAP bolt scenes/light.zap -o "$F"
+# a disk that fills up part way: a file size limit, with SIGXFSZ ignored so
+# that the write fails (EFBIG) as it would on a full disk
+for cmd in "bolt scenes/light.zap" "model scenes/coach.soft"; do
+	expect "zap $cmd on a full disk is an I/O error" 3 sh -c "trap '' XFSZ; ulimit -f 1; $ZAP $cmd -o $F/keep.inc"
+	kept "$F/keep.inc" "zap $cmd on a full disk keeps the old output and leaves no temporary"
+done
+grep -q "^zap: cannot write $F/keep.inc: File too large; the file is left as it was$" "$T/err" &&
+	ok "a full disk says so and that the file is intact" || bad "a full disk says so and that the file is intact" "$(cat "$T/err")"
+expect "/dev/full as the output is an I/O error" 3 $ZAP bolt scenes/light.zap -o /dev/full
+[ -c /dev/full ] && ok "/dev/full is still a device" || bad "/dev/full is still a device"
+for cmd in timeline stats; do
+	expect "zap $cmd to a full standard output is an I/O error" 3 sh -c "$ZAP $cmd scenes/light.zap >/dev/full"
+done
+# a pipe is written in place, not replaced by a renamed file
+mkfifo "$F/pipe" && { cat "$F/pipe" >"$F/piped.inc" & } &&
+	$ZAP bolt scenes/light.zap -o "$F/pipe" && wait &&
+	[ -p "$F/pipe" ] && cmp -s "$F/piped.inc" "$F/keep.orig" &&
+	ok "a pipe as the output is written in place and stays a pipe" ||
+	bad "a pipe as the output is written in place and stays a pipe"
+rm -f "$F/pipe" "$F/piped.inc"
+# out of memory: an address-space limit stops a large bolt cleanly
+printf 'LIGHTNING(segment_length = UNIFORM{1e-4, 1e-4}, max_segments = 10000000)\n' >"$F/large.zap"
+expect "running out of memory is an I/O error" 3 sh -c "ulimit -v 60000; $ZAP bolt $F/large.zap -o $F/keep.inc"
+grep -q "^zap: out of memory at [0-9]* segments$" "$T/err" && ok "running out of memory says so" ||
+	bad "running out of memory says so" "$(cat "$T/err")"
+kept "$F/keep.inc" "running out of memory keeps the old output"
+# interrupted while writing: zap removes its temporary and dies of the signal
+for sig in INT TERM HUP; do
+	printf 'LIGHTNING(segment_length = UNIFORM{1e-3, 1e-3}, max_depth = 0)\n' >"$F/large.zap"
+	setsid env --default-signal=INT $ZAP bolt "$F/large.zap" -o "$F/keep.inc" 2>"$T/err" &
+	pid=$!
+	i=0
+	while ! ls "$F"/keep.inc.tmp.* >/dev/null 2>&1 && [ $i -lt 400 ]; do sleep 0.01; i=$((i + 1)); done
+	kill -$sig $pid
+	{ wait $pid; } 2>/dev/null
+	status=$?
+	[ $status -gt 128 ] && ok "SIG$sig while writing kills zap (exit $status)" || bad "SIG$sig while writing kills zap" "exit $status"
+	kept "$F/keep.inc" "SIG$sig while writing keeps the old output and leaves no temporary"
+done
+rm -f "$F/large.zap"
+
+echo "# messages: every message zap can print, triggered, in its form"
+M=$T/msg
+mkdir -p "$M"
+head -c 16777217 /dev/zero | tr '\0' ' ' >"$M/huge.zap"
+printf 'LIGHTNING(\n  w = \0)\n' >"$M/nul.zap"
+awk 'BEGIN { print "MODEL("; for (i = 0; i <= 10000; i++) printf "SPHERE(centre = POINT{%d, 0, 0}, radius = 1),\n", i; print ")" }' >"$M/many.soft"
+# STATUS ARGUMENTS: zap's exit status and a first line "zap: ..."
+while read -r want args; do
+	sh -c "$ZAP $args" >/dev/null 2>"$M/err"
+	got=$?
+	head -1 "$M/err" >>"$T/stderr"
+	if [ "$got" = "$want" ] && head -1 "$M/err" | grep -q '^zap: '; then
+		ok "zap $args: exit $want, $(head -1 "$M/err" | cut -c1-100)"
+	else
+		bad "zap $args: exit $want" "exit $got: $(cat "$M/err")"
+	fi
+done <<MESSAGES
+2 
+2 fly scenes/light.zap
+2 bolt
+2 bolt scenes/light.zap --fast
+2 bolt scenes/light.zap --seed
+2 bolt scenes/light.zap --seed -4
+2 bolt scenes/light.zap --frame x
+2 bolt scenes/light.zap --frame 31
+2 bolt scenes/light.zap --prefix lower
+2 bolt scenes/light.zap --split 0
+2 bolt scenes/light.zap --split 1000
+2 bolt scenes/light.zap scenes/light.zap
+2 model scenes/coach.soft --bolt lower
+2 render scenes/light.zap --width 0
+2 render scenes/light.zap --angle 180
+2 render scenes/light.zap --location 1,2
+2 render scenes/light.zap --location 1e10,0,0
+2 render scenes/light.zap --shiny 1
+2 stats scenes/light.zap --width 10
+1 bolt $M/huge.zap
+1 bolt $M/nul.zap
+1 model $M/many.soft
+3 bolt tests/no-such.zap
+3 render scenes/light.zap -o $M/no/dir/x.pfm
+MESSAGES
+grep -q "^zap: $M/huge.zap:1:16777217: expected at most 16777216 bytes, found more" "$T/stderr" &&
+	grep -q "^zap: $M/nul.zap:2:7: expected a text file, found a NUL byte (byte 18)$" "$T/stderr" &&
+	ok "a too large file and a NUL byte are placed at their line and column" ||
+	bad "a too large file and a NUL byte are placed at their line and column" "$(grep 'huge\|nul' "$T/stderr")"
+rm -f "$M/huge.zap"
+# Every message in gen/ is one the suite triggers: each format, made a
+# pattern, matches a case file's message or a line the suite saw on
+# standard error. Left out: running out of memory past the first
+# allocation (one such failure is triggered above), and the rename and
+# fdopen failures that no test can force.
+awk '/[^a-z_](warnf|locf|lex_error|usage_error)\(/ { want = 1 }
+	want && /"/ { s = $0; sub(/^[^"]*"/, "", s); sub(/".*/, "", s); print FILENAME ": " s; want = 0 }' gen/*.c |
+	grep -v ': out of memory\|cannot rename\|: %s$' | sort -u >"$M/formats"
+cat tests/spec/*.err tests/model/*.err "$T/stderr" >"$M/seen"
+missing=""
+while IFS= read -r line; do
+	re=$(printf '%s' "${line#*: }" | sed 's/%[-+ #0-9.*]*\(zu\|[sdgf]\)/@ANY@/g; s/[][\.*^$]/\\&/g; s/@ANY@/.*/g')
+	grep -q -- "$re" "$M/seen" || missing="$missing
+$line"
+done <"$M/formats"
+[ -z "$missing" ] && ok "each of the $(wc -l <"$M/formats") message formats in gen/ is triggered by the suite" ||
+	bad "each message format in gen/ is triggered by the suite" "not triggered:$missing"
+
 echo "# determinism: the same spec and seed give the same bytes"
 same=1
 for spec in scenes/light.zap scenes/figure2.zap tests/spec/named-fields.zap; do
@@ -184,6 +306,17 @@ for spec in scenes/light.zap scenes/figure2.zap tests/spec/named-fields.zap; do
 done
 [ $same = 1 ] && ok "two runs, -O0, -O2 and sanitizer builds agree byte for byte" ||
 	bad "two runs, -O0, -O2 and sanitizer builds agree byte for byte"
+
+echo "# valgrind: full generations under memcheck, no error and no leak"
+for args in "bolt scenes/light.zap -o $T/vg.inc" "bolt scenes/figure6.zap --frame 9 -o $T/vg.inc" \
+	"timeline scenes/light.zap" "model scenes/coach.soft --bolt Zap -o $T/vg.inc" \
+	"render scenes/figure7.soft --width 32 --height 24 -o $T/vg.pfm"; do
+	valgrind -q --error-exitcode=99 --leak-check=full --show-leak-kinds=all --errors-for-leak-kinds=all \
+		$ZAP $args >"$T/vg.stdout" 2>"$T/vg.err"
+	status=$?
+	[ $status -eq 0 ] && [ ! -s "$T/vg.err" ] && ok "valgrind: zap $args is clean" ||
+		bad "valgrind: zap $args is clean" "exit $status: $(head -30 "$T/vg.err")"
+done
 
 echo "# golden text"
 $ZAP bolt tests/golden/small.zap -o "$T/small.inc"
@@ -458,6 +591,35 @@ if [ "$left" -lt 6 ] && [ "$(renders "$A/int2.log")" -eq $((6 - left)) ] &&
 else
 	bad "an interrupted make anim leaves whole frames and the next run renders the rest" \
 		"left $left; $(tail -5 "$A/int2.log")"
+fi
+# Killed by a signal: POV-Ray itself (make notices and stops), and then
+# make's whole process group at once (nothing can clean up). Either way no
+# frame being rendered counts as done, and the next run renders the rest.
+for who in povray make; do
+	setsid ${MAKE:-make} --no-print-directory anim SCENE=tiny ANIM_POV=tests/anim/tiny.pov ANIM_SPEC="$A/tiny.zap" \
+		ANIM_DIR="$A/kill-$who" ANIM_WIDTH=80 ANIM_HEIGHT=60 -j1 >"$A/kill-$who.log" 2>&1 &
+	pid=$!
+	i=0
+	while [ ! -e "$A/kill-$who/frame-002.png.log" ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
+	if [ $who = povray ]; then pkill -KILL -s $pid -x povray; else kill -KILL -$pid; fi
+	{ wait $pid; } 2>/dev/null
+	left=$(ls "$A/kill-$who"/frame-*.png 2>/dev/null | wc -l)
+	anim "$A/kill-$who" >"$A/kill-$who-2.log" 2>&1
+	if [ "$left" -lt 6 ] && [ "$(renders "$A/kill-$who-2.log")" -eq $((6 - left)) ] &&
+		[ "$(ls "$A/kill-$who"/frame-*.png | wc -l)" -eq 6 ] && ! ls "$A/kill-$who"/*.tmp.* >/dev/null 2>&1; then
+		ok "killing $who mid-frame leaves $left whole frames and the next run renders the other $((6 - left))"
+	else
+		bad "killing $who mid-frame leaves whole frames and the next run renders the rest" \
+			"left $left; $(tail -5 "$A/kill-$who-2.log")"
+	fi
+done
+# make -j4: every file is written by one job, once.
+anim "$A/j4" -j4 >"$A/j4.log" 2>&1
+dups=$(grep -o ' +O[^ ]*\| -o [^ ]*' "$A/j4.log" | sort | uniq -d)
+if [ "$(renders "$A/j4.log")" -eq 6 ] && [ -z "$dups" ] && [ "$(ls "$A"/j4/frame-*.png | wc -l)" -eq 6 ]; then
+	ok "make -j4 anim writes each include and frame once ($(grep -c ' +O[^ ]*\| -o [^ ]*' "$A/j4.log") outputs)"
+else
+	bad "make -j4 anim writes each include and frame once" "twice: $dups; $(tail -5 "$A/j4.log")"
 fi
 
 echo "$pass passed, $fail failed"

@@ -355,6 +355,41 @@ test_target(void)
 	bolt_free(&b);
 }
 
+/* --split: the same bolt, n times the segments, joined as before. */
+static void
+test_split(void)
+{
+	Spec s;
+	Bolt b, c;
+	int i, gaps = 0, bad_attr = 0, n = 7;
+	double len_b = 0, len_c = 0;
+
+	must_parse(&s, "LIGHTNING()");
+	must_grow(&b, &s);
+	must_grow(&c, &s);
+	if (bolt_split(&c, n) < 0) {
+		printf("not ok - split\n");
+		exit(1);
+	}
+	for (i = 0; i < b.nseg; i++)
+		len_b += vec_len(vec_sub(b.seg[i].b, b.seg[i].a));
+	for (i = 0; i < c.nseg; i++) {
+		const Segment *g = &c.seg[i], *o = &b.seg[i / n];
+		len_c += vec_len(vec_sub(g->b, g->a));
+		gaps += g->parent >= 0 && !vec_eq(g->a, c.seg[g->parent].b);
+		bad_attr += !vec_eq(g->w, o->w) || g->life != o->life || g->level != o->level ||
+		            g->channel != o->channel;
+	}
+	check(c.nseg == n * b.nseg && c.chan[0].count == n * b.chan[0].count, "split 7: 7 times the segments",
+	      "%d of %d", c.nseg, b.nseg);
+	check(!gaps, "split 7: every piece starts where its parent ends", "%d gaps", gaps);
+	check(!bad_attr, "split 7: each piece keeps its segment's w, l, level and channel", "%d wrong", bad_attr);
+	check(fabs(len_c - len_b) < 1e-9 * len_b && vec_eq(c.seg[c.chan[0].count - 1].b, b.seg[b.chan[0].count - 1].b),
+	      "split 7: the same length and the same end", "%.12g vs %.12g", len_c, len_b);
+	bolt_free(&b);
+	bolt_free(&c);
+}
+
 /* Lights: the light constant is the line integral it names; K lights carry
  * all the light in runs of consecutive segments; the default colour is
  * eq. (1)'s integral across the channel. */
@@ -670,6 +705,7 @@ main(void)
 	test_streams();
 	test_probability_and_depth();
 	test_target();
+	test_split();
 	test_lights();
 	test_curves();
 	test_frames();

@@ -1,0 +1,1 @@
+LIGHTNING(glow_width = 4.9e-324)

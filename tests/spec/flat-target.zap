@@ -1,0 +1,1 @@
+LIGHTNING(flat = 1, target = POINT{830, 1055, 3900})

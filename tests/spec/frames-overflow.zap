@@ -1,0 +1,1 @@
+LIGHTNING(frames = 4294967296)

@@ -1,0 +1,1 @@
+LIGHTNING(ground = -2147483649e9)

@@ -1,0 +1,1 @@
+LIGHTNING(w = VECTOR{inf, 0.4, 0.4})

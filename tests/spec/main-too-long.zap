@@ -1,0 +1,1 @@
+LIGHTNING(max_segments = 400)

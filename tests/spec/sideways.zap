@@ -1,0 +1,1 @@
+LIGHTNING(twist = NORMAL{1.5707, 0.2})

@@ -1,0 +1,1 @@
+LIGHTNING(w = VECTOR{0.4, 1e-300, 0.4})
