@@ -214,7 +214,8 @@ ANIM_PNGS = $(ANIM_FRAMES:%=$(ANIM_DIR)/frame-%.png)
 
 $(ANIM_DIR)/$(SCENE).mp4: $(ANIM_PNGS)
 	ffmpeg -nostdin -y -loglevel error -framerate $(ANIM_FPS) -start_number 1 -i $(ANIM_DIR)/frame-%03d.png \
-		-c:v libx264 -pix_fmt yuv420p -movflags +faststart $@.tmp.mp4 && mv $@.tmp.mp4 $@
+		-vf "pad=ceil(iw/2)*2:ceil(ih/2)*2" -c:v libx264 -pix_fmt yuv420p -movflags +faststart $@.tmp.mp4 && \
+		mv $@.tmp.mp4 $@
 
 $(ANIM_DIR)/$(SCENE).gif: $(ANIM_PNGS)
 	ffmpeg -nostdin -y -loglevel error -framerate $(ANIM_FPS) -start_number 1 -i $(ANIM_DIR)/frame-%03d.png \

@@ -7,13 +7,14 @@
 #
 # Images are the issue's sizes divided by DIV (default 4: the 640x480 still
 # is rendered at 160x120) so that the whole bench takes under 10 minutes on
-# 2 cores; DIV=1 renders the full sizes (about an hour). The animation runs
-# at 320x240 / (2 DIV).
+# 2 cores; DIV=1 renders the full sizes (hours). The animation runs at
+# 320x240 / ADIV (default 4 DIV; the MP4 pads odd sizes).
 set -u
 cd "$(dirname "$0")/.." || exit 3
 B=build/bench
 RUNS=${RUNS:-3}
 DIV=${DIV:-4}
+ADIV=${ADIV:-$((4 * DIV))}
 POVFLAGS="+Q9 +A0.0 +AM1 +R3 -J -D +WT2"
 rm -rf "$B"
 mkdir -p "$B"
@@ -39,6 +40,8 @@ pov() {
 	shift 5
 	timed povray +I"$scene" +O"$out" +W"$w" +H"$h" $POVFLAGS +L"$lib" +Ltemplates "$@"
 }
+# trace: POV-Ray's own trace seconds from the last pov run
+trace() { sed -n 's/.*Trace Time:.*(\([0-9.]*\) seconds).*/\1/p' "$B/last.err"; }
 # dump IMAGE: its pixels as text for build/imgcmp
 dump() { oiiotool --dumpdata "$1" >"$1.txt"; }
 # A main channel only, straight down, of about N segments of length 0.1.
@@ -70,7 +73,9 @@ for n in 10000 100000 1000000; do
 done
 
 # Parsing: POV-Ray's parse time for the whole include (tests/parse.pov).
-for n in 1000 10000 100000; do
+# 100k segments take tens of minutes (README, Benchmarks): only with
+# PARSE_100K=1, and then one run.
+for n in 1000 10000 ${PARSE_100K:+100000}; do
 	spec $n
 	mkdir -p "$B/p$n"
 	build/zap bolt "$B/n$n.zap" -o "$B/p$n/bolt.inc"
@@ -86,6 +91,7 @@ for n in 1000 10000 100000; do
 		"$(awk "BEGIN{printf \"%.2f\", $(med $t) / $segs * 10000}") s per 10k segments"
 	rm -rf "$B/p$n"
 done
+[ -n "${PARSE_100K:-}" ] || row "POV-Ray parse" "99615 segments" "not run" "tens of minutes; PARSE_100K=1 runs it"
 
 # The default still and the alternatives a POV-Ray user would write by
 # hand (tests/bench/still.pov), the same segments through the same camera:
@@ -105,19 +111,27 @@ cam=$(awk -v w=$W -v h=$H '
 		printf "--location %.9g,%.9g,%.9g --look-at %.9g,%.9g,%.9g --right %.9g,0,0 --up 0,1,0 --angle %.9g",
 			c[1], c[2], c[3] - d - s[3] / 2, c[1], c[2], c[3], a, 2 * atan2(t * a, 1) * 180 / 3.14159265358979
 	}' "$S/bolt.inc")
+t=""
+for i in $(seq "$RUNS"); do
+	timed build/zap render scenes/light.zap -o "$S/ref-frame.pfm" --width $W --height $H $cam --pov-camera "$S/camera.inc"
+	t="$t $secs"
+done
+tref=$t
+# Accuracy needs the channel several pixels wide: a close-up, 4 units tall
+# (orthographic), of the main channel's first segments, in its own directory.
+A=$S/close
+mkdir -p "$A"
+cp "$S/bolt.inc" "$A/"
 for kind in glow channel; do
 	opt=""
 	[ $kind = channel ] && opt=--no-glow
-	t=""
-	for i in $(seq "$RUNS"); do
-		timed build/zap render scenes/light.zap -o "$S/ref-$kind.pfm" --width $W --height $H $cam $opt --pov-camera "$S/camera.inc"
-		t="$t $secs"
-	done
-	eval "tref_$kind=\"$t\""
-	dump "$S/ref-$kind.pfm"
+	build/zap render scenes/light.zap -o "$A/ref-$kind.pfm" --width $W --height $H --orthographic \
+		--location 830,1148,3700 --look-at 830,1148,3800 --right $(awk "BEGIN{print 4 * $W / $H}"),0,0 --up 0,4,0 \
+		$opt --pov-camera "$A/camera.inc"
+	dump "$A/ref-$kind.pfm"
 done
-# each kind: antialiased as make renders (timed), and at pixel centres
-# (-A, linear EXR) to compare with zap render
+# each kind: antialiased as make renders, timed; then the close-up at
+# pixel centres (-A, linear EXR) to compare with zap render
 kinds="zap:0 naive:2 opaque:3 zap_channel:1"
 for k in $kinds; do eval "t_${k%:*}=''"; done
 for i in $(seq "$RUNS"); do
@@ -127,21 +141,22 @@ for i in $(seq "$RUNS"); do
 	done
 done
 for k in $kinds; do
-	povray +Itests/bench/still.pov +O"$S/${k%:*}.exr" +FE +W$W +H$H +Q9 -A -J -D +WT2 +L"$S" +Ltemplates \
-		Declare=Kind=${k#*:} >"$S/${k%:*}-exr.log" 2>&1
-	dump "$S/${k%:*}.exr"
+	povray +Itests/bench/still.pov +O"$A/${k%:*}.exr" +FE +W$W +H$H +Q9 -A -J -D +WT2 +L"$A" +Ltemplates \
+		Declare=Kind=${k#*:} >"$A/${k%:*}.log" 2>&1
+	dump "$A/${k%:*}.exr"
 done
-acc() { build/imgcmp mean "$S/ref-$2.pfm.txt" "$S/$1.exr.txt" 1000 | sed 's/ of the mean.*//; s/mean |diff| //'; }
+# acc KIND REF: mean |difference| / mean of the close-up against zap render
+acc() { build/imgcmp mean "$A/ref-$2.pfm.txt" "$A/$1.exr.txt" 1000 | awk '{ printf "%.1f%%", 100 * $3 }'; }
 row "default still, zap (channel and glow)" "${W}x$H, +A0.0" "$(stats $t_zap) s" \
 	"mean difference from zap render $(acc zap glow)"
 row "(a) naive: an emission-media cylinder per segment, default media" "${W}x$H, +A0.0" "$(stats $t_naive) s" \
-	"zap is $(ratio "$(med $t_naive)" "$(med $t_zap)")x faster; mean difference from zap render (no glow) $(acc naive channel)"
+	"zap takes $(ratio "$(med $t_zap)" "$(med $t_naive)")x the time of (a); mean difference from zap render (no glow) $(acc naive channel)"
 row "zap, glow off (Zap_Channel)" "${W}x$H, +A0.0" "$(stats $t_zap_channel) s" \
 	"mean difference from zap render (no glow) $(acc zap_channel channel); the glow costs $(awk "BEGIN{printf \"%.3g\", $(med $t_zap) - $(med $t_zap_channel)}") s on top"
 row "(b) opaque cylinders, emission finish" "${W}x$H, +A0.0" "$(stats $t_opaque) s" \
-	"zap without glow takes $(ratio "$(med $t_zap_channel)" "$(med $t_opaque)")x as long; mean difference from zap render (no glow) $(acc opaque channel)"
-row "reference renderer, zap render (glow)" "${W}x$H, centres" "$(stats $tref_glow) s" \
-	"$(ratio "$(med $t_zap)" "$(med $tref_glow)")x faster than POV-Ray's still"
+	"zap without glow takes $(ratio "$(med $t_zap_channel)" "$(med $t_opaque)")x the time of (b); mean difference from zap render (no glow) $(acc opaque channel)"
+row "reference renderer, zap render (the same still)" "${W}x$H, pixel centres" "$(stats $tref) s" \
+	"$(ratio "$(med $t_zap)" "$(med $tref)")x faster than POV-Ray's still"
 
 # Scaling: the same bolt with every segment cut into 10 and 100 (zap bolt
 # --split), the same view; then the default still at three sizes (-A).
@@ -150,15 +165,16 @@ for split in 1 10 100; do
 	mkdir -p "$S/s$split"
 	build/zap bolt scenes/light.zap --split $split -o "$S/s$split/bolt.inc"
 	cp "$S/camera.inc" "$S/s$split/"
-	t=""
+	t="" tt=""
 	for i in $(seq "$RUNS"); do
 		pov tests/bench/still.pov "$S/s$split/still.png" $((W / 2)) $((H / 2)) "$S/s$split" -A
-		t="$t $secs"
+		t="$t $secs" tt="$tt $(trace)"
 		cp "$B/last.err" "$S/s$split/pov.log"
+		[ "$st" = 0 ] || break
 	done
 	[ $split = 1 ] && t1=$t
-	res="$(awk "BEGIN{printf \"%.3g\", $(med $t) / $(med $t1)}")x the time of the uncut bolt"
-	[ "$st" = 0 ] || res="POV-Ray failed (exit $st): $(grep -i 'error\|limit\|fault' "$S/s$split/pov.log" | head -1)"
+	res="$(awk "BEGIN{printf \"%.3g\", $(med $t) / $(med $t1)}")x the time of the uncut bolt; trace $(stats $tt) s"
+	[ "$st" = 0 ] || res="POV-Ray failed after $secs s (exit $st, 1 run): $(grep -i -A1 'parse error' "$S/s$split/pov.log" | tr -s ' \n' ' ' | cut -c1-120)"
 	row "scaling: segments x$split" "$(count "$S/s$split/bolt.inc") segments, $((W / 2))x$((H / 2)), -A" "$(stats $t) s" "$res"
 done
 t0=""
@@ -166,11 +182,11 @@ for size in 1 2 4; do
 	t=""
 	for i in $(seq "$RUNS"); do
 		pov tests/bench/still.pov "$S/size.png" $((W * size / 2)) $((H * size / 2)) "$S" -A
-		t="$t $secs"
+		t="$t $(trace)"
 	done
 	[ $size = 1 ] && t0=$t
-	row "scaling: image size" "$((W * size / 2))x$((H * size / 2)), -A" "$(stats $t) s" \
-		"$(awk "BEGIN{printf \"%.3g\", $(med $t) / $(med $t0)}")x the time of the smallest, for $((size * size))x the pixels"
+	row "scaling: image size (trace)" "$((W * size / 2))x$((H * size / 2)), -A" "$(stats $t) s" \
+		"$(awk "BEGIN{printf \"%.3g\", $(med $t) / $(med $t0)}")x the trace of the smallest, for $((size * size))x the pixels"
 done
 
 # Lights: Figure 8 (scenes/figure8.pov) lit by the default K lights and by
@@ -180,24 +196,26 @@ mkdir -p "$L/each" "$L/k"
 { sed '$d' scenes/light.zap; printf 'lights = 0,\n)\n'; } >"$L/each.zap"
 build/zap bolt "$L/each.zap" -o "$L/each/light.inc"
 build/zap bolt scenes/light.zap -o "$L/k/light.inc"
-te="" tk=""
+te="" tk="" we="" wk=""
 for i in $(seq "$RUNS"); do
 	for d in each k; do
-		pov scenes/figure8.pov "$L/$d/figure8.png" $W $H "$L/$d"
-		if [ $d = each ]; then te="$te $secs"; else tk="$tk $secs"; fi
+		pov scenes/figure8.pov "$L/$d/figure8.png" $((W / 2)) $((H / 2)) "$L/$d"
+		if [ $d = each ]; then te="$te $(trace)" we="$we $secs"; else tk="$tk $(trace)" wk="$wk $secs"; fi
 	done
 done
 for d in each k; do
-	povray +Iscenes/figure8.pov +O"$L/$d/figure8.exr" +FE +W$W +H$H +Q9 -A -J -D +WT2 +L"$L/$d" +Ltemplates >/dev/null 2>&1
+	povray +Iscenes/figure8.pov +O"$L/$d/figure8.exr" +FE +W$((W / 2)) +H$((H / 2)) +Q9 -A -J -D +WT2 +L"$L/$d" +Ltemplates >/dev/null 2>&1
 	dump "$L/$d/figure8.exr"
 done
-row "Figure 8, one line light per segment" "$(sed -n 's/^#declare Zap_Light_Count = \(.*\);/\1/p' "$L/each/light.inc") lights, ${W}x$H" "$(stats $te) s" ""
-row "Figure 8, K line lights" "$(sed -n 's/^#declare Zap_Light_Count = \(.*\);/\1/p' "$L/k/light.inc") lights, ${W}x$H" "$(stats $tk) s" \
-	"$(ratio "$(med $te)" "$(med $tk)")x faster; $(build/imgcmp mean "$L/each/figure8.exr.txt" "$L/k/figure8.exr.txt" 1000)"
+lights() { sed -n 's/^#declare Zap_Light_Count = \(.*\);/\1/p' "$L/$1/light.inc"; }
+row "Figure 8, one line light per segment (trace)" "$(lights each) lights, $((W / 2))x$((H / 2)), +A0.0" "$(stats $te) s" \
+	"wall $(stats $we) s"
+row "Figure 8, K line lights (trace)" "$(lights k) lights, $((W / 2))x$((H / 2)), +A0.0" "$(stats $tk) s" \
+	"$(ratio "$(med $te)" "$(med $tk)")x faster (wall $(stats $wk) s, $(ratio "$(med $we)" "$(med $wk)")x); at -A against one per segment: $(build/imgcmp mean "$L/each/figure8.exr.txt" "$L/k/figure8.exr.txt" 1000)"
 
 # Animation: the default animation (Figure 6, 30 frames) through make,
 # from nothing, one job and two.
-AW=$((320 / DIV / 2)) AH=$((240 / DIV / 2))
+AW=$((320 / ADIV)) AH=$((240 / ADIV))
 for j in 1 2; do
 	t=""
 	for i in $(seq "$RUNS"); do

@@ -2,40 +2,53 @@
 // Description: make bench's still: bolt.inc through camera.inc (zap render's
 //   --pov-camera) as zap draws it and as a POV-Ray user would by hand.
 //   Kind 0: zap's channel and glow (the default still); 1: zap's channel
-//   alone; 2: one emission-media cylinder per segment with POV-Ray's
-//   default media settings; 3: opaque cylinders with an emission finish.
-//   Kinds 2 and 3 take the green channel's w and n (10 in Figure 4) and
-//   colour m l; kind 2's emission is scaled so that its peak across the
-//   channel is m l, as eq. (1) has it.
+//   alone; 2: one emission-media capsule per segment with POV-Ray's default
+//   media settings, its density exp(-(d/w)^n) of the distance d to the
+//   segment, its emission m l / (w A), A = 2 Gamma(1 + 1/n) the density's
+//   integral across, so that a ray through the axis sees m l per segment
+//   as eq. (1) does; 3: opaque capsules with an emission finish of
+//   m l (1 + w A / L), what eq. (1) sums to across a long straight
+//   channel of segments L long. Kinds 2 and 3 take the green channel's w
+//   and n (10 for Figure 4).
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 #include "bolt.inc"
 #include "camera.inc"
-#include "transforms.inc"
 #ifndef (Kind) #declare Kind = 0; #end
 background { rgb 0 }
+
+// A: the integral of exp(-|s|^n) over s, 2 Gamma(1 + 1/n), by the midpoint rule
+#declare Naive_N = Zap_N.y;
+#declare Naive_Across = 0;
+#for (K, 0, 999) #declare Naive_Across = Naive_Across + 2 * exp(-pow((K + 0.5) / 500, Naive_N)) / 500; #end
 
 #switch (Kind)
 #case (0) object { Zap_Bolt } #break
 #case (1) object { Zap_Channel } #break
 #case (2)
-  // the profile exp(-(r/w)^n) around the y axis, out to r = 1.25 w
-  #declare Naive_N = Zap_N.y;
-  // the integral of exp(-|s|^n) over s, 2 Gamma(1 + 1/n), by the midpoint rule
-  #declare Naive_Across = 0;
-  #for (K, 0, 999) #declare Naive_Across = Naive_Across + 2 * exp(-pow((K + 0.5) / 500, Naive_N)) / 500; #end
   union {
     #for (I, 0, Zap_Count - 1)
+      #local A = Zap_Start[I];
+      #local D = Zap_End[I] - A;
       #local W = Zap_W[I].y;
-      #local L = vlength(Zap_End[I] - Zap_Start[I]);
-      cylinder { 0, y * L, 1.25 * W
+      #local L2 = max(vdot(D, D), 1e-12);
+      // functions take floats, not vectors' components
+      #local Ax = A.x; #local Ay = A.y; #local Az = A.z;
+      #local Dx = D.x; #local Dy = D.y; #local Dz = D.z;
+      // the start is covered by the parent's end sphere (coincident
+      // spheres would drop one container's media)
+      merge { cylinder { A, A + D, 1.25 * W } sphere { A + D, 1.25 * W }
         hollow no_shadow pigment { rgbt 1 }
         interior { media {
-          emission Zap_M * Zap_Life[I] / (Naive_Across * W)
-          density { function { min(exp(-pow(sqrt(x * x + z * z) / W, Naive_N)), 0.9999) } }
+          emission Zap_M * Zap_Life[I] / (W * Naive_Across)
+          density { function {
+            min(exp(-pow(sqrt(
+              pow(x - Ax - min(max(((x - Ax) * Dx + (y - Ay) * Dy + (z - Az) * Dz) / L2, 0), 1) * Dx, 2) +
+              pow(y - Ay - min(max(((x - Ax) * Dx + (y - Ay) * Dy + (z - Az) * Dz) / L2, 0), 1) * Dy, 2) +
+              pow(z - Az - min(max(((x - Ax) * Dx + (y - Ay) * Dy + (z - Az) * Dz) / L2, 0), 1) * Dz, 2)
+            ) / W, Naive_N)), 0.9999)
+          } }
         } }
-        Reorient_Trans(y, Zap_End[I] - Zap_Start[I])
-        translate Zap_Start[I]
       }
     #end
   }
@@ -43,8 +56,11 @@ background { rgb 0 }
 #case (3)
   union {
     #for (I, 0, Zap_Count - 1)
-      cylinder { Zap_Start[I], Zap_End[I], Zap_W[I].y
-        pigment { rgb Zap_M * Zap_Life[I] } finish { emission 1 diffuse 0 ambient 0 } no_shadow }
+      #local W = Zap_W[I].y;
+      #local L = max(vlength(Zap_End[I] - Zap_Start[I]), 1e-6);
+      merge { cylinder { Zap_Start[I], Zap_End[I], W } sphere { Zap_End[I], W }
+        pigment { rgb Zap_M * Zap_Life[I] * (1 + W * Naive_Across / L) }
+        finish { emission 1 diffuse 0 ambient 0 } no_shadow }
     #end
   }
 #break
