@@ -161,14 +161,15 @@ int
 out_open(Out *o, const char *path)
 {
 	struct stat st;
-	int fd;
+	int fd, exists;
 
 	memset(o, 0, sizeof *o);
 	if (!strcmp(path, "-")) {
 		o->f = stdout;
 		return ZAP_OK;
 	}
-	if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
+	exists = stat(path, &st) == 0;
+	if (exists && S_ISDIR(st.st_mode)) {
 		warnf("cannot write %s: it is a directory; give a file name after -o", path);
 		return ZAP_EIO;
 	}
@@ -177,7 +178,7 @@ out_open(Out *o, const char *path)
 		warnf("out of memory");
 		return ZAP_EIO;
 	}
-	if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+	if (exists && !S_ISREG(st.st_mode)) {
 		o->f = fopen(path, "w");
 		if (!o->f) {
 			warnf("cannot write %s: %s", path, strerror(errno));

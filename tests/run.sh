@@ -574,44 +574,31 @@ if [ $st -ne 0 ] && grep -q 'frame 3 is broken on purpose' "$A/broken.log" &&
 else
 	bad "a failing frame stops make with POV-Ray's message and names the scene and frame" "exit $st: $(tail -8 "$A/broken.log")"
 fi
-# Interrupted in the middle of a frame: what is left counts as done only
+# Stopped in the middle of frame 2: interrupted (SIGINT to make's process
+# group), POV-Ray killed (make notices and stops), or make's whole group
+# killed at once (nothing can clean up). What is left counts as done only
 # if it is whole, and the next run renders the rest. (A background job of a
 # shell without job control starts with SIGINT ignored: env restores it.)
-setsid env --default-signal=INT ${MAKE:-make} --no-print-directory anim SCENE=tiny ANIM_POV=tests/anim/tiny.pov ANIM_SPEC="$A/tiny.zap" \
-	ANIM_DIR="$A/int" ANIM_WIDTH=80 ANIM_HEIGHT=60 -j1 >"$A/int.log" 2>&1 &
-pid=$!
-i=0
-while [ ! -e "$A/int/frame-002.png.log" ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
-kill -INT -$pid 2>/dev/null
-wait $pid
-left=$(ls "$A"/int/frame-*.png 2>/dev/null | wc -l)
-anim "$A/int" >"$A/int2.log" 2>&1
-if [ "$left" -lt 6 ] && [ "$(renders "$A/int2.log")" -eq $((6 - left)) ] &&
-	[ "$(ls "$A"/int/frame-*.png | wc -l)" -eq 6 ] && ! ls "$A"/int/*.tmp.* >/dev/null 2>&1; then
-	ok "an interrupted make anim leaves $left whole frames and the next run renders the other $((6 - left))"
-else
-	bad "an interrupted make anim leaves whole frames and the next run renders the rest" \
-		"left $left; $(tail -5 "$A/int2.log")"
-fi
-# Killed by a signal: POV-Ray itself (make notices and stops), and then
-# make's whole process group at once (nothing can clean up). Either way no
-# frame being rendered counts as done, and the next run renders the rest.
-for who in povray make; do
-	setsid ${MAKE:-make} --no-print-directory anim SCENE=tiny ANIM_POV=tests/anim/tiny.pov ANIM_SPEC="$A/tiny.zap" \
-		ANIM_DIR="$A/kill-$who" ANIM_WIDTH=80 ANIM_HEIGHT=60 -j1 >"$A/kill-$who.log" 2>&1 &
+for how in interrupt kill-povray kill-make; do
+	setsid env --default-signal=INT ${MAKE:-make} --no-print-directory anim SCENE=tiny ANIM_POV=tests/anim/tiny.pov \
+		ANIM_SPEC="$A/tiny.zap" ANIM_DIR="$A/$how" ANIM_WIDTH=80 ANIM_HEIGHT=60 -j1 >"$A/$how.log" 2>&1 &
 	pid=$!
 	i=0
-	while [ ! -e "$A/kill-$who/frame-002.png.log" ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
-	if [ $who = povray ]; then pkill -KILL -s $pid -x povray; else kill -KILL -$pid; fi
+	while [ ! -e "$A/$how/frame-002.png.log" ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
+	case $how in
+	interrupt) kill -INT -$pid 2>/dev/null ;;
+	kill-povray) pkill -KILL -s $pid -x povray ;;
+	kill-make) kill -KILL -$pid ;;
+	esac
 	{ wait $pid; } 2>/dev/null
-	left=$(ls "$A/kill-$who"/frame-*.png 2>/dev/null | wc -l)
-	anim "$A/kill-$who" >"$A/kill-$who-2.log" 2>&1
-	if [ "$left" -lt 6 ] && [ "$(renders "$A/kill-$who-2.log")" -eq $((6 - left)) ] &&
-		[ "$(ls "$A/kill-$who"/frame-*.png | wc -l)" -eq 6 ] && ! ls "$A/kill-$who"/*.tmp.* >/dev/null 2>&1; then
-		ok "killing $who mid-frame leaves $left whole frames and the next run renders the other $((6 - left))"
+	left=$(ls "$A/$how"/frame-*.png 2>/dev/null | wc -l)
+	anim "$A/$how" >"$A/$how-2.log" 2>&1
+	if [ "$left" -lt 6 ] && [ "$(renders "$A/$how-2.log")" -eq $((6 - left)) ] &&
+		[ "$(ls "$A/$how"/frame-*.png | wc -l)" -eq 6 ] && ! ls "$A/$how"/*.tmp.* >/dev/null 2>&1; then
+		ok "$how mid-frame leaves $left whole frames and the next run renders the other $((6 - left))"
 	else
-		bad "killing $who mid-frame leaves whole frames and the next run renders the rest" \
-			"left $left; $(tail -5 "$A/kill-$who-2.log")"
+		bad "$how mid-frame leaves whole frames and the next run renders the rest" \
+			"left $left; $(tail -5 "$A/$how-2.log")"
 	fi
 done
 # make -j4: every file is written by one job, once.
