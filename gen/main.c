@@ -383,10 +383,6 @@ main(int argc, char **argv)
 		bolt_free(&bolt);
 		return rc;
 	}
-	if (bolt.nseg > POV_MAX_SEGMENTS)
-		warnf("warning: %d segments: POV-Ray 3.7 stops parsing a shaded include past about %d "
-		      "(its 1048576 function constants, about 12 per segment); raise segment_length or "
-		      "lower branch_probability", bolt.nseg, POV_MAX_SEGMENTS);
 	rc = out_open(&out, a.out);
 	if (rc == ZAP_OK) {
 		if (pov_write_bolt(out.f, &bolt, &spec, a.prefix, (int)a.frame) < 0) {

@@ -11,10 +11,6 @@
 #include "spec.h"
 
 #define ZAP_VERSION "0.1.0"
-/* POV-Ray 3.7 refuses more than 1048576 constants in all functions; a
- * shaded include holds about 11.8 distinct ones per segment (measured at
- * 10k and 100k segments), so past this count `zap bolt` warns. */
-#define POV_MAX_SEGMENTS 85000
 
 int pov_prefix_ok(const char *prefix);
 /* frame: 0 for a still, else the animation frame b shows (anim_frame). */

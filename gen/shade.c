@@ -125,6 +125,18 @@ shade_sections(const Bolt *b, int *section, double *seclen)
 	return n;
 }
 
+/* The entries of a density map of the tabulated profile, over [0, 0.99999]. */
+static void
+table(FILE *f, const double *tab)
+{
+	int k;
+
+	for (k = 0; k < SHADE_TABLE; k++)
+		fprintf(f, "[" NUM " rgb " NUM "]%s", k < SHADE_TABLE - 1 ? (double)k / (SHADE_TABLE - 1) : 0.99999,
+		        tab[k], k % 4 == 3 ? "\n" : "");
+	fprintf(f, "}\n");
+}
+
 static void
 vtext(char *buf, size_t n, Vec v)
 {
@@ -159,60 +171,168 @@ needs_start(const Bolt *b, const int *idx, int i)
 	       g->w.x > b->seg[g->parent].w.x;
 }
 
-/* The arguments T and D2 of the templates' segment functions for segment
- * a-b, in units of 1/k: k (p - m) . u as a linear form in x, y, z (m the
- * middle, u the unit direction) and k^2 |p - m|^2; returns the half
- * length H in the same units. */
-static double
-seg_args(FILE *f, Vec a, Vec b, double k)
+/* A literal matrix placing a template density: its x, y and z axes go to
+ * ex, ey and ez, its origin to o. */
+static void
+matrix(FILE *f, Vec ex, Vec ey, Vec ez, Vec o)
 {
-	Vec d = vec_sub(b, a), m = vec_scale(vec_add(a, b), 0.5);
-	double len = vec_len(d);
-	Vec u = len > 0 ? vec_scale(d, k / len) : vec(0, k, 0);
-
-	fprintf(f, NUM "*x+" NUM "*y+" NUM "*z-" NUM ",(", u.x, u.y, u.z, vec_dot(u, m));
-	fprintf(f, "(x-" NUM ")*(x-" NUM ")+(y-" NUM ")*(y-" NUM ")+(z-" NUM ")*(z-" NUM "))*" NUM ",",
-	        m.x, m.x, m.y, m.y, m.z, m.z, k * k);
-	return len * k / 2;
+	fprintf(f, "matrix<" NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM ">",
+	        ex.x, ex.y, ex.z, ey.x, ey.y, ey.z, ez.x, ez.y, ez.z, o.x, o.y, o.z);
 }
 
-/* A density's terms, each the part of one segment or chord a-b that is
- * zero beyond r of it. */
-typedef struct {
-	Vec a, b;
-	double r;
-} Span;
-
-typedef void TermFn(FILE *f, int k, const void *ctx);
-
-/* Write terms 0..n-1 in clusters of about sqrt(n) consecutive terms, each
- * behind a test of its bounding sphere: select() skips the clusters a
- * sample point is out of reach of, so a sample costs about the terms near
- * it instead of all of them. */
+/* Two unit vectors that make u (a unit vector) a right-handed frame. */
 static void
-write_clusters(FILE *f, const Span *sp, int n, TermFn *term, const void *ctx)
+frame(Vec u, Vec *e1, Vec *e2)
 {
-	int size = (int)ceil(sqrt((double)n)), i, k;
+	Vec h = fabs(u.x) < 0.6 ? vec(1, 0, 0) : fabs(u.y) < 0.6 ? vec(0, 1, 0) : vec(0, 0, 1);
 
-	for (i = 0; i < n; i += size) {
-		int end = i + size < n ? i + size : n;
-		Vec lo = sp[i].a, hi = sp[i].a, c;
-		double R = 0;
+	*e1 = vec_unit(vec_cross(h, u));
+	*e2 = vec_cross(u, *e1);
+}
 
-		for (k = i; k < end; k++) {
-			lo = vec_min(lo, vec_min(sp[k].a, sp[k].b));
-			hi = vec_max(hi, vec_max(sp[k].a, sp[k].b));
+/* One term of a density: the #local P_E_k, its weight and its box. */
+typedef struct {
+	Vec lo, hi;
+	double w;
+	double r;            /* a glow capsule's radius */
+} Entry;
+
+/* Segment a-b's frame as #local P_T_k: a transform taking the unit of
+ * its templates, R, to the world, centred on the segment's middle with y
+ * along it. Returns the segment's half length in that unit. */
+static double
+seg_frame(FILE *f, const char *P, int k, Vec a, Vec b, double R)
+{
+	Vec d = vec_sub(b, a), u, e1, e2;
+	double len = vec_len(d);
+
+	u = len > 0 ? vec_scale(d, 1 / len) : vec(0, 1, 0);
+	frame(u, &e1, &e2);
+	fprintf(f, "#local %s_T_%d = transform{", P, k);
+	matrix(f, vec_scale(e1, R), vec_scale(u, R), vec_scale(e2, R), vec_scale(vec_add(a, b), 0.5));
+	fprintf(f, "}\n");
+	return len / (2 * R);
+}
+
+/* The segment of frame P_T_k and half length h as #local P_E_k, the
+ * average of its copies of the templates P_Body<t>, P_Cap<t> and
+ * P_Cap0<t> (see templates()): the cylinder between its ends and the half
+ * balls beyond them, which together are f(d), d the distance to the
+ * segment and f the templates' profile. A segment of no length is its
+ * two half balls. Sets e's box from the segment a-b and the templates'
+ * reach r; returns the number of copies, by which e's weight is to be
+ * multiplied so that the average sums. */
+static int
+seg_copies(FILE *f, const char *P, const char *t, int k, double h, Vec a, Vec b, double r, Entry *e)
+{
+	fprintf(f, "#local %s_E_%d = density{average density_map{", P, k);
+	if (h > 0)
+		fprintf(f, "[1 %s_Body%s scale<1," NUM ",1> transform{%s_T_%d}]", P, t, h, P, k);
+	fprintf(f, "[1 %s_Cap%s translate<0," NUM ",0> transform{%s_T_%d}]", P, t, h, P, k);
+	fprintf(f, "[1 %s_Cap0%s translate<0," NUM ",0> transform{%s_T_%d}]}}\n", P, t, -h, P, k);
+	e->lo = vec_sub(vec_min(a, b), vec(r, r, r));
+	e->hi = vec_add(vec_max(a, b), vec(r, r, r));
+	return h > 0 ? 3 : 2;
+}
+
+/* The entries of an average of P_E_in[0..m-1], each weighing its w: at
+ * most SHADE_PER_MAP of them, as a map holds at most 256 entries, so past
+ * that averages of averages, each weighing its total. Returns the total. */
+static double
+write_average(FILE *f, const char *P, const int *in, int m, const Entry *e)
+{
+	double sum = 0, t;
+	int i, j, per, end;
+
+	if (m <= SHADE_PER_MAP) {
+		for (i = 0; i < m; i++) {
+			fprintf(f, "[" NUM " %s_E_%d]%s", e[in[i]].w, P, in[i], i % 8 == 7 ? "\n" : "");
+			sum += e[in[i]].w;
 		}
-		c = vec_scale(vec_add(lo, hi), 0.5);
-		for (k = i; k < end; k++)
-			R = fmax(R, fmax(vec_len(vec_sub(sp[k].a, c)), vec_len(vec_sub(sp[k].b, c))) + sp[k].r);
-		R *= 1.0001;
-		fprintf(f, "+select((x-" NUM ")*(x-" NUM ")+(y-" NUM ")*(y-" NUM ")+(z-" NUM ")*(z-" NUM ")-" NUM ",0\n",
-		        c.x, c.x, c.y, c.y, c.z, c.z, R * R);
-		for (k = i; k < end; k++)
-			term(f, k, ctx);
-		fprintf(f, ",0)\n");
+		return sum;
 	}
+	per = (m + SHADE_PER_MAP - 1) / SHADE_PER_MAP;
+	for (j = 0; j < m; j += per) {
+		end = j + per < m ? j + per : m;
+		for (t = 0, i = j; i < end; i++)
+			t += e[in[i]].w;
+		fprintf(f, "[" NUM " average density_map{\n", t);
+		write_average(f, P, in + j, end - j, e);
+		fprintf(f, "}]\n");
+		sum += t;
+	}
+	return sum;
+}
+
+/* How a density finds its terms: slab k of n along axis, from lo over
+ * span, is the average #local P_Slab_k; total is the terms' weight. */
+typedef struct {
+	int axis, n;
+	double lo, span, total;
+} Slabs;
+
+/* The sum of entries e[0..n-1], sum_k w_k E_k, as POV-Ray can parse it in
+ * time linear in n and sample it at the cost of the terms near a point.
+ * A POV-Ray function would hold a dozen constants per term, and 3.7
+ * searches its pool of constants linearly, so the terms are placed copies
+ * of template densities (seg_copies), and the density picks by the slab
+ * of the longest axis that a point is in the average of the terms whose
+ * boxes reach into that slab. Every slab's average is padded with zero
+ * density to the same total, the sum of all weights, which the emission
+ * carries back. Slabs are about width wide (when width is 0, a quarter
+ * of the terms' mean extent). */
+static Slabs
+write_slabs(FILE *f, const char *P, const Entry *e, int n, double width, int *in)
+{
+	Vec lo = e[0].lo, hi = e[0].hi;
+	Slabs sl;
+	int i, k, m;
+
+	sl.total = 0;
+	for (i = 0; i < n; i++) {
+		lo = vec_min(lo, e[i].lo);
+		hi = vec_max(hi, e[i].hi);
+		sl.total += e[i].w;
+	}
+	sl.axis = hi.x - lo.x >= fmax(hi.y - lo.y, hi.z - lo.z) ? 0 : hi.y - lo.y >= hi.z - lo.z ? 1 : 2;
+	sl.lo = comp(lo, sl.axis);
+	sl.span = fmax(comp(hi, sl.axis) - sl.lo, 1e-9);
+	if (width <= 0) {
+		/* a quarter of the terms' mean reach: each term is in about
+		 * five slabs, and a slab holds at most 5/4 of the terms that
+		 * overlap at a point */
+		for (i = 0, width = 0; i < n; i++)
+			width += comp(e[i].hi, sl.axis) - comp(e[i].lo, sl.axis);
+		width /= 4 * n;
+	}
+	sl.n = (int)fmin(ceil(sl.span / fmax(width, 1e-9)), n);
+	sl.n = sl.n < 1 ? 1 : sl.n > SHADE_SLABS ? SHADE_SLABS : sl.n;
+	for (k = 0; k < sl.n; k++) {
+		double s0 = sl.lo + sl.span * k / sl.n, s1 = sl.lo + sl.span * (k + 1) / sl.n;
+		for (i = 0, m = 0; i < n; i++)
+			if (comp(e[i].lo, sl.axis) <= s1 && comp(e[i].hi, sl.axis) >= s0)
+				in[m++] = i;
+		fprintf(f, "#local %s_Slab_%d = density{average density_map{\n", P, k);
+		fprintf(f, "[" NUM " rgb 0]}}\n", fmax(sl.total - write_average(f, P, in, m, e), 0));
+	}
+	return sl;
+}
+
+/* The density that picks the slabs: the slab's own average throughout it.
+ * Slab k's entry stands at k / SHADE_SLABS, a binary fraction that POV-Ray
+ * stores exactly, and the function's value is exactly that: POV-Ray then
+ * evaluates that entry alone, where between two entries it would
+ * evaluate both and blend them. */
+static void
+write_density(FILE *f, const char *P, const Slabs *sl)
+{
+	int k;
+
+	fprintf(f, "density{function{floor(min(max((%c-" NUM ")/" NUM ",0),0.99999)*%d)/%d}density_map{\n",
+	        "xyz"[sl->axis], sl->lo, sl->span, sl->n, SHADE_SLABS);
+	for (k = 0; k < sl->n; k++)
+		fprintf(f, "[" NUM " %s_Slab_%d]%s", (double)k / SHADE_SLABS, P, k, k % 8 == 7 ? "\n" : "");
+	fprintf(f, "}}");
 }
 
 static double
@@ -221,48 +341,35 @@ width_scale(const Segment *g, const Spec *s)
 	return g->w.x / s->w.x;
 }
 
-typedef struct {
-	const Bolt *b;
-	const Spec *s;
-	const char *P;
-	const int *idx;
-	int g;
-	double D, wc, extent;
-} ChannelTerms;
-
+/* Eq. (1) for one section and one channel group g: the density is
+ * sum_i (b_i/s_i) rho_g(d_i / (s_i w_g)), b_i the segment's brightness,
+ * s_i its width scale, d_i the distance to it, each term the segment's
+ * copies of P_Body_g, P_Cap_g and P_Cap0_g placed by its frame P_T_i
+ * (unit s_i; written by write_frames) and half length h[i]. The
+ * container is the merge of the segments' capsules, just wide enough for
+ * group g's profile: POV-Ray samples each interval between container
+ * walls evenly, and a profile that fills its interval is sampled finely
+ * enough. */
 static void
-channel_term(FILE *f, int k, const void *ctx)
+write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, const double *h,
+              int g, const int group[3], double extent, double peak, double grow, Entry *e, int *in)
 {
-	const ChannelTerms *t = ctx;
-	const Segment *sg = &t->b->seg[t->idx[k]];
-	double sc = width_scale(sg, t->s);
-
-	/* distances in units of the segment's profile extent */
-	fprintf(f, "+" NUM "*%s_Term_%d(", sg->bright / sc / t->D, t->P, t->g);
-	fprintf(f, NUM ")\n", seg_args(f, sg->a, sg->b, 1 / (sc * t->wc * t->extent)));
-}
-
-/* Eq. (1) for one section and one channel group c: the density is
- * sum_i (1/s_i) rho_c(d_i / (s_i w_c)), s_i the segment's width scale,
- * divided by its bound D so that POV-Ray's function stays in [0, 1]; the
- * emission carries D back. The container is the merge of the segments'
- * capsules, just wide enough for group c's profile: POV-Ray samples each
- * interval between container walls evenly, and a profile that fills its
- * interval is sampled finely enough. */
-static void
-write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n,
-              int g, const int group[3], double extent, double peak, double grow, Span *sp)
-{
-	double D = 0, wc = 0;
+	double wc = 0;
+	char t[32];
 	int c, i;
-	ChannelTerms t;
+	Slabs sl;
 
 	for (c = 0; c < 3; c++)
 		if (group[c] == g)
 			wc = comp(s->w, c);
-	for (i = 0; i < n; i++)
-		D += b->seg[idx[i]].bright / width_scale(&b->seg[idx[i]], s);
-	if (D <= 0)
+	snprintf(t, sizeof t, "_%d", g);
+	for (i = 0; i < n; i++) {
+		const Segment *sg = &b->seg[idx[i]];
+		double sc = width_scale(sg, s);
+		e[i].w = sg->bright / sc * seg_copies(f, P, t, i, h[i], sg->a, sg->b, sc * wc * extent, &e[i]);
+	}
+	sl = write_slabs(f, P, e, n, 0, in);
+	if (sl.total <= 0)
 		return;
 	fprintf(f, "merge{\n");
 	for (i = 0; i < n; i++) {
@@ -271,134 +378,223 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 	}
 	fprintf(f, "Zap_Container()\ninterior{media{emission %s_Channel_Color*<", P);
 	for (c = 0; c < 3; c++)
-		fprintf(f, "%s" NUM, c ? "," : "", group[c] == g ? peak / wc * D : 0.0);
-	fprintf(f, "> Zap_Channel_Media()\ndensity{function{0\n");
-	for (i = 0; i < n; i++) {
-		const Segment *sg = &b->seg[idx[i]];
-		sp[i].a = sg->a;
-		sp[i].b = sg->b;
-		sp[i].r = width_scale(sg, s) * wc * extent;
-	}
-	t.b = b, t.s = s, t.P = P, t.idx = idx, t.g = g, t.D = D, t.wc = wc, t.extent = extent;
-	write_clusters(f, sp, n, channel_term, &t);
-	fprintf(f, "}}}}}\n");
+		fprintf(f, "%s" NUM, c ? "," : "", group[c] == g ? peak / wc * sl.total : 0.0);
+	fprintf(f, "> Zap_Channel_Media()\n");
+	write_density(f, P, &sl);
+	fprintf(f, "}}}\n");
 }
 
+/* A walk along a run of segments idx[i..j] by arc length. */
 typedef struct {
-	int first, last;     /* segment indices, consecutive in one channel */
-	Vec a, b;            /* chord */
-	double weight;       /* the weight at the chord's middle */
-	double slope;        /* B: the weight's relative change per glow width */
-	double peak;         /* the largest value of the piece's density */
-} Piece;
+	const Bolt *b;
+	const int *idx;
+	int i, j;
+	double t0;           /* the arc length where segment idx[i] starts */
+} Walk;
 
-/* Cut a section's segments into glow pieces: runs of one channel until the
- * chord reaches W/2 (at W the chords strayed from the segments enough to
- * shift the glow by 3% at W from the channel). A run of n short segments
- * sums to the line integral of their Gaussians plus one segment's Gaussian
- * more (each segment's distance is flat along it), so its weight per unit
- * length is l (n / C + 1 / (W sqrt(pi))), with l taken linear from the
- * first segment's life at its middle to the last's. */
-static int
-glow_pieces(const Bolt *b, const int *idx, int n, double W, Piece *pc)
+static double
+walk_len(const Walk *w, int i)
 {
-	int i = 0, np = 0;
+	return vec_len(vec_sub(w->b->seg[w->idx[i]].b, w->b->seg[w->idx[i]].a));
+}
+
+/* The point at arc length t, t no less than at the last call; leaves
+ * w->i at the segment holding it. */
+static Vec
+walk_at(Walk *w, double t)
+{
+	const Segment *g;
+	double l;
+
+	while (w->i < w->j && w->t0 + walk_len(w, w->i) < t) {
+		w->t0 += walk_len(w, w->i);
+		w->i++;
+	}
+	g = &w->b->seg[w->idx[w->i]];
+	l = walk_len(w, w->i);
+	return l > 0 ? vec_add(g->a, vec_scale(vec_sub(g->b, g->a), fmin(fmax((t - w->t0) / l, 0), 1))) : g->a;
+}
+
+/* The paper's sum over the run's arc from ta to tb as a line integral:
+ * segment by segment, l b (the overlap / L + the overlap / (W sqrt(pi))),
+ * norm being 1 / (W sqrt(pi)); a segment of no length counts whole. Sets
+ * *c to the stretch's centre of weight. The calls' stretches follow one
+ * another. */
+static double
+walk_weight(Walk *w, double ta, double tb, double norm, Vec *c)
+{
+	double sum = 0, v;
+	Vec m = vec(0, 0, 0);
+
+	for (;;) {
+		const Segment *g = &w->b->seg[w->idx[w->i]];
+		double l = walk_len(w, w->i), s0 = fmax(ta, w->t0), s1 = fmin(tb, w->t0 + l);
+		if (l > 0 && s1 > s0) {
+			v = g->life * g->bright * (s1 - s0) * (1 / l + norm);
+			sum += v;
+			m = vec_add(m, vec_scale(vec_add(g->a, vec_scale(vec_sub(g->b, g->a), ((s0 + s1) / 2 - w->t0) / l)), v));
+		} else if (l == 0 && w->t0 >= ta && (w->t0 < tb || w->i == w->j)) {
+			sum += g->life * g->bright;
+			m = vec_add(m, vec_scale(g->a, g->life * g->bright));
+		}
+		if (w->i == w->j || w->t0 + l > tb)
+			break;
+		w->t0 += l;
+		w->i++;
+	}
+	if (sum > 0)
+		*c = vec_scale(m, 1 / sum);
+	return sum;
+}
+
+/* Eq. (3) for one glow section: sum_i g l_i exp(-(d_i/W)^2). Copies of
+ * P_Glow_Body and P_Glow_Cap, whose Gaussian density exp(-(r/W)^2) /
+ * (W sqrt(pi)) has exactly those line integrals, stand for a segment
+ * longer than W or alone. A run of shorter segments in one channel is
+ * the paper's sum as a line integral of the run's weight per unit length,
+ * l (1 / L + 1 / (W sqrt(pi))) for segments L long (their Gaussians'
+ * integral, plus one segment's more: the distance to a segment is flat
+ * along it). Cut into steps h <= W of arc, each step is a Gaussian ball
+ * (P_Glow_Point) at its middle, W wide across the run and sigma =
+ * W sqrt(1 + h^2 / (6 W^2)) along it: the second moment of the step's
+ * Gaussians, so that the run's ends are right to fourth order, while
+ * along the run the balls sum to a tube whose ripple is below
+ * 2 exp(-pi^2) = 1e-4 of it. The container is the merge of capsules
+ * joining a run's consecutive balls and around the long segments, each
+ * of radius the reach of what it holds. */
+static void
+write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, int sec,
+           Entry *e, int *in, Vec *pt, int *ends)
+{
+	double W = s->glow_width, ext = sqrt(log(1 / SHADE_EPS)) * W, norm = 1 / (W * sqrt(PI));
+	int i = 0, j, k, ne = 0, start;
+	Slabs sl;
 
 	while (i < n) {
-		Piece *p = &pc[np++];
-		int j = i, cnt;
-		double C, h, lf, ll, lm;
+		const Segment *g = &b->seg[idx[i]];
+		double len = vec_len(vec_sub(g->b, g->a)), arc = 0, h, t, sw;
+		Walk lo, hi, wt;
+		int cnt;
 
-		while (j + 1 < n && b->seg[idx[j + 1]].parent == idx[j] &&
-		       b->seg[idx[j + 1]].channel == b->seg[idx[j]].channel &&
-		       vec_len(vec_sub(b->seg[idx[j]].b, b->seg[idx[i]].a)) < W / 2)
-			j++;
-		p->first = i;
-		p->last = j;
-		p->a = b->seg[idx[i]].a;
-		p->b = b->seg[idx[j]].b;
-		lf = b->seg[idx[i]].life * b->seg[idx[i]].bright;
-		ll = b->seg[idx[j]].life * b->seg[idx[j]].bright;
-		cnt = j - i + 1;
-		i = j + 1;
-		if (cnt == 1) {
-			p->weight = lf / (W * sqrt(PI));
-			p->slope = 0;
-			p->peak = 1;
+		for (j = i; j + 1 < n && len <= W && b->seg[idx[j + 1]].parent == idx[j] &&
+		            b->seg[idx[j + 1]].channel == g->channel &&
+		            vec_len(vec_sub(b->seg[idx[j + 1]].b, b->seg[idx[j + 1]].a)) <= W;
+		     j++)
+			;
+		if (j == i) {
+			if (g->life * g->bright > 0) {
+				double hl = seg_frame(f, P, ne, g->a, g->b, ext);
+				e[ne].w = g->life * g->bright * norm * seg_copies(f, P, "_Glow", ne, hl, g->a, g->b, ext, &e[ne]);
+				/* the start sphere unless it is the parent's end
+				 * sphere in this container */
+				pt[2 * ne] = g->a;
+				pt[2 * ne + 1] = g->b;
+				e[ne].r = ext;
+				in[ne++] = g->parent < 0 || ends[g->parent] != sec;
+				ends[idx[i]] = sec;
+			}
+			i++;
 			continue;
 		}
-		C = fmax(vec_len(vec_sub(p->b, p->a)), 1e-12);
-		h = C / (2 * cnt);                        /* half a segment */
-		lm = (lf + ll) / 2;
-		p->weight = lm * (cnt / C + 1 / (W * sqrt(PI)));
-		/* life per glow width, from the first segment's middle to the last's */
-		p->slope = lm > 0 ? (ll - lf) / (C - 2 * h) * W / lm : 0;
-		p->peak = 1 + fabs(p->slope) * C / (2 * W);
+		for (k = i; k <= j; k++)
+			arc += vec_len(vec_sub(b->seg[idx[k]].b, b->seg[idx[k]].a));
+		cnt = (int)ceil(arc / W);
+		h = arc / cnt;
+		sw = sqrt(1 + h * h / (6 * W * W));
+		lo.b = hi.b = wt.b = b;
+		lo.idx = hi.idx = wt.idx = idx;
+		lo.i = hi.i = wt.i = i;
+		lo.j = hi.j = wt.j = j;
+		lo.t0 = hi.t0 = wt.t0 = 0;
+		start = 1;
+		for (k = 0, t = h / 2; k < cnt; k++, t += h) {
+			Vec a = walk_at(&lo, fmax(t - h / 2, 0)), c = walk_at(&hi, fmin(t + h / 2, arc)), q = a;
+			Vec u = vec_sub(c, a), e1, e2;
+			double w = walk_weight(&wt, t - h / 2, k == cnt - 1 ? arc : t + h / 2, norm, &q) * norm / sw;
+			double r = ext * sw;
+			if (w <= 0) {
+				start = 1;
+				continue;
+			}
+			u = vec_len(u) > 0 ? vec_unit(u) : vec(0, 1, 0);
+			frame(u, &e1, &e2);
+			fprintf(f, "#local %s_E_%d = density{%s_Glow_Point ", P, ne, P);
+			matrix(f, vec_scale(e1, ext), vec_scale(u, r), vec_scale(e2, ext), q);
+			fprintf(f, "}\n");
+			e[ne].lo = vec_sub(q, vec(r, r, r));
+			e[ne].hi = vec_add(q, vec(r, r, r));
+			e[ne].w = w;
+			e[ne].r = r;
+			/* a capsule from the run's previous ball, or the ball alone */
+			pt[2 * ne] = start ? q : pt[2 * ne - 1];
+			pt[2 * ne + 1] = q;
+			in[ne++] = 0;
+			start = 0;
+		}
+		i = j + 1;
 	}
-	return np;
-}
-
-typedef struct {
-	const Piece *pc;
-	double total, W, reach;
-} GlowTerms;
-
-static void
-glow_term(FILE *f, int k, const void *ctx)
-{
-	const GlowTerms *t = ctx;
-	const Piece *p = &t->pc[k];
-
-	if (p->first == p->last) {
-		fprintf(f, "+" NUM "*Zap_Glow_Segment(", p->weight / t->total);
-		fprintf(f, NUM "," NUM ")\n", seg_args(f, p->a, p->b, 1 / t->W), t->reach);
-	} else {
-		fprintf(f, "+" NUM "*Zap_Glow_Piece(", p->weight / t->total);
-		fprintf(f, NUM "," NUM "," NUM ")\n", seg_args(f, p->a, p->b, 1 / t->W), p->slope, t->reach);
-	}
-}
-
-/* Eq. (3) for one section. A piece of one segment is its own capsule with
- * the Gaussian density exp(-(r/W)^2) / (W sqrt(pi)), whose line integrals
- * are exactly eq. (3). A piece of several short segments is the paper's sum
- * as a line integral: the segments' Gaussians convolved along the chord
- * with their life (Zap_Glow_Piece in templates/zap.inc). */
-static void
-write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, Piece *pc,
-           int *owner, double grow, Span *sp)
-{
-	GlowTerms t;
-	double W = s->glow_width, reach = sqrt(log(1 / SHADE_EPS)), ext = reach * W, total = 0;
-	int np = glow_pieces(b, idx, n, W, pc), k, i;
-
-	for (k = 0; k < np; k++)
-		total += pc[k].weight * pc[k].peak;
-	if (total <= 0)
+	if (ne == 0)
 		return;
-	/* the density depends on the chord alone, so capsules of radius ext
-	 * around the chords hold it; a piece that continues the piece
-	 * ending at its start shares that piece's end sphere */
-	for (k = 0; k < np; k++)
-		for (i = pc[k].first; i <= pc[k].last; i++)
-			owner[idx[i]] = k;
-	fprintf(f, "merge{\n");
-	for (k = 0; k < np; k++) {
-		int par = b->seg[idx[pc[k].first]].parent;
-		int shared = par >= 0 && owner[par] >= 0 && idx[pc[owner[par]].last] == par;
-		capsule(f, pc[k].a, pc[k].b, ext * grow, !shared);
+	/* the capsules, before write_slabs reuses in[] */
+	fprintf(f, "#local %s_Glow_Container = merge{\n", P);
+	for (k = 0; k < ne; k++)
+		capsule(f, pt[2 * k], pt[2 * k + 1], e[k].r * ALTERNATE(sec), in[k]);
+	fprintf(f, "}\n");
+	sl = write_slabs(f, P, e, ne, ext / 2, in);
+	fprintf(f, "object{%s_Glow_Container Zap_Container()\ninterior{media{emission %s_Glow_Color*" NUM
+	           " Zap_Glow_Media()\n", P, P, sl.total);
+	write_density(f, P, &sl);
+	fprintf(f, "}}}\n");
+}
+
+/* The Gaussian exp(-(r reach)^2) tabulated in r over [0, 1), zero at 1. */
+static void
+gauss_table(double *tab)
+{
+	double reach = sqrt(log(1 / SHADE_EPS));
+	int k;
+
+	for (k = 0; k < SHADE_TABLE; k++)
+		tab[k] = exp(-pow(reach * k / (SHADE_TABLE - 1), 2));
+	tab[SHADE_TABLE - 1] = 0;
+}
+
+/* The templates of a group's or the glow's segments, in units of a
+ * segment's frame, a the profile's reach in that unit: P_Body<t>'s value
+ * is the distance from its axis where it lies between the ends (y from
+ * -1 to 1, scaled to the segment's half length) and 1 elsewhere; P_Cap<t>
+ * and P_Cap0<t>'s the distance from their centre on the side beyond the
+ * end (y > 0 and y < 0). tab maps the value to the density; its last
+ * entry stands at the clamp, where POV-Ray finds it without a search. */
+static void
+templates(FILE *f, const char *P, const char *t, const double *tab, double a)
+{
+	fprintf(f, "#declare %s_Body%s = density{function{min(max(select(abs(y)-1,sqrt(x*x+z*z),1),0),0.99999)}"
+	           "density_map{\n", P, t);
+	table(f, tab);
+	fprintf(f, "scale<" NUM ",1," NUM ">}\n", a, a);
+	fprintf(f, "#declare %s_Cap%s = density{function{min(max(select(y,1,sqrt(x*x+y*y+z*z)),0),0.99999)}"
+	           "density_map{\n", P, t);
+	table(f, tab);
+	fprintf(f, "scale " NUM "}\n", a);
+	fprintf(f, "#declare %s_Cap0%s = density{function{min(max(select(-y,1,sqrt(x*x+y*y+z*z)),0),0.99999)}"
+	           "density_map{\n", P, t);
+	table(f, tab);
+	fprintf(f, "scale " NUM "}\n", a);
+}
+
+/* The frames of a section's segments, P_T_0 to P_T_n-1 in units of their
+ * width scale, shared by the channel groups; h[i] is segment i's half
+ * length in its unit. */
+static void
+write_frames(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, double *h)
+{
+	int i;
+
+	for (i = 0; i < n; i++) {
+		const Segment *g = &b->seg[idx[i]];
+		h[i] = seg_frame(f, P, i, g->a, g->b, width_scale(g, s));
 	}
-	for (i = 0; i < n; i++)
-		owner[idx[i]] = -1;
-	fprintf(f, "Zap_Container()\ninterior{media{emission %s_Glow_Color*" NUM " Zap_Glow_Media()\n"
-	           "density{function{max(0,0\n", P, total);
-	for (k = 0; k < np; k++) {
-		sp[k].a = pc[k].a;
-		sp[k].b = pc[k].b;
-		sp[k].r = ext;
-	}
-	t.pc = pc, t.total = total, t.W = W, t.reach = reach;
-	write_clusters(f, sp, np, glow_term, &t);
-	fprintf(f, ")}}}}}\n");
 }
 
 int
@@ -408,20 +604,29 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	int group[3], ngroups = shade_groups(s, group), c, g, k, sec;
 	int *section = malloc((size_t)b->nseg * sizeof *section);
 	int *idx = malloc((size_t)b->nseg * sizeof *idx);
-	Piece *pc = malloc((size_t)b->nseg * sizeof *pc);
-	int *owner = malloc((size_t)b->nseg * sizeof *owner);
-	Span *sp = malloc((size_t)b->nseg * sizeof *sp);
-	int nsec, nglow, per;
+	int *in, *ends, nsec, nglow, per;
+	double *h = malloc((size_t)b->nseg * sizeof *h);
+	size_t nent = 0;
+	Entry *e;
+	Vec *pt;
 	double seclen;
-	char buf[96];
+	char buf[96], name[32];
 
-	if (!section || !idx || !pc || !owner || !sp || (nsec = shade_sections(b, section, &seclen)) < 0) {
+	/* entries: the glow has at most one ball per segment and one per W
+	 * of arc */
+	for (k = 0; k < b->nseg; k++)
+		nent += 2 + (size_t)(vec_len(vec_sub(b->seg[k].b, b->seg[k].a)) / s->glow_width);
+	in = malloc(nent * sizeof *in);
+	ends = malloc((size_t)b->nseg * sizeof *ends);
+	e = malloc(nent * sizeof *e);
+	pt = malloc(2 * nent * sizeof *pt);
+	if (!section || !idx || !h || !in || !ends || !e || !pt || (nsec = shade_sections(b, section, &seclen)) < 0) {
 		warnf("out of memory writing the shading");
-		free(section), free(idx), free(pc), free(owner), free(sp);
+		free(section), free(idx), free(h), free(in), free(ends), free(e), free(pt);
 		return -1;
 	}
 	for (k = 0; k < b->nseg; k++)
-		owner[k] = -1;
+		ends[k] = -1;
 	vtext(buf, sizeof buf, s->m);
 	fprintf(f, "#ifndef (%s_Channel_Color) #declare %s_Channel_Color = rgb %s; #end\n", P, P, buf);
 	vtext(buf, sizeof buf, s->glow_colour);
@@ -432,23 +637,26 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 		shade_abel_table(comp(s->n, c), tab, &extent[g], &peak[g]);
 		fprintf(f, "// inverse Abel transform of exp(-x^" NUM "), x from 0 to " NUM "\n",
 		        comp(s->n, c), extent[g]);
-		fprintf(f, "#declare %s_Rho_%d = function{pigment{function{min(max(x,0),0.99999)}color_map{\n", P, g);
-		for (k = 0; k < SHADE_TABLE; k++)
-			fprintf(f, "[" NUM " rgb " NUM "]%s", (double)k / (SHADE_TABLE - 1), tab[k],
-			        k % 4 == 3 ? "\n" : "");
-		fprintf(f, "}}}\n");
-		/* one segment's term, zero without a lookup beyond the extent */
-		fprintf(f, "#declare %s_Term_%d = function(T,D2,H){select(D2-(H+1)*(H+1),"
-		           "%s_Rho_%d(Zap_Seg_Dist(T,D2,H),0,0).red,0)}\n", P, g, P, g);
+		snprintf(name, sizeof name, "_%d", g);
+		templates(f, P, name, tab, comp(s->w, c) * extent[g]);
 	}
+	fprintf(f, "// the glow's Gaussian exp(-(r/W)^2), r from 0 to " NUM "\n", sqrt(log(1 / SHADE_EPS)));
+	gauss_table(tab);
+	templates(f, P, "_Glow", tab, 1);
+	/* the ball's spherical pattern is 1 - r, 0 beyond r = 1 */
+	fprintf(f, "#declare %s_Glow_Point = density{spherical density_map{\n", P);
+	for (k = SHADE_TABLE - 1; k >= 0; k--)
+		fprintf(f, "[" NUM " rgb " NUM "]%s", 1 - (double)k / (SHADE_TABLE - 1), tab[k], k % 4 == 0 ? "\n" : "");
+	fprintf(f, "}}\n");
 	fprintf(f, "#declare %s_Channel = %s{\n", P, nsec * ngroups > 1 ? "union" : "object");
 	for (sec = 0; sec < nsec; sec++) {
 		int n = 0, i;
 		for (i = 0; i < b->nseg; i++)
 			if (section[i] == sec)
 				idx[n++] = i;
+		write_frames(f, b, s, P, idx, n, h);
 		for (g = 0; g < ngroups; g++)
-			write_channel(f, b, s, P, idx, n, g, group, extent[g], peak[g], ALTERNATE(sec), sp);
+			write_channel(f, b, s, P, idx, n, h, g, group, extent[g], peak[g], ALTERNATE(sec), e, in);
 	}
 	/* glow sections span several channel sections: the glow is wide and
 	 * smooth, and fewer, longer containers cut the rays into fewer
@@ -462,13 +670,15 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 		for (i = 0; i < b->nseg; i++)
 			if (section[i] / per == sec)
 				idx[n++] = i;
-		write_glow(f, b, s, P, idx, n, pc, owner, ALTERNATE(sec), sp);
+		write_glow(f, b, s, P, idx, n, sec, e, in, pt, ends);
 	}
 	fprintf(f, "}\n#declare %s_Bolt = union{object{%s_Channel} object{%s_Glow}}\n", P, P, P);
 	free(section);
 	free(idx);
-	free(pc);
-	free(owner);
-	free(sp);
+	free(h);
+	free(in);
+	free(ends);
+	free(e);
+	free(pt);
 	return 0;
 }

@@ -14,6 +14,8 @@
 #define SHADE_TABLE 256      /* entries in a density map: POV-Ray's most */
 #define SHADE_EPS 1e-4       /* profile value at a container's edge */
 #define SHADE_SECTIONS 24    /* most sections along the main channel */
+#define SHADE_SLABS 128      /* most slabs of a section's density: a power of 2 */
+#define SHADE_PER_MAP 255     /* most entries of an average, besides its padding */
 
 /* The inverse Abel transform of exp(-x^n) (unit half-width): the radial
  * density whose line integrals through a straight segment give eq. (1).

@@ -1,7 +1,7 @@
 // File: zap.inc
 // Description: defaults and macros shared by the includes that zap writes.
 //   Declare any Zap_ default below before including a bolt to restyle it.
-// Last updated: 2026-12-13
+// Last updated: 2026-12-14
 #ifndef (Zap_Inc_Temp)
 #declare Zap_Inc_Temp = version;
 #version 3.7;
@@ -41,50 +41,6 @@
 #macro Zap_Container() hollow no_shadow pigment { rgbt 1 } #end
 #macro Zap_Channel_Media() method 2 intervals 2 samples Zap_Channel_Samples jitter 0 #end
 #macro Zap_Glow_Media() method 2 intervals 1 samples Zap_Glow_Samples jitter 0 #end
-
-// The generated densities call these with arguments that zap has reduced
-// to a few multiplications: POV-Ray's functions have no local variables,
-// and every nested call costs about as much as an exp(). A segment is
-// given by its middle m, unit direction u and half length H; distances are
-// in the units the caller chose (the profile's extent, or W).
-//
-// Distance from a point p to a segment.
-// Input:  T    (p - m) . u, the point's position along the segment, e.g. 0.1
-//         D2   |p - m|^2, e.g. 0.05
-//         H    the segment's half length, e.g. 0.1
-// Output: the shortest distance from p to the segment (eq. (1)'s d_i)
-#declare Zap_Seg_Dist = function(T, D2, H) {
-  sqrt(max(D2 - 2 * T * min(max(T, -H), H) + pow(min(max(T, -H), H), 2), 0))
-}
-
-// Glow of one segment, eq. (3) with l = 1: exp(-d^2) in units of W.
-// Input:  T, D2, H  as for Zap_Seg_Dist, in units of W
-//         R         the reach in units of W beyond which it is taken as 0
-//                   (no exp() is evaluated there), e.g. 3.03
-// Output: in [0, 1]
-#declare Zap_Glow_Segment = function(T, D2, H, R) {
-  select(D2 - (H + R) * (H + R), exp(-pow(Zap_Seg_Dist(T, D2, H), 2)), 0)
-}
-
-// Glow of a run of short segments along a chord: eq. (3) summed, as a line
-// integral, is the segments' Gaussians convolved along the chord with their
-// life l, here l(s) = l_m (1 + B s) along it (s from the middle, in W):
-// exp(-r^2) [(1 + B S) (erf(S + H) - erf(S - H)) / 2
-//            + B (exp(-(S + H)^2) - exp(-(S - H)^2)) / (2 sqrt(pi))],
-// r the distance from the chord's line, with erf(x) taken as
-// tanh(1.1295 x + 0.1 x^3) (error below 3e-4).
-// Input:  S, D2, H  as T, D2, H for Zap_Seg_Dist (the chord), in units of W
-//         B         the life's slope per W relative to l_m, e.g. -0.2
-//         R         the reach, as for Zap_Glow_Segment
-// Output: at most about 1 + |B| H; its line integral across the middle of
-//         a long chord of constant life is sqrt(pi) exp(-d^2)
-#declare Zap_Glow_Piece = function(S, D2, H, B, R) {
-  select(D2 - (H + R) * (H + R),
-    exp(min(S * S - D2, 0)) * ((1 + B * S) * 0.5
-      * (tanh((S + H) * (1.1295 + 0.1 * (S + H) * (S + H)))
-       - tanh((S - H) * (1.1295 + 0.1 * (S - H) * (S - H))))
-      + B * 0.28209479177 * (exp(-(S + H) * (S + H)) - exp(-(S - H) * (S - H)))), 0)
-}
 
 // Lights (README, "Lights"). A bolt include's P_Lights() calls this once per
 // line light. POV-Ray puts an area light's N samples on its axis from end to

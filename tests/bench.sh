@@ -72,10 +72,9 @@ for n in 10000 100000 1000000; do
 	rm -f "$B/n$n.inc"
 done
 
-# Parsing: POV-Ray's parse time for the whole include (tests/parse.pov).
-# 100k segments take tens of minutes (README, Benchmarks): only with
-# PARSE_100K=1, and then one run.
-for n in 1000 10000 ${PARSE_100K:+100000}; do
+# Parsing: POV-Ray's parse time for the whole include (tests/parse.pov);
+# 100k segments one run.
+for n in 1000 10000 100000; do
 	spec $n
 	mkdir -p "$B/p$n"
 	build/zap bolt "$B/n$n.zap" -o "$B/p$n/bolt.inc"
@@ -91,7 +90,6 @@ for n in 1000 10000 ${PARSE_100K:+100000}; do
 		"$(awk "BEGIN{printf \"%.2f\", $(med $t) / $segs * 10000}") s per 10k segments"
 	rm -rf "$B/p$n"
 done
-[ -n "${PARSE_100K:-}" ] || row "POV-Ray parse" "99615 segments" "not run" "tens of minutes; PARSE_100K=1 runs it"
 
 # The default still and the alternatives a POV-Ray user would write by
 # hand (tests/bench/still.pov), the same segments through the same camera:
@@ -159,14 +157,16 @@ row "reference renderer, zap render (the same still)" "${W}x$H, pixel centres" "
 	"$(ratio "$(med $t_zap)" "$(med $tref)")x faster than POV-Ray's still"
 
 # Scaling: the same bolt with every segment cut into 10 and 100 (zap bolt
-# --split), the same view; then the default still at three sizes (-A).
+# --split; 100, a minute and more, one run), the same view; then the
+# default still at three sizes (-A).
 t1=""
 for split in 1 10 100; do
 	mkdir -p "$S/s$split"
 	build/zap bolt scenes/light.zap --split $split -o "$S/s$split/bolt.inc"
 	cp "$S/camera.inc" "$S/s$split/"
-	t="" tt=""
-	for i in $(seq "$RUNS"); do
+	t="" tt="" runs=$RUNS
+	[ $split = 100 ] && runs=1
+	for i in $(seq "$runs"); do
 		pov tests/bench/still.pov "$S/s$split/still.png" $((W / 2)) $((H / 2)) "$S/s$split" -A
 		t="$t $secs" tt="$tt $(trace)"
 		cp "$B/last.err" "$S/s$split/pov.log"
@@ -175,7 +175,7 @@ for split in 1 10 100; do
 	[ $split = 1 ] && t1=$t
 	res="$(awk "BEGIN{printf \"%.3g\", $(med $t) / $(med $t1)}")x the time of the uncut bolt; trace $(stats $tt) s"
 	[ "$st" = 0 ] || res="POV-Ray failed after $secs s (exit $st, 1 run): $(grep -i -A1 'parse error' "$S/s$split/pov.log" | tr -s ' \n' ' ' | cut -c1-120)"
-	row "scaling: segments x$split" "$(count "$S/s$split/bolt.inc") segments, $((W / 2))x$((H / 2)), -A" "$(stats $t) s" "$res"
+	row "scaling: segments x$split" "$(count "$S/s$split/bolt.inc") segments, $((W / 2))x$((H / 2)), -A" "$(stats $t) s$([ "$runs" = 1 ] && echo ", 1 run")" "$res"
 done
 t0=""
 for size in 1 2 4; do

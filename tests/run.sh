@@ -254,7 +254,6 @@ done <<MESSAGES
 2 bolt scenes/light.zap --frame x
 2 bolt scenes/light.zap --frame 31
 2 bolt scenes/light.zap --prefix lower
-0 bolt scenes/light.zap --split 80 -o $M/split.inc
 2 bolt scenes/light.zap --split 0
 2 bolt scenes/light.zap --split 1000
 2 bolt scenes/light.zap scenes/light.zap
@@ -275,7 +274,7 @@ grep -q "^zap: $M/huge.zap:1:16777217: expected at most 16777216 bytes, found mo
 	grep -q "^zap: $M/nul.zap:2:7: expected a text file, found a NUL byte (byte 18)$" "$T/stderr" &&
 	ok "a too large file and a NUL byte are placed at their line and column" ||
 	bad "a too large file and a NUL byte are placed at their line and column" "$(grep 'huge\|nul' "$T/stderr")"
-rm -f "$M/huge.zap" "$M/split.inc"
+rm -f "$M/huge.zap"
 # Every message in gen/ is one the suite triggers: each format, made a
 # pattern, matches a case file's message or a line the suite saw on
 # standard error. Left out: running out of memory past the first
