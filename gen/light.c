@@ -2,8 +2,9 @@
 #include <stdlib.h>
 
 #include "light.h"
+#include "util.h"
 
-#define NUM "%.10g"
+#define NUM "%g"  /* zprintf's: as printf's %.10g */
 
 static double
 seg_power(const Segment *g)
@@ -104,27 +105,27 @@ light_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 
 	if (n < 0)
 		return -1;
-	fprintf(f, "// Lights (README, \"Lights\"): line lights carrying l |S| each, as the\n"
+	zprintf(f, "// Lights (README, \"Lights\"): line lights carrying l |S| each, as the\n"
 	           "// illuminance %s_Light_Color at %s_Fade_Distance from a long main channel.\n", P, P);
-	fprintf(f, "#ifndef (%s_Light_Color) #declare %s_Light_Color = rgb <" NUM "," NUM "," NUM ">; #end\n",
+	zprintf(f, "#ifndef (%s_Light_Color) #declare %s_Light_Color = rgb <" NUM "," NUM "," NUM ">; #end\n",
 	        P, P, c.x, c.y, c.z);
-	fprintf(f, "#ifndef (%s_Light_Spacing) #declare %s_Light_Spacing = " NUM "; #end\n", P, P,
+	zprintf(f, "#ifndef (%s_Light_Spacing) #declare %s_Light_Spacing = " NUM "; #end\n", P, P,
 	        s->glow_width);
-	fprintf(f, "#declare %s_Fade_Distance = " NUM ";\n", P, s->fade_distance);
+	zprintf(f, "#declare %s_Fade_Distance = " NUM ";\n", P, s->fade_distance);
 	for (i = 0; i < n; i++)
 		written += L[i].power > 0;
-	fprintf(f, "#declare %s_Light_Count = %d;\n", P, written);
-	fprintf(f, "#macro %s_Lights()\n", P);
+	zprintf(f, "#declare %s_Light_Count = %d;\n", P, written);
+	zprintf(f, "#macro %s_Lights()\n", P);
 	for (i = 0; i < n; i++) {
 		Vec a = b->seg[L[i].first].a, e = b->seg[L[i].last].b;
 		if (L[i].power <= 0)
 			continue;
-		fprintf(f, "Zap_Line_Light(<" NUM "," NUM "," NUM ">,<" NUM "," NUM "," NUM ">,%s_Light_Color*" NUM
+		zprintf(f, "Zap_Line_Light(<" NUM "," NUM "," NUM ">,<" NUM "," NUM "," NUM ">,%s_Light_Color*" NUM
 		           ",%s_Fade_Distance,%s_Light_Spacing)\n",
 		        a.x, a.y, a.z, e.x, e.y, e.z, P, L[i].power / (LIGHT_LINE_GAIN * s->fade_distance), P, P);
 	}
-	fprintf(f, "#end\n");
-	fprintf(f, "#macro %s_Light_Group(Zap_Object, Zap_Global)\n"
+	zprintf(f, "#end\n");
+	zprintf(f, "#macro %s_Light_Group(Zap_Object, Zap_Global)\n"
 	           "  light_group { %s_Lights() object { Zap_Object } global_lights Zap_Global }\n#end\n",
 	        P, P);
 	free(L);

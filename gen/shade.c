@@ -7,7 +7,7 @@
 #include "util.h"
 
 #define PI 3.14159265358979323846
-#define NUM "%.10g"
+#define NUM "%g"  /* zprintf's: as printf's %.10g */
 /* Neighbouring sections' containers meet at a shared joint; were their
  * spheres there the same, POV-Ray would see one surface and drop the
  * second container's media, and at 0.1% apart it still did. Every other
@@ -132,15 +132,25 @@ table(FILE *f, const double *tab)
 	int k;
 
 	for (k = 0; k < SHADE_TABLE; k++)
-		fprintf(f, "[" NUM " rgb " NUM "]%s", k < SHADE_TABLE - 1 ? (double)k / (SHADE_TABLE - 1) : 0.99999,
+		zprintf(f, "[" NUM " rgb " NUM "]%s", k < SHADE_TABLE - 1 ? (double)k / (SHADE_TABLE - 1) : 0.99999,
 		        tab[k], k % 4 == 3 ? "\n" : "");
-	fprintf(f, "}\n");
+	zprintf(f, "}\n");
 }
 
 static void
 vtext(char *buf, size_t n, Vec v)
 {
-	snprintf(buf, n, "<" NUM "," NUM "," NUM ">", v.x, v.y, v.z);
+	char *p = buf;
+
+	(void)n;             /* 3 numbers of at most 17 characters */
+	*p++ = '<';
+	p = fmt_g(p, v.x);
+	*p++ = ',';
+	p = fmt_g(p, v.y);
+	*p++ = ',';
+	p = fmt_g(p, v.z);
+	*p++ = '>';
+	*p = 0;
 }
 
 /* A capsule: the points within r of segment a-b. The start sphere is left
@@ -154,10 +164,10 @@ capsule(FILE *f, Vec a, Vec b, double r, int start)
 	vtext(ta, sizeof ta, a);
 	vtext(tb, sizeof tb, b);
 	if (strcmp(ta, tb))
-		fprintf(f, "cylinder{%s,%s," NUM "}", ta, tb, r);
+		zprintf(f, "cylinder{%s,%s," NUM "}", ta, tb, r);
 	if (start)
-		fprintf(f, "sphere{%s," NUM "}", ta, r);
-	fprintf(f, "sphere{%s," NUM "}\n", tb, r);
+		zprintf(f, "sphere{%s," NUM "}", ta, r);
+	zprintf(f, "sphere{%s," NUM "}\n", tb, r);
 }
 
 /* Whether segment idx[i] needs its own start sphere: not when it follows
@@ -176,7 +186,7 @@ needs_start(const Bolt *b, const int *idx, int i)
 static void
 matrix(FILE *f, Vec ex, Vec ey, Vec ez, Vec o)
 {
-	fprintf(f, "matrix<" NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM ">",
+	zprintf(f, "matrix<" NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM ">",
 	        ex.x, ex.y, ex.z, ey.x, ey.y, ey.z, ez.x, ez.y, ez.z, o.x, o.y, o.z);
 }
 
@@ -208,9 +218,9 @@ seg_frame(FILE *f, const char *P, int k, Vec a, Vec b, double R)
 
 	u = len > 0 ? vec_scale(d, 1 / len) : vec(0, 1, 0);
 	frame(u, &e1, &e2);
-	fprintf(f, "#local %s_T_%d = transform{", P, k);
+	zprintf(f, "#local %s_T_%d = transform{", P, k);
 	matrix(f, vec_scale(e1, R), vec_scale(u, R), vec_scale(e2, R), vec_scale(vec_add(a, b), 0.5));
-	fprintf(f, "}\n");
+	zprintf(f, "}\n");
 	return len / (2 * R);
 }
 
@@ -225,11 +235,11 @@ seg_frame(FILE *f, const char *P, int k, Vec a, Vec b, double R)
 static int
 seg_copies(FILE *f, const char *P, const char *t, int k, double h, Vec a, Vec b, double r, Entry *e)
 {
-	fprintf(f, "#local %s_E_%d = density{average density_map{", P, k);
+	zprintf(f, "#local %s_E_%d = density{average density_map{", P, k);
 	if (h > 0)
-		fprintf(f, "[1 %s_Body%s scale<1," NUM ",1> transform{%s_T_%d}]", P, t, h, P, k);
-	fprintf(f, "[1 %s_Cap%s translate<0," NUM ",0> transform{%s_T_%d}]", P, t, h, P, k);
-	fprintf(f, "[1 %s_Cap0%s translate<0," NUM ",0> transform{%s_T_%d}]}}\n", P, t, -h, P, k);
+		zprintf(f, "[1 %s_Body%s scale<1," NUM ",1> transform{%s_T_%d}]", P, t, h, P, k);
+	zprintf(f, "[1 %s_Cap%s translate<0," NUM ",0> transform{%s_T_%d}]", P, t, h, P, k);
+	zprintf(f, "[1 %s_Cap0%s translate<0," NUM ",0> transform{%s_T_%d}]}}\n", P, t, -h, P, k);
 	e->lo = vec_sub(vec_min(a, b), vec(r, r, r));
 	e->hi = vec_add(vec_max(a, b), vec(r, r, r));
 	return h > 0 ? 3 : 2;
@@ -246,7 +256,7 @@ write_average(FILE *f, const char *P, const int *in, int m, const Entry *e)
 
 	if (m <= SHADE_PER_MAP) {
 		for (i = 0; i < m; i++) {
-			fprintf(f, "[" NUM " %s_E_%d]%s", e[in[i]].w, P, in[i], i % 8 == 7 ? "\n" : "");
+			zprintf(f, "[" NUM " %s_E_%d]%s", e[in[i]].w, P, in[i], i % 8 == 7 ? "\n" : "");
 			sum += e[in[i]].w;
 		}
 		return sum;
@@ -256,9 +266,9 @@ write_average(FILE *f, const char *P, const int *in, int m, const Entry *e)
 		end = j + per < m ? j + per : m;
 		for (t = 0, i = j; i < end; i++)
 			t += e[in[i]].w;
-		fprintf(f, "[" NUM " average density_map{\n", t);
+		zprintf(f, "[" NUM " average density_map{\n", t);
 		write_average(f, P, in + j, end - j, e);
-		fprintf(f, "}]\n");
+		zprintf(f, "}]\n");
 		sum += t;
 	}
 	return sum;
@@ -312,8 +322,8 @@ write_slabs(FILE *f, const char *P, const Entry *e, int n, double width, int *in
 		for (i = 0, m = 0; i < n; i++)
 			if (comp(e[i].lo, sl.axis) <= s1 && comp(e[i].hi, sl.axis) >= s0)
 				in[m++] = i;
-		fprintf(f, "#local %s_Slab_%d = density{average density_map{\n", P, k);
-		fprintf(f, "[" NUM " rgb 0]}}\n", fmax(sl.total - write_average(f, P, in, m, e), 0));
+		zprintf(f, "#local %s_Slab_%d = density{average density_map{\n", P, k);
+		zprintf(f, "[" NUM " rgb 0]}}\n", fmax(sl.total - write_average(f, P, in, m, e), 0));
 	}
 	return sl;
 }
@@ -328,11 +338,11 @@ write_density(FILE *f, const char *P, const Slabs *sl)
 {
 	int k;
 
-	fprintf(f, "density{function{floor(min(max((%c-" NUM ")/" NUM ",0),0.99999)*%d)/%d}density_map{\n",
+	zprintf(f, "density{function{floor(min(max((%c-" NUM ")/" NUM ",0),0.99999)*%d)/%d}density_map{\n",
 	        "xyz"[sl->axis], sl->lo, sl->span, sl->n, SHADE_SLABS);
 	for (k = 0; k < sl->n; k++)
-		fprintf(f, "[" NUM " %s_Slab_%d]%s", (double)k / SHADE_SLABS, P, k, k % 8 == 7 ? "\n" : "");
-	fprintf(f, "}}");
+		zprintf(f, "[" NUM " %s_Slab_%d]%s", (double)k / SHADE_SLABS, P, k, k % 8 == 7 ? "\n" : "");
+	zprintf(f, "}}");
 }
 
 static double
@@ -371,17 +381,17 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 	sl = write_slabs(f, P, e, n, 0, in);
 	if (sl.total <= 0)
 		return;
-	fprintf(f, "merge{\n");
+	zprintf(f, "merge{\n");
 	for (i = 0; i < n; i++) {
 		const Segment *sg = &b->seg[idx[i]];
 		capsule(f, sg->a, sg->b, width_scale(sg, s) * wc * extent * grow, needs_start(b, idx, i));
 	}
-	fprintf(f, "Zap_Container()\ninterior{media{emission %s_Channel_Color*<", P);
+	zprintf(f, "Zap_Container()\ninterior{media{emission %s_Channel_Color*<", P);
 	for (c = 0; c < 3; c++)
-		fprintf(f, "%s" NUM, c ? "," : "", group[c] == g ? peak / wc * sl.total : 0.0);
-	fprintf(f, "> Zap_Channel_Media()\n");
+		zprintf(f, "%s" NUM, c ? "," : "", group[c] == g ? peak / wc * sl.total : 0.0);
+	zprintf(f, "> Zap_Channel_Media()\n");
 	write_density(f, P, &sl);
-	fprintf(f, "}}}\n");
+	zprintf(f, "}}}\n");
 }
 
 /* A walk along a run of segments idx[i..j] by arc length. */
@@ -518,9 +528,9 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 			}
 			u = vec_len(u) > 0 ? vec_unit(u) : vec(0, 1, 0);
 			frame(u, &e1, &e2);
-			fprintf(f, "#local %s_E_%d = density{%s_Glow_Point ", P, ne, P);
+			zprintf(f, "#local %s_E_%d = density{%s_Glow_Point ", P, ne, P);
 			matrix(f, vec_scale(e1, ext), vec_scale(u, r), vec_scale(e2, ext), q);
-			fprintf(f, "}\n");
+			zprintf(f, "}\n");
 			e[ne].lo = vec_sub(q, vec(r, r, r));
 			e[ne].hi = vec_add(q, vec(r, r, r));
 			e[ne].w = w;
@@ -536,15 +546,15 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 	if (ne == 0)
 		return;
 	/* the capsules, before write_slabs reuses in[] */
-	fprintf(f, "#local %s_Glow_Container = merge{\n", P);
+	zprintf(f, "#local %s_Glow_Container = merge{\n", P);
 	for (k = 0; k < ne; k++)
 		capsule(f, pt[2 * k], pt[2 * k + 1], e[k].r * ALTERNATE(sec), in[k]);
-	fprintf(f, "}\n");
+	zprintf(f, "}\n");
 	sl = write_slabs(f, P, e, ne, ext / 2, in);
-	fprintf(f, "object{%s_Glow_Container Zap_Container()\ninterior{media{emission %s_Glow_Color*" NUM
+	zprintf(f, "object{%s_Glow_Container Zap_Container()\ninterior{media{emission %s_Glow_Color*" NUM
 	           " Zap_Glow_Media()\n", P, P, sl.total);
 	write_density(f, P, &sl);
-	fprintf(f, "}}}\n");
+	zprintf(f, "}}}\n");
 }
 
 /* The Gaussian exp(-(r reach)^2) tabulated in r over [0, 1), zero at 1. */
@@ -569,18 +579,18 @@ gauss_table(double *tab)
 static void
 templates(FILE *f, const char *P, const char *t, const double *tab, double a)
 {
-	fprintf(f, "#declare %s_Body%s = density{function{min(max(select(abs(y)-1,sqrt(x*x+z*z),1),0),0.99999)}"
+	zprintf(f, "#declare %s_Body%s = density{function{min(max(select(abs(y)-1,sqrt(x*x+z*z),1),0),0.99999)}"
 	           "density_map{\n", P, t);
 	table(f, tab);
-	fprintf(f, "scale<" NUM ",1," NUM ">}\n", a, a);
-	fprintf(f, "#declare %s_Cap%s = density{function{min(max(select(y,1,sqrt(x*x+y*y+z*z)),0),0.99999)}"
+	zprintf(f, "scale<" NUM ",1," NUM ">}\n", a, a);
+	zprintf(f, "#declare %s_Cap%s = density{function{min(max(select(y,1,sqrt(x*x+y*y+z*z)),0),0.99999)}"
 	           "density_map{\n", P, t);
 	table(f, tab);
-	fprintf(f, "scale " NUM "}\n", a);
-	fprintf(f, "#declare %s_Cap0%s = density{function{min(max(select(-y,1,sqrt(x*x+y*y+z*z)),0),0.99999)}"
+	zprintf(f, "scale " NUM "}\n", a);
+	zprintf(f, "#declare %s_Cap0%s = density{function{min(max(select(-y,1,sqrt(x*x+y*y+z*z)),0),0.99999)}"
 	           "density_map{\n", P, t);
 	table(f, tab);
-	fprintf(f, "scale " NUM "}\n", a);
+	zprintf(f, "scale " NUM "}\n", a);
 }
 
 /* The frames of a section's segments, P_T_0 to P_T_n-1 in units of their
@@ -628,27 +638,27 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	for (k = 0; k < b->nseg; k++)
 		ends[k] = -1;
 	vtext(buf, sizeof buf, s->m);
-	fprintf(f, "#ifndef (%s_Channel_Color) #declare %s_Channel_Color = rgb %s; #end\n", P, P, buf);
+	zprintf(f, "#ifndef (%s_Channel_Color) #declare %s_Channel_Color = rgb %s; #end\n", P, P, buf);
 	vtext(buf, sizeof buf, s->glow_colour);
-	fprintf(f, "#ifndef (%s_Glow_Color) #declare %s_Glow_Color = rgb %s; #end\n", P, P, buf);
+	zprintf(f, "#ifndef (%s_Glow_Color) #declare %s_Glow_Color = rgb %s; #end\n", P, P, buf);
 	for (g = 0; g < ngroups; g++) {
 		for (c = 0; group[c] != g; c++)
 			;
 		shade_abel_table(comp(s->n, c), tab, &extent[g], &peak[g]);
-		fprintf(f, "// inverse Abel transform of exp(-x^" NUM "), x from 0 to " NUM "\n",
+		zprintf(f, "// inverse Abel transform of exp(-x^" NUM "), x from 0 to " NUM "\n",
 		        comp(s->n, c), extent[g]);
 		snprintf(name, sizeof name, "_%d", g);
 		templates(f, P, name, tab, comp(s->w, c) * extent[g]);
 	}
-	fprintf(f, "// the glow's Gaussian exp(-(r/W)^2), r from 0 to " NUM "\n", sqrt(log(1 / SHADE_EPS)));
+	zprintf(f, "// the glow's Gaussian exp(-(r/W)^2), r from 0 to " NUM "\n", sqrt(log(1 / SHADE_EPS)));
 	gauss_table(tab);
 	templates(f, P, "_Glow", tab, 1);
 	/* the ball's spherical pattern is 1 - r, 0 beyond r = 1 */
-	fprintf(f, "#declare %s_Glow_Point = density{spherical density_map{\n", P);
+	zprintf(f, "#declare %s_Glow_Point = density{spherical density_map{\n", P);
 	for (k = SHADE_TABLE - 1; k >= 0; k--)
-		fprintf(f, "[" NUM " rgb " NUM "]%s", 1 - (double)k / (SHADE_TABLE - 1), tab[k], k % 4 == 0 ? "\n" : "");
-	fprintf(f, "}}\n");
-	fprintf(f, "#declare %s_Channel = %s{\n", P, nsec * ngroups > 1 ? "union" : "object");
+		zprintf(f, "[" NUM " rgb " NUM "]%s", 1 - (double)k / (SHADE_TABLE - 1), tab[k], k % 4 == 0 ? "\n" : "");
+	zprintf(f, "}}\n");
+	zprintf(f, "#declare %s_Channel = %s{\n", P, nsec * ngroups > 1 ? "union" : "object");
 	for (sec = 0; sec < nsec; sec++) {
 		int n = 0, i;
 		for (i = 0; i < b->nseg; i++)
@@ -664,7 +674,7 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	per = (int)ceil(2 * sqrt(log(1 / SHADE_EPS)) * s->glow_width / seclen);
 	per = per < 1 ? 1 : per;
 	nglow = (nsec + per - 1) / per;
-	fprintf(f, "}\n#declare %s_Glow = %s{\n", P, nglow > 1 ? "union" : "object");
+	zprintf(f, "}\n#declare %s_Glow = %s{\n", P, nglow > 1 ? "union" : "object");
 	for (sec = 0; sec < nglow; sec++) {
 		int n = 0, i;
 		for (i = 0; i < b->nseg; i++)
@@ -672,7 +682,7 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 				idx[n++] = i;
 		write_glow(f, b, s, P, idx, n, sec, e, in, pt, ends);
 	}
-	fprintf(f, "}\n#declare %s_Bolt = union{object{%s_Channel} object{%s_Glow}}\n", P, P, P);
+	zprintf(f, "}\n#declare %s_Bolt = union{object{%s_Channel} object{%s_Glow}}\n", P, P, P);
 	free(section);
 	free(idx);
 	free(h);

@@ -1,6 +1,7 @@
 /* Messages and atomic output; see util.h. */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
+#include <math.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
@@ -268,4 +269,130 @@ out_abandon(Out *o)
 	free(o->tmp);
 	free(o->path);
 	memset(o, 0, sizeof *o);
+}
+
+/* Powers of ten that doubles hold exactly. */
+static const double p10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
+                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+/* v times 10^k with one rounding where 10^k is exact. */
+static double
+scale10(double v, int k)
+{
+	while (k > 22)
+		v *= 1e22, k -= 22;
+	while (k < -22)
+		v /= 1e22, k += 22;
+	return k >= 0 ? v * p10[k] : v / p10[-k];
+}
+
+char *
+fmt_g(char *p, double v)
+{
+	char d[12];
+	double x;
+	long long m;
+	int e, nd, i;
+
+	if (!isfinite(v))
+		return p + sprintf(p, "%.10g", v);
+	if (signbit(v))
+		*p++ = '-', v = -v;
+	if (v == 0) {
+		*p++ = '0';
+		*p = 0;
+		return p;
+	}
+	/* m: the 10 significant digits, v = m 10^(e - 9) */
+	e = (int)floor(log10(v));
+	for (;;) {
+		x = nearbyint(scale10(v, 9 - e));
+		if (x >= 1e10)
+			e++;
+		else if (x < 1e9)
+			e--;
+		else
+			break;
+	}
+	m = (long long)x;
+	for (i = 9; i >= 0; i--, m /= 10)
+		d[i] = (char)('0' + m % 10);
+	for (nd = 10; nd > 1 && d[nd - 1] == '0'; nd--)
+		;
+	if (e < -4 || e >= 10) {
+		*p++ = d[0];
+		if (nd > 1)
+			*p++ = '.';
+		for (i = 1; i < nd; i++)
+			*p++ = d[i];
+		p += sprintf(p, "e%c%02d", e < 0 ? '-' : '+', e < 0 ? -e : e);
+		return p;
+	}
+	if (e < 0) {
+		*p++ = '0', *p++ = '.';
+		for (i = -1; i > e; i--)
+			*p++ = '0';
+		for (i = 0; i < nd; i++)
+			*p++ = d[i];
+	} else {
+		for (i = 0; i <= e; i++)
+			*p++ = i < nd ? d[i] : '0';
+		if (nd > e + 1)
+			*p++ = '.';
+		for (; i < nd; i++)
+			*p++ = d[i];
+	}
+	*p = 0;
+	return p;
+}
+
+void
+zprintf(FILE *f, const char *fmt, ...)
+{
+	char buf[1024], *p = buf;
+	const char *s;
+	size_t n;
+	va_list ap;
+
+	va_start(ap, fmt);
+	for (; *fmt; fmt++) {
+		if (p - buf > (ptrdiff_t)sizeof buf - 64) {
+			fwrite(buf, 1, (size_t)(p - buf), f);
+			p = buf;
+		}
+		if (*fmt != '%') {
+			*p++ = *fmt;
+			continue;
+		}
+		switch (*++fmt) {
+		case 'g':
+			p = fmt_g(p, va_arg(ap, double));
+			break;
+		case 'd':
+			p += sprintf(p, "%d", va_arg(ap, int));
+			break;
+		case 'c':
+			*p++ = (char)va_arg(ap, int);
+			break;
+		case 's':
+			s = va_arg(ap, const char *);
+			n = strlen(s);
+			if (n > 512) {
+				fwrite(buf, 1, (size_t)(p - buf), f);
+				fwrite(s, 1, n, f);
+				p = buf;
+			} else {
+				memcpy(p, s, n);
+				p += n;
+			}
+			break;
+		case '%':
+			*p++ = '%';
+			break;
+		default:
+			abort();
+		}
+	}
+	fwrite(buf, 1, (size_t)(p - buf), f);
+	va_end(ap);
 }

@@ -32,4 +32,12 @@ int out_open(Out *o, const char *path);
 int out_close(Out *o);
 void out_abandon(Out *o);
 
+/* The generated files' numbers: v as printf's "%.10g" writes it, 10
+ * significant digits without trailing zeros (the last digit may differ
+ * where v is within a rounding error of a tie), at p; returns the end. */
+char *fmt_g(char *p, double v);
+/* fprintf for the generated files, several times faster: %g is fmt_g,
+ * and %s, %d, %c and %% are as printf's; a write error shows in ferror. */
+void zprintf(FILE *f, const char *fmt, ...);
+
 #endif

@@ -18,6 +18,7 @@
 #include "../gen/rng.h"
 #include "../gen/shade.h"
 #include "../gen/spec.h"
+#include "../gen/util.h"
 
 #define PI_2 1.57079632679489661923
 
@@ -693,9 +694,41 @@ test_model(void)
 	model_free(&m);
 }
 
+/* fmt_g against printf's %.10g: fixed and exponent forms, signs, zeros,
+ * and 10^6 random doubles from 1e-12 to 1e12. */
+static void
+test_fmt(void)
+{
+	static const double fixed[] = {0, -0.0, 1, -1, 0.1, 1e-4, 1e-5, 9.9999999995e-5, 1e9, 1e10, 9999999999.5,
+	                               123456789.25, 0.30000000000000004, 1150, -0.03095991188, 5e-324, 1e300};
+	char a[64], b[64];
+	int i, bad = 0, far = 0, n = 1000000;
+	Rng r;
+
+	for (i = 0; i < (int)(sizeof fixed / sizeof fixed[0]); i++) {
+		*fmt_g(a, fixed[i]) = 0;
+		snprintf(b, sizeof b, "%.10g", fixed[i]);
+		bad += strcmp(a, b) != 0;
+	}
+	check(!bad, "fmt_g writes what %.10g writes for zeros, signs, ties and both forms", "%d differ", bad);
+	rng_init(&r, 7, 0);
+	for (i = 0, bad = 0; i < n; i++) {
+		double v = rng_range(&r, 1, 10) * pow(10, rng_int(&r, -12, 12)) * rng_sign(&r);
+		*fmt_g(a, v) = 0;
+		snprintf(b, sizeof b, "%.10g", v);
+		if (strcmp(a, b)) {
+			bad++;
+			far += fabs(strtod(a, NULL) - strtod(b, NULL)) > 1.5e-9 * fabs(v);
+		}
+	}
+	check(bad <= n / 100000 && !far, "fmt_g agrees with %.10g on 10^6 random doubles, but for ties",
+	      "%d differ, %d by more than the last digit", bad, far);
+}
+
 int
 main(void)
 {
+	test_fmt();
 	test_normal();
 	test_int_ends();
 	test_twist_geometry();
