@@ -153,9 +153,10 @@ vtext(char *buf, size_t n, Vec v)
 	*p = 0;
 }
 
-/* A capsule: the points within r of segment a-b. The start sphere is left
- * out where the previous capsule's end sphere covers it: coincident
- * surfaces in a merge lose the ray's entry, and with it the media. */
+/* A capsule: the points within r of segment a-b (a ball where a is b).
+ * The start sphere is left out where the previous capsule's end sphere
+ * covers it: coincident surfaces in a merge lose the ray's entry, and
+ * with it the media. */
 static void
 capsule(FILE *f, Vec a, Vec b, double r, int start)
 {
@@ -163,11 +164,62 @@ capsule(FILE *f, Vec a, Vec b, double r, int start)
 
 	vtext(ta, sizeof ta, a);
 	vtext(tb, sizeof tb, b);
-	if (strcmp(ta, tb))
+	if (strcmp(ta, tb)) {
 		zprintf(f, "cylinder{%s,%s," NUM "}", ta, tb, r);
-	if (start)
-		zprintf(f, "sphere{%s," NUM "}", ta, r);
+		if (start)
+			zprintf(f, "sphere{%s," NUM "}", ta, r);
+	}
 	zprintf(f, "sphere{%s," NUM "}\n", tb, r);
+}
+
+/* One term of a density: the #local P_E_k, its weight and its box. */
+typedef struct {
+	Vec lo, hi;
+	double w;
+	double r;            /* its container capsule's radius */
+} Entry;
+
+/* The distance from p to segment a-b. */
+static double
+seg_dist(Vec p, Vec a, Vec b)
+{
+	Vec d = vec_sub(b, a);
+	double l2 = vec_dot(d, d), t = l2 > 0 ? fmin(fmax(vec_dot(vec_sub(p, a), d) / l2, 0), 1) : 0;
+
+	return vec_len(vec_sub(p, vec_add(a, vec_scale(d, t))));
+}
+
+/* A container: capsules around links pt[2k]-pt[2k+1] of radius e[k].r,
+ * start[k] whether link k needs its start sphere. A link that continues
+ * the one before (no start sphere, its start that one's end) joins its
+ * capsule while the joints stay within SHADE_STRAY of the capsule's
+ * radius from its axis, the radius growing by their distance: POV-Ray tests a
+ * ray against every piece of a merge and every hit against every other
+ * piece, so fewer pieces cost far less. A capsule cut at SHADE_CHAIN
+ * links ends inside the next, which starts one link back: two end discs
+ * in one plane would be coincident surfaces. */
+static void
+write_capsules(FILE *f, const Vec *pt, const Entry *e, const int *start, int n, double grow)
+{
+	int i = 0, j, k, cut;
+
+	while (i < n) {
+		double R = e[i].r, stray = 0, m;
+		for (j = i, cut = 0; j + 1 < n && !start[j + 1] && vec_eq(pt[2 * j + 2], pt[2 * j + 1]); j++) {
+			if (j + 1 - i >= SHADE_CHAIN) {
+				cut = 1;
+				break;
+			}
+			for (k = i, m = 0; k <= j; k++)
+				m = fmax(m, seg_dist(pt[2 * k + 1], pt[2 * i], pt[2 * j + 3]));
+			if (m > SHADE_STRAY * fmax(R, e[j + 1].r))
+				break;
+			R = fmax(R, e[j + 1].r);
+			stray = m;
+		}
+		capsule(f, pt[2 * i], pt[2 * j + 1], (R + stray) * grow, start[i]);
+		i = cut ? j : j + 1;
+	}
 }
 
 /* Whether segment idx[i] needs its own start sphere: not when it follows
@@ -199,13 +251,6 @@ frame(Vec u, Vec *e1, Vec *e2)
 	*e1 = vec_unit(vec_cross(h, u));
 	*e2 = vec_cross(u, *e1);
 }
-
-/* One term of a density: the #local P_E_k, its weight and its box. */
-typedef struct {
-	Vec lo, hi;
-	double w;
-	double r;            /* a glow capsule's radius */
-} Entry;
 
 /* Segment a-b's frame as #local P_T_k: a transform taking the unit of
  * its templates, R, to the world, centred on the segment's middle with y
@@ -362,7 +407,7 @@ width_scale(const Segment *g, const Spec *s)
  * enough. */
 static void
 write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, const double *h,
-              int g, const int group[3], double extent, double peak, double grow, Entry *e, int *in)
+              int g, const int group[3], double extent, double peak, double grow, Entry *e, int *in, Vec *pt)
 {
 	double wc = 0;
 	char t[32];
@@ -381,11 +426,15 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 	sl = write_slabs(f, P, e, n, 0, in);
 	if (sl.total <= 0)
 		return;
-	zprintf(f, "merge{\n");
 	for (i = 0; i < n; i++) {
 		const Segment *sg = &b->seg[idx[i]];
-		capsule(f, sg->a, sg->b, width_scale(sg, s) * wc * extent * grow, needs_start(b, idx, i));
+		pt[2 * i] = sg->a;
+		pt[2 * i + 1] = sg->b;
+		e[i].r = width_scale(sg, s) * wc * extent;
+		in[i] = needs_start(b, idx, i);
 	}
+	zprintf(f, "merge{\n");
+	write_capsules(f, pt, e, in, n, grow);
 	zprintf(f, "Zap_Container()\ninterior{media{emission %s_Channel_Color*<", P);
 	for (c = 0; c < 3; c++)
 		zprintf(f, "%s" NUM, c ? "," : "", group[c] == g ? peak / wc * sl.total : 0.0);
@@ -538,7 +587,7 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 			/* a capsule from the run's previous ball, or the ball alone */
 			pt[2 * ne] = start ? q : pt[2 * ne - 1];
 			pt[2 * ne + 1] = q;
-			in[ne++] = 0;
+			in[ne++] = start;
 			start = 0;
 		}
 		i = j + 1;
@@ -547,8 +596,7 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 		return;
 	/* the capsules, before write_slabs reuses in[] */
 	zprintf(f, "#local %s_Glow_Container = merge{\n", P);
-	for (k = 0; k < ne; k++)
-		capsule(f, pt[2 * k], pt[2 * k + 1], e[k].r * ALTERNATE(sec), in[k]);
+	write_capsules(f, pt, e, in, ne, ALTERNATE(sec));
 	zprintf(f, "}\n");
 	sl = write_slabs(f, P, e, ne, ext / 2, in);
 	zprintf(f, "object{%s_Glow_Container Zap_Container()\ninterior{media{emission %s_Glow_Color*" NUM
@@ -666,7 +714,7 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 				idx[n++] = i;
 		write_frames(f, b, s, P, idx, n, h);
 		for (g = 0; g < ngroups; g++)
-			write_channel(f, b, s, P, idx, n, h, g, group, extent[g], peak[g], ALTERNATE(sec), e, in);
+			write_channel(f, b, s, P, idx, n, h, g, group, extent[g], peak[g], ALTERNATE(sec), e, in, pt);
 	}
 	/* glow sections span several channel sections: the glow is wide and
 	 * smooth, and fewer, longer containers cut the rays into fewer

@@ -15,7 +15,9 @@
 #define SHADE_EPS 1e-4       /* profile value at a container's edge */
 #define SHADE_SECTIONS 24    /* most sections along the main channel */
 #define SHADE_SLABS 128      /* most slabs of a section's density: a power of 2 */
-#define SHADE_PER_MAP 255     /* most entries of an average, besides its padding */
+#define SHADE_PER_MAP 255    /* most entries of an average, besides its padding */
+#define SHADE_STRAY 0.05     /* a container capsule's joints from its axis, of its radius */
+#define SHADE_CHAIN 64       /* most links in one container capsule */
 
 /* The inverse Abel transform of exp(-x^n) (unit half-width): the radial
  * density whose line integrals through a straight segment give eq. (1).

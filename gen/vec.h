@@ -14,6 +14,7 @@ static inline Vec vec(double x, double y, double z) { Vec v = {x, y, z}; return 
 static inline Vec vec_add(Vec a, Vec b) { return vec(a.x + b.x, a.y + b.y, a.z + b.z); }
 static inline Vec vec_sub(Vec a, Vec b) { return vec(a.x - b.x, a.y - b.y, a.z - b.z); }
 static inline Vec vec_scale(Vec a, double s) { return vec(a.x * s, a.y * s, a.z * s); }
+static inline int vec_eq(Vec a, Vec b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 static inline double vec_dot(Vec a, Vec b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 static inline double vec_len(Vec a) { return sqrt(vec_dot(a, a)); }
 static inline Vec vec_unit(Vec a) { return vec_scale(a, 1.0 / vec_len(a)); }

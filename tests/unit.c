@@ -59,12 +59,6 @@ must_grow(Bolt *b, const Spec *s)
 	}
 }
 
-static int
-vec_eq(Vec a, Vec b)
-{
-	return a.x == b.x && a.y == b.y && a.z == b.z;
-}
-
 static void
 test_normal(void)
 {
