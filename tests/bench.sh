@@ -211,7 +211,7 @@ lights() { sed -n 's/^#declare Zap_Light_Count = \(.*\);/\1/p' "$L/$1/light.inc"
 row "Figure 8, one line light per segment (trace)" "$(lights each) lights, $((W / 2))x$((H / 2)), +A0.0" "$(stats $te) s" \
 	"wall $(stats $we) s"
 row "Figure 8, K line lights (trace)" "$(lights k) lights, $((W / 2))x$((H / 2)), +A0.0" "$(stats $tk) s" \
-	"$(ratio "$(med $te)" "$(med $tk)")x faster (wall $(stats $wk) s, $(ratio "$(med $we)" "$(med $wk)")x); at -A against one per segment: $(build/imgcmp mean "$L/each/figure8.exr.txt" "$L/k/figure8.exr.txt" 1000)"
+	"$(ratio "$(med $te)" "$(med $tk)")x faster (wall $(stats $wk) s, $(ratio "$(med $we)" "$(med $wk)")x); at -A against one per segment: $(build/imgcmp mean "$L/each/figure8.exr.txt" "$L/k/figure8.exr.txt" 1000 | sed 's/|/\\|/g')"
 
 # Animation: the default animation (Figure 6, 30 frames) through make,
 # from nothing, one job and two.
