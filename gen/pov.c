@@ -26,22 +26,6 @@ pov_prefix_ok(const char *p)
 	return 1;
 }
 
-static void
-vec_text(char *buf, size_t n, Vec v)
-{
-	char *p = buf;
-
-	(void)n;             /* 3 numbers of at most 17 characters */
-	*p++ = '<';
-	p = fmt_g(p, v.x);
-	*p++ = ',';
-	p = fmt_g(p, v.y);
-	*p++ = ',';
-	p = fmt_g(p, v.z);
-	*p++ = '>';
-	*p = 0;
-}
-
 enum { A_START, A_END, A_W, A_LIFE, A_LEVEL, A_POS, A_PARENT, A_AGE };
 
 static void
@@ -55,9 +39,9 @@ write_array(FILE *f, const Bolt *b, const char *P, const char *name, int what)
 		const Segment *s = &b->seg[i];
 		const char *sep = i + 1 < b->nseg ? "," : "";
 		switch (what) {
-		case A_START: vec_text(buf, sizeof buf, s->a); zprintf(f, "%s%s\n", buf, sep); break;
-		case A_END: vec_text(buf, sizeof buf, s->b); zprintf(f, "%s%s\n", buf, sep); break;
-		case A_W: vec_text(buf, sizeof buf, s->w); zprintf(f, "%s%s\n", buf, sep); break;
+		case A_START: fmt_vec(buf, s->a); zprintf(f, "%s%s\n", buf, sep); break;
+		case A_END: fmt_vec(buf, s->b); zprintf(f, "%s%s\n", buf, sep); break;
+		case A_W: fmt_vec(buf, s->w); zprintf(f, "%s%s\n", buf, sep); break;
 		case A_LIFE: zprintf(f, NUM "%s\n", s->life, sep); break;
 		case A_LEVEL: zprintf(f, "%d%s\n", s->level, sep); break;
 		case A_POS: zprintf(f, "%d%s\n", s->pos, sep); break;
@@ -77,8 +61,8 @@ write_skeleton(FILE *f, const Bolt *b, const char *P)
 
 	zprintf(f, "#declare %s_Skeleton = %s {\n", P, b->nseg > 1 ? "union" : "object");
 	for (i = 0; i < b->nseg; i++) {
-		vec_text(a, sizeof a, b->seg[i].a);
-		vec_text(e, sizeof e, b->seg[i].b);
+		fmt_vec(a, b->seg[i].a);
+		fmt_vec(e, b->seg[i].b);
 		/* a segment clipped to nothing at the ground would be a
 		 * degenerate cylinder, which POV-Ray rejects */
 		if (!strcmp(a, e))
@@ -101,20 +85,20 @@ pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P, int frame)
 	zprintf(f, "#include \"zap.inc\"\n\n");
 	zprintf(f, "#declare %s_Count = %d;\n", P, b->nseg);
 	fprintf(f, "#declare %s_Seed = %.0f;\n", P, s->seed);
-	vec_text(buf, sizeof buf, b->lo);
+	fmt_vec(buf, b->lo);
 	zprintf(f, "#declare %s_Min = %s;\n", P, buf);
-	vec_text(buf, sizeof buf, b->hi);
+	fmt_vec(buf, b->hi);
 	zprintf(f, "#declare %s_Max = %s;\n", P, buf);
-	vec_text(buf, sizeof buf, s->seed_point);
+	fmt_vec(buf, s->seed_point);
 	zprintf(f, "#declare %s_Seed_Point = %s;\n", P, buf);
-	vec_text(buf, sizeof buf, s->target);
+	fmt_vec(buf, s->target);
 	zprintf(f, "#declare %s_Target = %s;\n", P, buf);
 	zprintf(f, "#declare %s_Ground = " NUM ";\n", P, s->ground);
-	vec_text(buf, sizeof buf, s->m);
+	fmt_vec(buf, s->m);
 	zprintf(f, "#declare %s_M = %s;\n", P, buf);
-	vec_text(buf, sizeof buf, s->n);
+	fmt_vec(buf, s->n);
 	zprintf(f, "#declare %s_N = %s;\n", P, buf);
-	vec_text(buf, sizeof buf, s->glow_colour);
+	fmt_vec(buf, s->glow_colour);
 	zprintf(f, "#declare %s_G = rgb %s;\n", P, buf);
 	zprintf(f, "#declare %s_Glow_Width = " NUM ";\n", P, s->glow_width);
 	fprintf(f, "#declare %s_Frames = %.0f;\n", P, s->frames);

@@ -137,22 +137,6 @@ table(FILE *f, const double *tab)
 	zprintf(f, "}\n");
 }
 
-static void
-vtext(char *buf, size_t n, Vec v)
-{
-	char *p = buf;
-
-	(void)n;             /* 3 numbers of at most 17 characters */
-	*p++ = '<';
-	p = fmt_g(p, v.x);
-	*p++ = ',';
-	p = fmt_g(p, v.y);
-	*p++ = ',';
-	p = fmt_g(p, v.z);
-	*p++ = '>';
-	*p = 0;
-}
-
 /* A capsule: the points within r of segment a-b (a ball where a is b).
  * The start sphere is left out where the previous capsule's end sphere
  * covers it: coincident surfaces in a merge lose the ray's entry, and
@@ -162,8 +146,8 @@ capsule(FILE *f, Vec a, Vec b, double r, int start)
 {
 	char ta[96], tb[96];
 
-	vtext(ta, sizeof ta, a);
-	vtext(tb, sizeof tb, b);
+	fmt_vec(ta, a);
+	fmt_vec(tb, b);
 	if (strcmp(ta, tb)) {
 		zprintf(f, "cylinder{%s,%s," NUM "}", ta, tb, r);
 		if (start)
@@ -685,9 +669,9 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	}
 	for (k = 0; k < b->nseg; k++)
 		ends[k] = -1;
-	vtext(buf, sizeof buf, s->m);
+	fmt_vec(buf, s->m);
 	zprintf(f, "#ifndef (%s_Channel_Color) #declare %s_Channel_Color = rgb %s; #end\n", P, P, buf);
-	vtext(buf, sizeof buf, s->glow_colour);
+	fmt_vec(buf, s->glow_colour);
 	zprintf(f, "#ifndef (%s_Glow_Color) #declare %s_Glow_Color = rgb %s; #end\n", P, P, buf);
 	for (g = 0; g < ngroups; g++) {
 		for (c = 0; group[c] != g; c++)

@@ -347,6 +347,21 @@ fmt_g(char *p, double v)
 }
 
 void
+fmt_vec(char *buf, Vec v)
+{
+	char *p = buf;
+
+	*p++ = '<';
+	p = fmt_g(p, v.x);
+	*p++ = ',';
+	p = fmt_g(p, v.y);
+	*p++ = ',';
+	p = fmt_g(p, v.z);
+	*p++ = '>';
+	*p = 0;
+}
+
+void
 zprintf(FILE *f, const char *fmt, ...)
 {
 	char buf[1024], *p = buf;

@@ -9,6 +9,8 @@
 #include <stdio.h>
 #include <stddef.h>
 
+#include "vec.h"
+
 /* "zap: fmt"; a format ending in ':' adds the errno text. */
 void warnf(const char *fmt, ...);
 /* "zap: file:line:col: fmt"; line 0 leaves out line and column. */
@@ -36,6 +38,8 @@ void out_abandon(Out *o);
  * significant digits without trailing zeros (the last digit may differ
  * where v is within a rounding error of a tie), at p; returns the end. */
 char *fmt_g(char *p, double v);
+/* "<x,y,z>" in fmt_g's numbers, at most 56 characters with the NUL. */
+void fmt_vec(char *buf, Vec v);
 /* fprintf for the generated files, several times faster: %g is fmt_g,
  * and %s, %d, %c and %% are as printf's; a write error shows in ferror. */
 void zprintf(FILE *f, const char *fmt, ...);
