@@ -122,17 +122,6 @@ falloff(double r2, double s)
 	return r2 < 1 ? s * (1 - r2) * (1 - r2) : 0;
 }
 
-static double
-seg_dist2(Vec at, Vec a, Vec b)
-{
-	Vec e = vec_sub(b, a), r = vec_sub(at, a);
-	double u = vec_dot(r, e) / vec_dot(e, e);
-
-	u = u < 0 ? 0 : u > 1 ? 1 : u;
-	r = vec_sub(r, vec_scale(e, u));
-	return vec_dot(r, r);
-}
-
 double
 prim_field(const Prim *p, Vec at)
 {
@@ -146,7 +135,7 @@ prim_field(const Prim *p, Vec at)
 		return falloff(vec_dot(q, q), p->strength);
 	}
 	default:
-		return falloff(seg_dist2(at, p->start, p->end) / (p->radius * p->radius), p->strength);
+		return falloff(vec_seg_dist2(at, p->start, p->end) / (p->radius * p->radius), p->strength);
 	}
 }
 
@@ -179,7 +168,7 @@ prim_ray_max(const Prim *p, Vec o, Vec d)
 			u = 0, t = fmax(0, -C);
 		else if (u > 1)
 			u = 1, t = fmax(0, B - C);
-		return falloff(seg_dist2(vec_add(o, vec_scale(d, t)), p->start, p->end) / (p->radius * p->radius),
+		return falloff(vec_seg_dist2(vec_add(o, vec_scale(d, t)), p->start, p->end) / (p->radius * p->radius),
 		               p->strength);
 	}
 	}

@@ -163,16 +163,6 @@ typedef struct {
 	double r;            /* its container capsule's radius */
 } Entry;
 
-/* The distance from p to segment a-b. */
-static double
-seg_dist(Vec p, Vec a, Vec b)
-{
-	Vec d = vec_sub(b, a);
-	double l2 = vec_dot(d, d), t = l2 > 0 ? fmin(fmax(vec_dot(vec_sub(p, a), d) / l2, 0), 1) : 0;
-
-	return vec_len(vec_sub(p, vec_add(a, vec_scale(d, t))));
-}
-
 /* A container: capsules around links pt[2k]-pt[2k+1] of radius e[k].r,
  * start[k] whether link k needs its start sphere. A link that continues
  * the one before (no start sphere, its start that one's end) joins its
@@ -195,7 +185,7 @@ write_capsules(FILE *f, const Vec *pt, const Entry *e, const int *start, int n, 
 				break;
 			}
 			for (k = i, m = 0; k <= j; k++)
-				m = fmax(m, seg_dist(pt[2 * k + 1], pt[2 * i], pt[2 * j + 3]));
+				m = fmax(m, sqrt(vec_seg_dist2(pt[2 * k + 1], pt[2 * i], pt[2 * j + 3])));
 			if (m > SHADE_STRAY * fmax(R, e[j + 1].r))
 				break;
 			R = fmax(R, e[j + 1].r);

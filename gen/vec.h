@@ -27,6 +27,17 @@ vec_cross(Vec a, Vec b)
 }
 
 /* Angle between two unit vectors, robust near 0 and pi. */
+/* The squared distance from p to segment a-b (to a where a is b). */
+static inline double
+vec_seg_dist2(Vec p, Vec a, Vec b)
+{
+	Vec e = vec_sub(b, a), r = vec_sub(p, a);
+	double l2 = vec_dot(e, e), u = l2 > 0 ? vec_dot(r, e) / l2 : 0;
+
+	u = u < 0 ? 0 : u > 1 ? 1 : u;
+	r = vec_sub(r, vec_scale(e, u));
+	return vec_dot(r, r);
+}
 static inline double
 vec_angle(Vec a, Vec b)
 {
