@@ -1,4 +1,5 @@
 /* Emissive-media shading; see shade.h and the README's "Shading". */
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -247,18 +248,22 @@ seg_frame(FILE *f, const char *P, int k, Vec a, Vec b, double R)
  * average of its copies of the templates P_Body<t>, P_Cap<t> and
  * P_Cap0<t> (see templates()): the cylinder between its ends and the half
  * balls beyond them, which together are f(d), d the distance to the
- * segment and f the templates' profile. A segment of no length is its
+ * segment and f the templates' profile. The frame transforms the average,
+ * and with it its entries: one transform, not one per copy, to parse. A segment of no length is its
  * two half balls. Sets e's box from the segment a-b and the templates'
  * reach r; returns the number of copies, by which e's weight is to be
  * multiplied so that the average sums. */
 static int
 seg_copies(FILE *f, const char *P, const char *t, int k, double h, Vec a, Vec b, double r, Entry *e)
 {
+	char hs[32];
+
+	*fmt_g(hs, h) = 0;
 	zprintf(f, "#local %s_E_%d = density{average density_map{", P, k);
 	if (h > 0)
-		zprintf(f, "[1 %s_Body%s scale<1," NUM ",1> transform{%s_T_%d}]", P, t, h, P, k);
-	zprintf(f, "[1 %s_Cap%s translate<0," NUM ",0> transform{%s_T_%d}]", P, t, h, P, k);
-	zprintf(f, "[1 %s_Cap0%s translate<0," NUM ",0> transform{%s_T_%d}]}}\n", P, t, -h, P, k);
+		zprintf(f, "[1 %s_Body%s scale<1,%s,1>]", P, t, hs);
+	zprintf(f, "[1 %s_Cap%s translate %s*y][1 %s_Cap0%s translate -%s*y]} transform{%s_T_%d}}\n", P, t, hs, P, t,
+	        hs, P, k);
 	e->lo = vec_sub(vec_min(a, b), vec(r, r, r));
 	e->hi = vec_add(vec_max(a, b), vec(r, r, r));
 	return h > 0 ? 3 : 2;
@@ -364,6 +369,78 @@ write_density(FILE *f, const char *P, const Slabs *sl)
 	zprintf(f, "}}");
 }
 
+/* Capsule classes. A channel term is one copy of a template whose value
+ * is the distance to a segment, as one function: three copies (the
+ * cylinder and the half balls) cost POV-Ray 2.3 times the work per
+ * sample. A function's constant, the segment's half length h, cannot be
+ * per segment (3.7's pool of constants is searched linearly), so the
+ * half lengths fall into classes, powers of SHADE_CLASS, and a segment
+ * stretches its class's capsule along its axis to its own length: the
+ * cylinder exactly, the half balls by at most sqrt(SHADE_CLASS). */
+static long
+class_key(double h)
+{
+	return h > 0 ? lround(log(h) / log(SHADE_CLASS)) : LONG_MIN;
+}
+
+static double
+class_half(long key)
+{
+	return key == LONG_MIN ? 0 : pow(SHADE_CLASS, (double)key);
+}
+
+static int
+cmp_long(const void *a, const void *b)
+{
+	long x = *(const long *)a, y = *(const long *)b;
+
+	return (x > y) - (x < y);
+}
+
+/* The classes of half lengths h[0..n-1], sorted into key[] (*nkey of
+ * them); cls[i] is segment i's. */
+static void
+classes(const double *h, int n, long *key, int *nkey, int *cls)
+{
+	int i, m = 0;
+
+	for (i = 0; i < n; i++)
+		key[i] = class_key(h[i]);
+	qsort(key, (size_t)n, sizeof *key, cmp_long);
+	for (i = 0; i < n; i++)
+		if (m == 0 || key[i] != key[m - 1])
+			key[m++] = key[i];
+	*nkey = m;
+	for (i = 0; i < n; i++) {
+		long k = class_key(h[i]);
+		cls[i] = (int)((const long *)bsearch(&k, key, (size_t)m, sizeof *key, cmp_long) - key);
+	}
+}
+
+/* A channel group's templates: P_Prof<t>, the profile's density map over
+ * the distance in units of the reach a, and per class j P_C<t>_j, the
+ * distance to the class's segment (y from -h to h, h its half length in
+ * units of a segment's frame) as that map's function, 1 beyond the
+ * reach. A copy with a new pattern keeps the map. */
+static void
+class_templates(FILE *f, const char *P, const char *t, const double *tab, double a, const long *key, int nkey)
+{
+	int j;
+
+	zprintf(f, "#declare %s_Prof%s = density{function{0}density_map{\n", P, t);
+	table(f, tab);
+	zprintf(f, "}\n");
+	for (j = 0; j < nkey; j++) {
+		double h = class_half(key[j]) / a;
+		if (h > 0)
+			zprintf(f, "#declare %s_C%s_%d = density{%s_Prof%s function{min(sqrt(x*x+z*z+pow(max(abs(y)-" NUM
+			           ",0),2)),0.99999)}scale " NUM "}\n", P, t, j, P, t, h, a);
+		else
+			zprintf(f, "#declare %s_C%s_%d = density{%s_Prof%s function{min(sqrt(x*x+y*y+z*z),0.99999)}scale " NUM
+			           "}\n", P, t, j, P, t, a);
+	}
+}
+
 static double
 width_scale(const Segment *g, const Spec *s)
 {
@@ -372,30 +449,36 @@ width_scale(const Segment *g, const Spec *s)
 
 /* Eq. (1) for one section and one channel group g: the density is
  * sum_i (b_i/s_i) rho_g(d_i / (s_i w_g)), b_i the segment's brightness,
- * s_i its width scale, d_i the distance to it, each term the segment's
- * copies of P_Body_g, P_Cap_g and P_Cap0_g placed by its frame P_T_i
- * (unit s_i; written by write_frames) and half length h[i]. The
+ * s_i its width scale, d_i the distance to it, each term a copy of its
+ * class's capsule P_C_g_j (class cls[], half length key[j]) stretched to
+ * its half length h[i] and placed by its frame P_T_i (unit s_i; written
+ * by write_frames). The
  * container is the merge of the segments' capsules, just wide enough for
  * group g's profile: POV-Ray samples each interval between container
  * walls evenly, and a profile that fills its interval is sampled finely
  * enough. */
 static void
 write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, const double *h,
-              int g, const int group[3], double extent, double peak, double grow, Entry *e, int *in, Vec *pt)
+              const long *key, const int *cls, int g, const int group[3], double extent, double peak, double grow,
+              Entry *e, int *in, Vec *pt)
 {
 	double wc = 0;
-	char t[32];
 	int c, i;
 	Slabs sl;
 
 	for (c = 0; c < 3; c++)
 		if (group[c] == g)
 			wc = comp(s->w, c);
-	snprintf(t, sizeof t, "_%d", g);
 	for (i = 0; i < n; i++) {
 		const Segment *sg = &b->seg[idx[i]];
-		double sc = width_scale(sg, s);
-		e[i].w = sg->bright / sc * seg_copies(f, P, t, i, h[i], sg->a, sg->b, sc * wc * extent, &e[i]);
+		double sc = width_scale(sg, s), r = sc * wc * extent, hk = class_half(key[cls[idx[i]]]);
+		zprintf(f, "#local %s_E_%d = density{%s_C_%d_%d", P, i, P, g, cls[idx[i]]);
+		if (hk > 0 && h[i] != hk)
+			zprintf(f, " scale<1," NUM ",1>", h[i] / hk);
+		zprintf(f, " transform{%s_T_%d}}\n", P, i);
+		e[i].lo = vec_sub(vec_min(sg->a, sg->b), vec(r, r, r));
+		e[i].hi = vec_add(vec_max(sg->a, sg->b), vec(r, r, r));
+		e[i].w = sg->bright / sc;
 	}
 	sl = write_slabs(f, P, e, n, 0, in);
 	if (sl.total <= 0)
@@ -638,6 +721,10 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	int *idx = malloc((size_t)b->nseg * sizeof *idx);
 	int *in, *ends, nsec, nglow, per;
 	double *h = malloc((size_t)b->nseg * sizeof *h);
+	double *hg = malloc((size_t)b->nseg * sizeof *hg);
+	long *key = malloc((size_t)b->nseg * sizeof *key);
+	int *cls = malloc((size_t)b->nseg * sizeof *cls);
+	int nkey = 0;
 	size_t nent = 0;
 	Entry *e;
 	Vec *pt;
@@ -652,11 +739,16 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	ends = malloc((size_t)b->nseg * sizeof *ends);
 	e = malloc(nent * sizeof *e);
 	pt = malloc(2 * nent * sizeof *pt);
-	if (!section || !idx || !h || !in || !ends || !e || !pt || (nsec = shade_sections(b, section, &seclen)) < 0) {
+	if (!section || !idx || !h || !hg || !key || !cls || !in || !ends || !e || !pt ||
+	    (nsec = shade_sections(b, section, &seclen)) < 0) {
 		warnf("out of memory writing the shading");
-		free(section), free(idx), free(h), free(in), free(ends), free(e), free(pt);
+		free(section), free(idx), free(h), free(hg), free(key), free(cls), free(in), free(ends), free(e), free(pt);
 		return -1;
 	}
+	/* every segment's half length in its frame's unit, as seg_frame has it */
+	for (k = 0; k < b->nseg; k++)
+		hg[k] = vec_len(vec_sub(b->seg[k].b, b->seg[k].a)) / (2 * width_scale(&b->seg[k], s));
+	classes(hg, b->nseg, key, &nkey, cls);
 	for (k = 0; k < b->nseg; k++)
 		ends[k] = -1;
 	fmt_vec(buf, s->m);
@@ -670,7 +762,7 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 		zprintf(f, "// inverse Abel transform of exp(-x^" NUM "), x from 0 to " NUM "\n",
 		        comp(s->n, c), extent[g]);
 		snprintf(name, sizeof name, "_%d", g);
-		templates(f, P, name, tab, comp(s->w, c) * extent[g]);
+		class_templates(f, P, name, tab, comp(s->w, c) * extent[g], key, nkey);
 	}
 	zprintf(f, "// the glow's Gaussian exp(-(r/W)^2), r from 0 to " NUM "\n", sqrt(log(1 / SHADE_EPS)));
 	gauss_table(tab);
@@ -688,7 +780,8 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 				idx[n++] = i;
 		write_frames(f, b, s, P, idx, n, h);
 		for (g = 0; g < ngroups; g++)
-			write_channel(f, b, s, P, idx, n, h, g, group, extent[g], peak[g], ALTERNATE(sec), e, in, pt);
+			write_channel(f, b, s, P, idx, n, h, key, cls, g, group, extent[g], peak[g], ALTERNATE(sec), e,
+			              in, pt);
 	}
 	/* glow sections span several channel sections: the glow is wide and
 	 * smooth, and fewer, longer containers cut the rays into fewer
@@ -708,6 +801,9 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	free(section);
 	free(idx);
 	free(h);
+	free(hg);
+	free(key);
+	free(cls);
 	free(in);
 	free(ends);
 	free(e);

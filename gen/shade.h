@@ -18,6 +18,7 @@
 #define SHADE_PER_MAP 255    /* most entries of an average, besides its padding */
 #define SHADE_STRAY 0.05     /* a container capsule's joints from its axis, of its radius */
 #define SHADE_CHAIN 64       /* most links in one container capsule */
+#define SHADE_CLASS 1.002    /* ratio of one capsule class's half length to the next's */
 
 /* The inverse Abel transform of exp(-x^n) (unit half-width): the radial
  * density whose line integrals through a straight segment give eq. (1).

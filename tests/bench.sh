@@ -130,7 +130,7 @@ for kind in glow channel; do
 done
 # each kind: antialiased as make renders, timed; then the close-up at
 # pixel centres (-A, linear EXR) to compare with zap render
-kinds="zap:0 naive:2 opaque:3 zap_channel:1"
+kinds="zap:0 naive:4 naive1:2 opaque:3 zap_channel:1"
 for k in $kinds; do eval "t_${k%:*}=''"; done
 for i in $(seq "$RUNS"); do
 	for k in $kinds; do
@@ -147,8 +147,10 @@ done
 acc() { build/imgcmp mean "$A/ref-$2.pfm.txt" "$A/$1.exr.txt" 1000 | awk '{ printf "%.1f%%", 100 * $3 }'; }
 row "default still, zap (channel and glow)" "${W}x$H, +A0.0" "$(stats $t_zap) s" \
 	"mean difference from zap render $(acc zap glow)"
-row "(a) naive: an emission-media cylinder per segment, default media" "${W}x$H, +A0.0" "$(stats $t_naive) s" \
+row "(a) naive: an emission-media capsule per segment, a medium per colour, default media" "${W}x$H, +A0.0" "$(stats $t_naive) s" \
 	"zap takes $(ratio "$(med $t_zap)" "$(med $t_naive)")x the time of (a); mean difference from zap render (no glow) $(acc naive channel)"
+row "(a1) the same with one medium, green's w and n for all colours" "${W}x$H, +A0.0" "$(stats $t_naive1) s" \
+	"zap takes $(ratio "$(med $t_zap)" "$(med $t_naive1)")x the time of (a1); mean difference from zap render (no glow) $(acc naive1 channel)"
 row "zap, glow off (Zap_Channel)" "${W}x$H, +A0.0" "$(stats $t_zap_channel) s" \
 	"mean difference from zap render (no glow) $(acc zap_channel channel); the glow costs $(awk "BEGIN{printf \"%.3g\", $(med $t_zap) - $(med $t_zap_channel)}") s on top"
 row "(b) opaque cylinders, emission finish" "${W}x$H, +A0.0" "$(stats $t_opaque) s" \

@@ -545,6 +545,52 @@ test_sections(void)
 	bolt_free(&b);
 }
 
+/* Capsule classes: every channel term stretches its class's capsule by at
+ * most sqrt(SHADE_CLASS) along its axis, and the classes of a group are at
+ * most the powers of SHADE_CLASS between the shortest and longest half
+ * lengths, fewer than the segments. */
+static void
+test_classes(void)
+{
+	Spec s;
+	Bolt b;
+	FILE *f = tmpfile();
+	char line[4096];
+	double worst = 0, lo = HUGE_VAL, hi = 0;
+	int i, terms = 0, classes = 0, bound;
+
+	must_parse(&s, "LIGHTNING(POINT{0, 30, 0}, 5, 0, segment_length = UNIFORM{0.05, 2},"
+	               " branch_probability = 0.2)");
+	must_grow(&b, &s);
+	if (!f || shade_write(f, &b, &s, "Zap") != 0) {
+		check(0, "capsule classes", "shade_write failed");
+		return;
+	}
+	for (i = 0; i < b.nseg; i++) {
+		double h = vec_len(vec_sub(b.seg[i].b, b.seg[i].a)) / (2 * b.seg[i].w.x / s.w.x);
+		lo = fmin(lo, h);
+		hi = fmax(hi, h);
+	}
+	rewind(f);
+	while (fgets(line, sizeof line, f)) {
+		double st;
+		int g, j;
+		if (strncmp(line, "#declare Zap_C_0_", 17) == 0)
+			classes++;
+		if (sscanf(line, "#local Zap_E_%*d = density{Zap_C_%d_%d scale<1,%lf,1>", &g, &j, &st) == 3)
+			worst = fmax(worst, fabs(log(st)));
+		terms += sscanf(line, "#local Zap_E_%*d = density{Zap_C_%d_%d", &g, &j) == 2;
+	}
+	bound = (int)floor(log(hi / lo) / log(SHADE_CLASS)) + 2;
+	check(terms == 2 * b.nseg && worst <= log(SHADE_CLASS) / 2 + 1e-9,
+	      "every channel term stretches its capsule class by at most sqrt(SHADE_CLASS)",
+	      "%d terms for %d segments in 2 groups, stretch %g", terms, b.nseg, exp(worst));
+	check(classes > 1 && classes <= bound && classes < b.nseg, "capsule classes are few and bounded",
+	      "%d classes for %d segments, bound %d", classes, b.nseg, bound);
+	fclose(f);
+	bolt_free(&b);
+}
+
 /* Peaks of the main channel's curve from the contact on: frames brighter
  * than both neighbours (the contact counts against the leader before it). */
 static int
@@ -740,5 +786,6 @@ main(void)
 	test_abel_tables();
 	test_reference_segment();
 	test_sections();
+	test_classes();
 	return failures ? 1 : 0;
 }

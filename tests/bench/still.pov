@@ -2,14 +2,16 @@
 // Description: make bench's still: bolt.inc through camera.inc (zap render's
 //   --pov-camera) as zap draws it and as a POV-Ray user would by hand.
 //   Kind 0: zap's channel and glow (the default still); 1: zap's channel
-//   alone; 2: one emission-media capsule per segment with POV-Ray's default
-//   media settings, its density exp(-(d/w)^n) of the distance d to the
-//   segment, its emission m l / (w A), A = 2 Gamma(1 + 1/n) the density's
-//   integral across, so that a ray through the axis sees m l per segment
-//   as eq. (1) does; 3: opaque capsules with an emission finish of
+//   alone; 4, (a): one emission-media capsule per segment with POV-Ray's
+//   default media settings, holding one medium per colour c with that
+//   colour's w, n and m: its density exp(-(d/w)^n) of the distance d to
+//   the segment, its emission m l / (w A) in colour c alone, A =
+//   2 Gamma(1 + 1/n) the density's integral across, so that a ray through
+//   the axis sees m l per segment as eq. (1) does; 2, (a1): the same with
+//   one medium for all three colours, the green channel's w and n (10 for
+//   Figure 4); 3, (b): opaque capsules with an emission finish of
 //   m l (1 + w A / L), what eq. (1) sums to across a long straight
-//   channel of segments L long. Kinds 2 and 3 take the green channel's w
-//   and n (10 for Figure 4).
+//   channel of segments L long, with the green channel's w and n.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 #include "bolt.inc"
@@ -49,6 +51,49 @@ background { rgb 0 }
             ) / W, Naive_N)), 0.9999)
           } }
         } }
+      }
+    #end
+  }
+#break
+#case (4)
+  // (a) as the spec draws it: each colour its own w, n and m, one
+  // emission medium per colour in each segment's container
+  #declare Naive_A = <0, 0, 0>;
+  #for (C, 0, 2)
+    #local N = Zap_N.x * (C = 0) + Zap_N.y * (C = 1) + Zap_N.z * (C = 2);
+    #local S = 0;
+    #for (K, 0, 999) #local S = S + 2 * exp(-pow((K + 0.5) / 500, N)) / 500; #end
+    #declare Naive_A = Naive_A + S * <(C = 0), (C = 1), (C = 2)>;
+  #end
+  union {
+    #for (I, 0, Zap_Count - 1)
+      #local A = Zap_Start[I];
+      #local D = Zap_End[I] - A;
+      #local L2 = max(vdot(D, D), 1e-12);
+      #local Ax = A.x; #local Ay = A.y; #local Az = A.z;
+      #local Dx = D.x; #local Dy = D.y; #local Dz = D.z;
+      // out to where the widest profile is 1e-4
+      #local R = max(Zap_W[I].x * pow(ln(1e4), 1 / Zap_N.x), Zap_W[I].y * pow(ln(1e4), 1 / Zap_N.y),
+                     Zap_W[I].z * pow(ln(1e4), 1 / Zap_N.z));
+      merge { cylinder { A, A + D, R } sphere { A + D, R }
+        hollow no_shadow pigment { rgbt 1 }
+        interior {
+          #for (C, 0, 2)
+            #local E = <(C = 0), (C = 1), (C = 2)>;
+            #local W = vdot(Zap_W[I], E);
+            #local N = vdot(Zap_N, E);
+            media {
+              emission E * vdot(Zap_M, E) * Zap_Life[I] / (W * vdot(Naive_A, E))
+              density { function {
+                min(exp(-pow(sqrt(
+                  pow(x - Ax - min(max(((x - Ax) * Dx + (y - Ay) * Dy + (z - Az) * Dz) / L2, 0), 1) * Dx, 2) +
+                  pow(y - Ay - min(max(((x - Ax) * Dx + (y - Ay) * Dy + (z - Az) * Dz) / L2, 0), 1) * Dy, 2) +
+                  pow(z - Az - min(max(((x - Ax) * Dx + (y - Ay) * Dy + (z - Az) * Dz) / L2, 0), 1) * Dz, 2)
+                ) / W, N)), 0.9999)
+              } }
+            }
+          #end
+        }
       }
     #end
   }
