@@ -31,8 +31,9 @@ abel_inverse(double n, double r)
 	smax = sqrt(qmax * qmax - r * r);
 	h = smax / m;
 	for (k = 0; k <= m; k++) {
-		double s = k * h, q = sqrt(r * r + s * s);
-		double v = pow(q, n - 2) * exp(-pow(q, n));
+		double s = k * h, q2 = r * r + s * s, qn = pow(q2, n / 2);
+		/* q^(n-2) exp(-q^n); at q = 0 (r = 0 only for n >= 2) q^(n-2) is 1 or 0 */
+		double v = q2 > 0 ? qn / q2 * exp(-qn) : n == 2;
 		sum += v * (k == 0 || k == m ? 1 : k % 2 ? 4 : 2);
 	}
 	return n / PI * sum * h / 3;
