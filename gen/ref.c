@@ -254,7 +254,6 @@ trace(const Scene *sc, Vec o, Vec dir, double *px)
 float *
 ref_render(const Bolt *b, const Spec *s, const Camera *cam, const RefOptions *o)
 {
-	double tab[SHADE_TABLE], peak, ext;
 	Scene sc = {b, s, o, {0}, {0}, {0}, 0, NULL, 0, NULL, NULL, NULL, NULL};
 	Vec dir, right, up;
 	float *img;
@@ -264,8 +263,7 @@ ref_render(const Bolt *b, const Spec *s, const Camera *cam, const RefOptions *o)
 		/* the same extent as the media containers' */
 		sc.nc[c] = comp(s->n, c);
 		sc.wc[c] = comp(s->w, c);
-		shade_abel_table(sc.nc[c], tab, &ext, &peak);
-		sc.reach[c] = ext * sc.wc[c];
+		sc.reach[c] = shade_extent(sc.nc[c]) * sc.wc[c];
 	}
 	sc.glow_reach = sqrt(log(1 / SHADE_EPS)) * s->glow_width;
 	sc.node = malloc((size_t)(2 * b->nseg) * sizeof *sc.node);

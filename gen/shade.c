@@ -19,12 +19,14 @@
 /* rho(r) = -(1/pi) int_r^inf f'(d) / sqrt(d^2 - r^2) dd for f = exp(-d^n);
  * with d = sqrt(r^2 + s^2) this is (n/pi) int_0^inf q^(n-2) exp(-q^n) ds,
  * q = sqrt(r^2 + s^2), an integrand without the singularity. Simpson's
- * rule out to q^n = 60. */
+ * rule out to q^n = 60, on 1024 intervals (4096 for n < 2, whose
+ * integrand is steep at small q; 1024 agree with 4096 to 1e-14 of the
+ * peak for n = 2 to 50). */
 static double
 abel_inverse(double n, double r)
 {
 	double qmax = pow(60.0, 1.0 / n), smax, h, sum = 0;
-	int k, m = 4096;
+	int k, m = n < 2 ? 4096 : 1024;
 
 	if (r >= qmax)
 		return 0;
@@ -39,25 +41,118 @@ abel_inverse(double n, double r)
 	return n / PI * sum * h / 3;
 }
 
-void
-shade_abel_table(double n, double *tab, double *extent, double *peak)
+/* A profile f over u in [0, 1] on the grid k / SHADE_GRID, evaluated
+ * where needed: val[k] once have[k]. */
+typedef struct {
+	double (*f)(double u, double arg);
+	double arg, top, tol;
+	double val[SHADE_GRID + 1];
+	char have[SHADE_GRID + 1];
+} Grid;
+
+static double
+grid_at(Grid *g, int k)
 {
-	double x = pow(log(1 / SHADE_EPS), 1 / n), step = x / (SHADE_TABLE - 1), top = 0;
+	if (!g->have[k]) {
+		g->val[k] = g->f((double)k / SHADE_GRID, g->arg);
+		g->have[k] = 1;
+	}
+	return g->val[k];
+}
+
+/* Halve [a, b] while its middle is off the chord by more than tol x top. */
+static void
+refine(Grid *g, int a, int b)
+{
+	int m = (a + b) / 2;
+
+	if (b - a > 1 && fabs(grid_at(g, m) - (grid_at(g, a) + grid_at(g, b)) / 2) > g->tol * g->top) {
+		refine(g, a, m);
+		refine(g, m, b);
+	}
+}
+
+/* Whether the chord from grid point a to b is within tol x top of every
+ * evaluated point between. */
+static int
+chord_fits(Grid *g, int a, int b, double tol)
+{
 	int k;
 
-	for (k = 0; k < SHADE_TABLE; k++) {
-		/* n < 2 is singular on the axis: take the first entry a
-		 * quarter step out */
-		double r = k == 0 && n < 2 ? step / 4 : k * step;
-		tab[k] = abel_inverse(n, r);
-		top = fmax(top, tab[k]);
+	for (k = a + 1; k < b; k++)
+		if (g->have[k] && fabs(g->val[a] + (g->val[b] - g->val[a]) * (k - a) / (b - a) - g->val[k]) > tol * g->top)
+			return 0;
+	return 1;
+}
+
+/* f's map: the grid refined by halving to a quarter of the tolerance,
+ * then the fewest of its points (greedily, from u = 0) whose chords stay
+ * within the tolerance of all the others. At most SHADE_TABLE entries:
+ * failing that, twice the tolerance. Returns the largest value. */
+static double
+profile_table(double (*f)(double u, double arg), double arg, ShadeTable *t)
+{
+	static Grid g;
+	double tol = SHADE_TOL;
+	int k, a, b, coarse = SHADE_GRID / 16;
+
+	for (;;) {
+		memset(g.have, 0, sizeof g.have);
+		g.f = f;
+		g.arg = arg;
+		g.top = 0;
+		g.tol = tol / 4;
+		for (k = 0; k <= SHADE_GRID; k += coarse)
+			g.top = fmax(g.top, grid_at(&g, k));
+		for (k = 0; k < SHADE_GRID; k += coarse)
+			refine(&g, k, k + coarse);
+		for (k = 0; k <= SHADE_GRID; k++)
+			if (g.have[k])
+				g.top = fmax(g.top, g.val[k]);
+		t->n = 0;
+		for (a = 0; a < SHADE_GRID && t->n < SHADE_TABLE - 1; a = b) {
+			t->u[t->n] = (double)a / SHADE_GRID;
+			t->v[t->n++] = g.val[a] / g.top;
+			for (b = a + 1; !g.have[b]; b++)
+				;
+			for (k = b + 1; k <= SHADE_GRID; k++)
+				if (g.have[k]) {
+					if (!chord_fits(&g, a, k, tol))
+						break;
+					b = k;
+				}
+		}
+		if (a == SHADE_GRID)
+			break;
+		tol *= 2;
 	}
-	for (k = 0; k < SHADE_TABLE; k++)
-		tab[k] /= top;
 	/* beyond the extent the density is zero: the lookup clamps there */
-	tab[SHADE_TABLE - 1] = 0;
-	*extent = x;
-	*peak = top;
+	t->u[t->n] = 1;
+	t->v[t->n++] = 0;
+	return g.top;
+}
+
+double
+shade_extent(double n)
+{
+	return pow(log(1 / SHADE_EPS), 1 / n);
+}
+
+/* rho(u x) for n = arg; n < 2 is singular on the axis: there, its value
+ * a quarter of a 255th of the extent out */
+static double
+abel_at(double u, double n)
+{
+	double x = shade_extent(n);
+
+	return abel_inverse(n, (u == 0 && n < 2 ? 1.0 / (4 * 255) : u) * x);
+}
+
+void
+shade_abel_table(double n, ShadeTable *t, double *extent, double *peak)
+{
+	*extent = shade_extent(n);
+	*peak = profile_table(abel_at, n, t);
 }
 
 static double
@@ -127,15 +222,15 @@ shade_sections(const Bolt *b, int *section, double *seclen)
 	return n;
 }
 
-/* The entries of a density map of the tabulated profile, over [0, 0.99999]. */
+/* The entries of a density map of a profile, its last at the clamp,
+ * 0.99999, where POV-Ray finds it without a search. */
 static void
-table(FILE *f, const double *tab)
+table(FILE *f, const ShadeTable *t)
 {
 	int k;
 
-	for (k = 0; k < SHADE_TABLE; k++)
-		zprintf(f, "[" NUM " rgb " NUM "]%s", k < SHADE_TABLE - 1 ? (double)k / (SHADE_TABLE - 1) : 0.99999,
-		        tab[k], k % 4 == 3 ? "\n" : "");
+	for (k = 0; k < t->n; k++)
+		zprintf(f, "[" NUM " rgb " NUM "]%s", k < t->n - 1 ? t->u[k] : 0.99999, t->v[k], k % 4 == 3 ? "\n" : "");
 	zprintf(f, "}\n");
 }
 
@@ -424,7 +519,7 @@ classes(const double *h, int n, long *key, int *nkey, int *cls)
  * units of a segment's frame) as that map's function, 1 beyond the
  * reach. A copy with a new pattern keeps the map. */
 static void
-class_templates(FILE *f, const char *P, const char *t, const double *tab, double a, const long *key, int nkey)
+class_templates(FILE *f, const char *P, const char *t, const ShadeTable *tab, double a, const long *key, int nkey)
 {
 	int j;
 
@@ -663,16 +758,11 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 	zprintf(f, "}}}\n");
 }
 
-/* The Gaussian exp(-(r reach)^2) tabulated in r over [0, 1), zero at 1. */
-static void
-gauss_table(double *tab)
+/* The Gaussian exp(-(u reach)^2), reach = arg. */
+static double
+gauss_at(double u, double reach)
 {
-	double reach = sqrt(log(1 / SHADE_EPS));
-	int k;
-
-	for (k = 0; k < SHADE_TABLE; k++)
-		tab[k] = exp(-pow(reach * k / (SHADE_TABLE - 1), 2));
-	tab[SHADE_TABLE - 1] = 0;
+	return exp(-pow(reach * u, 2));
 }
 
 /* The templates of a group's or the glow's segments, in units of a
@@ -683,7 +773,7 @@ gauss_table(double *tab)
  * end (y > 0 and y < 0). tab maps the value to the density; its last
  * entry stands at the clamp, where POV-Ray finds it without a search. */
 static void
-templates(FILE *f, const char *P, const char *t, const double *tab, double a)
+templates(FILE *f, const char *P, const char *t, const ShadeTable *tab, double a)
 {
 	zprintf(f, "#declare %s_Body%s = density{function{min(max(select(abs(y)-1,sqrt(x*x+z*z),1),0),0.99999)}"
 	           "density_map{\n", P, t);
@@ -716,7 +806,8 @@ write_frames(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *id
 int
 shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 {
-	double tab[SHADE_TABLE], extent[3], peak[3];
+	ShadeTable tab;
+	double extent[3], peak[3];
 	int group[3], ngroups = shade_groups(s, group), c, g, k, sec;
 	int *section = malloc((size_t)b->nseg * sizeof *section);
 	int *idx = malloc((size_t)b->nseg * sizeof *idx);
@@ -759,19 +850,19 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	for (g = 0; g < ngroups; g++) {
 		for (c = 0; group[c] != g; c++)
 			;
-		shade_abel_table(comp(s->n, c), tab, &extent[g], &peak[g]);
+		shade_abel_table(comp(s->n, c), &tab, &extent[g], &peak[g]);
 		zprintf(f, "// inverse Abel transform of exp(-x^" NUM "), x from 0 to " NUM "\n",
 		        comp(s->n, c), extent[g]);
 		snprintf(name, sizeof name, "_%d", g);
-		class_templates(f, P, name, tab, comp(s->w, c) * extent[g], key, nkey);
+		class_templates(f, P, name, &tab, comp(s->w, c) * extent[g], key, nkey);
 	}
 	zprintf(f, "// the glow's Gaussian exp(-(r/W)^2), r from 0 to " NUM "\n", sqrt(log(1 / SHADE_EPS)));
-	gauss_table(tab);
-	templates(f, P, "_Glow", tab, 1);
+	profile_table(gauss_at, sqrt(log(1 / SHADE_EPS)), &tab);
+	templates(f, P, "_Glow", &tab, 1);
 	/* the ball's spherical pattern is 1 - r, 0 beyond r = 1 */
 	zprintf(f, "#declare %s_Glow_Point = density{spherical density_map{\n", P);
-	for (k = SHADE_TABLE - 1; k >= 0; k--)
-		zprintf(f, "[" NUM " rgb " NUM "]%s", 1 - (double)k / (SHADE_TABLE - 1), tab[k], k % 4 == 0 ? "\n" : "");
+	for (k = tab.n - 1; k >= 0; k--)
+		zprintf(f, "[" NUM " rgb " NUM "]%s", 1 - tab.u[k], tab.v[k], k % 4 == 0 ? "\n" : "");
 	zprintf(f, "}}\n");
 	zprintf(f, "#declare %s_Channel = %s{\n", P, nsec * ngroups > 1 ? "union" : "object");
 	for (sec = 0; sec < nsec; sec++) {

@@ -20,11 +20,26 @@
 #define SHADE_CHAIN 64       /* most links in one container capsule */
 #define SHADE_CLASS 1.002    /* ratio of one capsule class's half length to the next's */
 
+#define SHADE_TOL 1e-4       /* a density map's most error between entries, of its peak */
+#define SHADE_GRID 4096      /* a map's entries stand at multiples of 1/SHADE_GRID */
+
+/* A profile as a density map: n entries, at u[0] = 0 < ... < u[n-1] = 1
+ * (multiples of 1/SHADE_GRID), v[k] the profile there over its largest
+ * value; linear between them to SHADE_TOL of it (the entries are few
+ * where the profile is nearly straight, which shortens POV-Ray's linear
+ * search of a map), 0 at u = 1. */
+typedef struct {
+	int n;
+	double u[SHADE_TABLE], v[SHADE_TABLE];
+} ShadeTable;
+
+/* How far out, in half-widths, exp(-x^n) is SHADE_EPS. */
+double shade_extent(double n);
+
 /* The inverse Abel transform of exp(-x^n) (unit half-width): the radial
- * density whose line integrals through a straight segment give eq. (1).
- * tab[k] is the density at r = k/(SHADE_TABLE-1) * extent, divided by its
- * largest value *peak. */
-void shade_abel_table(double n, double *tab, double *extent, double *peak);
+ * density whose line integrals through a straight segment give eq. (1),
+ * over r = u * extent, divided by its largest value *peak. */
+void shade_abel_table(double n, ShadeTable *t, double *extent, double *peak);
 
 /* Channel groups: colour channels that share w and n share one density.
  * Returns the number of groups; group[c] is the group of channel c. */

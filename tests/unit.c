@@ -439,27 +439,32 @@ static void
 test_abel_tables(void)
 {
 	static const double ns[] = {2, 4, 10};
-	double tab[SHADE_TABLE], ext, peak;
+	ShadeTable t;
+	double ext, peak;
 	int i;
 
 	for (i = 0; i < 3; i++) {
 		double worst = 0, d;
-		char name[80];
-		shade_abel_table(ns[i], tab, &ext, &peak);
+		char name[96];
+		shade_abel_table(ns[i], &t, &ext, &peak);
 		for (d = 0; d < 1.6; d += 0.05) {
-			double sum = 0, h = ext / 4000, t;
-			for (t = -ext; t <= ext; t += h) {
-				double r = sqrt(d * d + t * t) / ext * (SHADE_TABLE - 1), f;
-				int k = (int)r;
-				if (k >= SHADE_TABLE - 1)
-					continue;
-				f = r - k;
-				sum += (tab[k] * (1 - f) + tab[k + 1] * f) * h;
+			double sum = 0, h = ext / 4000, s;
+			int k = 0;
+			/* the map as POV-Ray reads it: linear between entries */
+			for (s = h / 2; s <= ext; s += h) {
+				double u = sqrt(d * d + s * s) / ext, f;
+				if (u >= 1)
+					break;
+				while (t.u[k + 1] < u)
+					k++;
+				f = (u - t.u[k]) / (t.u[k + 1] - t.u[k]);
+				sum += 2 * (t.v[k] * (1 - f) + t.v[k + 1] * f) * h;
 			}
 			worst = fmax(worst, fabs(sum * peak - exp(-pow(d, ns[i]))));
 		}
-		snprintf(name, sizeof name, "the n = %g density's line integrals are exp(-d^n) to 2e-3", ns[i]);
-		check(worst < 2e-3, name, "worst %g", worst);
+		snprintf(name, sizeof name, "the n = %g density's line integrals are exp(-d^n) to 5e-4, in %d entries",
+		         ns[i], t.n);
+		check(worst < 5e-4 && t.n <= SHADE_TABLE, name, "worst %g, %d entries", worst, t.n);
 	}
 }
 
