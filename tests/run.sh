@@ -510,11 +510,12 @@ echo "# animation: frames through make"
 A=$T/anim
 mkdir -p "$A"
 cp tests/anim/tiny.zap "$A/tiny.zap"
-# anim DIR [MAKE ARGS]: tests/anim/tiny.pov as a 6-frame animation at 80x60
+# anim DIR [MAKE ARGS]: tests/anim/tiny.pov as a 6-frame animation at 80x60;
+# --no-silent, as renders() counts the recipes make echoes (make -s test)
 anim() {
 	dir=$1
 	shift
-	${MAKE:-make} --no-print-directory anim SCENE=tiny ANIM_POV=tests/anim/tiny.pov ANIM_SPEC="$A/tiny.zap" \
+	${MAKE:-make} --no-print-directory --no-silent anim SCENE=tiny ANIM_POV=tests/anim/tiny.pov ANIM_SPEC="$A/tiny.zap" \
 		ANIM_DIR="$dir" ANIM_WIDTH=80 ANIM_HEIGHT=60 "$@"
 }
 renders() { grep -c '^povray' "$1"; }
