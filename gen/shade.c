@@ -92,7 +92,7 @@ chord_fits(Grid *g, int a, int b, double tol)
 static double
 profile_table(double (*f)(double u, double arg), double arg, ShadeTable *t)
 {
-	static Grid g;
+	static Grid g;       /* 37 KB: not on the stack */
 	double tol = SHADE_TOL;
 	int k, a, b, coarse = SHADE_GRID / 16;
 
@@ -344,11 +344,13 @@ seg_frame(FILE *f, const char *P, int k, Vec a, Vec b, double R)
  * average of its copies of the templates P_Body<t>, P_Cap<t> and
  * P_Cap0<t> (see templates()): the cylinder between its ends and the half
  * balls beyond them, which together are f(d), d the distance to the
- * segment and f the templates' profile. The frame transforms the average,
- * and with it its entries: one transform, not one per copy, to parse. A segment of no length is its
- * two half balls. Sets e's box from the segment a-b and the templates'
- * reach r; returns the number of copies, by which e's weight is to be
- * multiplied so that the average sums. */
+ * segment and f the templates' profile (the glow's long segments; a
+ * channel term is one capsule, write_channel). The frame transforms the
+ * average, and with it its entries: one transform to parse, not one per
+ * copy. A segment of no length is its two half balls. Sets e's box
+ * from the segment a-b and the templates' reach r; returns the number of
+ * copies, by which e's weight is to be multiplied so that the average
+ * sums. */
 static int
 seg_copies(FILE *f, const char *P, const char *t, int k, double h, Vec a, Vec b, double r, Entry *e)
 {
@@ -548,9 +550,8 @@ width_scale(const Segment *g, const Spec *s)
  * s_i its width scale, d_i the distance to it, each term a copy of its
  * class's capsule P_C_g_j (class cls[], half length key[j]) stretched to
  * its half length h[i] and placed by its frame P_T_i (unit s_i; written
- * by write_frames). The
- * container is the merge of the segments' capsules, just wide enough for
- * group g's profile: POV-Ray samples each interval between container
+ * by write_frames). The container is the merge of the segments'
+ * capsules, just wide enough for group g's profile: POV-Ray samples each interval between container
  * walls evenly, and a profile that fills its interval is sampled finely
  * enough. */
 static void
@@ -765,7 +766,7 @@ gauss_at(double u, double reach)
 	return exp(-pow(reach * u, 2));
 }
 
-/* The templates of a group's or the glow's segments, in units of a
+/* The templates of the glow's long segments (seg_copies), in units of a
  * segment's frame, a the profile's reach in that unit: P_Body<t>'s value
  * is the distance from its axis where it lies between the ends (y from
  * -1 to 1, scaled to the segment's half length) and 1 elsewhere; P_Cap<t>
