@@ -462,9 +462,11 @@ test_abel_tables(void)
 			}
 			worst = fmax(worst, fabs(sum * peak - exp(-pow(d, ns[i]))));
 		}
-		snprintf(name, sizeof name, "the n = %g density's line integrals are exp(-d^n) to 5e-4, in %d entries",
+		/* the entries thinned, not the tolerance relaxed: 256 evenly
+		 * spaced entries were 3.9e-4 off for n = 10 */
+		snprintf(name, sizeof name, "the n = %g density's line integrals are exp(-d^n) to 5e-4, in %d <= 160 entries",
 		         ns[i], t.n);
-		check(worst < 5e-4 && t.n <= SHADE_TABLE, name, "worst %g, %d entries", worst, t.n);
+		check(worst < 5e-4 && t.n <= 160, name, "worst %g, %d entries", worst, t.n);
 	}
 }
 
