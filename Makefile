@@ -19,7 +19,7 @@ FORMAT  = png
 
 SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/ref.c gen/stats.c
 HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/stats.h gen/vec.h
-LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/ref.c
+LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/ref.c
 TEMPLATES = templates/zap.inc
 PACKAGES  = povray openimageio-tools ffmpeg
 SEEDS = 1 2 3 4 5 6 7 8
@@ -258,7 +258,7 @@ goldens: build/zap
 FUZZ_TIME  = 180
 FUZZ_CC    = clang
 FUZZFLAGS  = -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
-FUZZ_LIB   = $(LIB) gen/pov.c
+FUZZ_LIB   = $(LIB)
 SEEDS_spec = tests/spec/*.zap scenes/*.zap tests/anim/*.zap tests/light/*.zap tests/shade/*.zap
 SEEDS_model = tests/model/*.soft tests/glow/*.soft scenes/*.soft
 

@@ -1,4 +1,5 @@
 /* POV-Ray include writer; see pov.h. */
+#include <math.h>
 #include <string.h>
 
 #include "pov.h"
@@ -28,10 +29,19 @@ pov_prefix_ok(const char *p)
 
 enum { A_START, A_END, A_W, A_LIFE, A_LEVEL, A_POS, A_PARENT, A_AGE };
 
+/* Whether a and b are the same vector, bit for bit. */
+static int
+same(Vec a, Vec b)
+{
+	return a.x == b.x && a.y == b.y && a.z == b.z && signbit(a.x) == signbit(b.x) &&
+	       signbit(a.y) == signbit(b.y) && signbit(a.z) == signbit(b.z);
+}
+
 static void
 write_array(FILE *f, const Bolt *b, const char *P, const char *name, int what)
 {
 	char buf[128];
+	Vec last = vec(0, 0, 0);
 	int i;
 
 	zprintf(f, "#declare %s_%s = array[%d] {\n", P, name, b->nseg);
@@ -41,7 +51,12 @@ write_array(FILE *f, const Bolt *b, const char *P, const char *name, int what)
 		switch (what) {
 		case A_START: fmt_vec(buf, s->a); zprintf(f, "%s%s\n", buf, sep); break;
 		case A_END: fmt_vec(buf, s->b); zprintf(f, "%s%s\n", buf, sep); break;
-		case A_W: fmt_vec(buf, s->w); zprintf(f, "%s%s\n", buf, sep); break;
+		case A_W:
+			/* a channel's w is often its seed's */
+			if (i == 0 || !same(s->w, last))
+				fmt_vec(buf, s->w), last = s->w;
+			zprintf(f, "%s%s\n", buf, sep);
+			break;
 		case A_LIFE: zprintf(f, NUM "%s\n", s->life, sep); break;
 		case A_LEVEL: zprintf(f, "%d%s\n", s->level, sep); break;
 		case A_POS: zprintf(f, "%d%s\n", s->pos, sep); break;
@@ -52,22 +67,41 @@ write_array(FILE *f, const Bolt *b, const char *P, const char *name, int what)
 	zprintf(f, "}\n");
 }
 
-/* Literal cylinders: POV-Ray parses them far faster than an SDL loop. */
+/* Whether a and b may print alike: every coordinate within 1e-6 of the
+ * other, far more than the 10 digits' 1e-9. */
+static int
+near(Vec a, Vec b)
+{
+	return fabs(a.x - b.x) <= 1e-6 * fmax(fabs(a.x), fabs(b.x)) &&
+	       fabs(a.y - b.y) <= 1e-6 * fmax(fabs(a.y), fabs(b.y)) &&
+	       fabs(a.z - b.z) <= 1e-6 * fmax(fabs(a.z), fabs(b.z));
+}
+
+/* The skeleton from the arrays: Zap_Skeleton_Range in zap.inc loops over
+ * a run of segments, which POV-Ray parses as fast as literal cylinders and
+ * which keeps 200 bytes a segment out of the include. A segment clipped to
+ * nothing at the ground would be a degenerate cylinder, which POV-Ray
+ * rejects, so the runs skip those; its ends print alike exactly when the
+ * arrays' ends do. */
 static void
 write_skeleton(FILE *f, const Bolt *b, const char *P)
 {
 	char a[128], e[128];
-	int i;
+	int i, from = 0;
 
 	zprintf(f, "#declare %s_Skeleton = %s {\n", P, b->nseg > 1 ? "union" : "object");
-	for (i = 0; i < b->nseg; i++) {
-		fmt_vec(a, b->seg[i].a);
-		fmt_vec(e, b->seg[i].b);
-		/* a segment clipped to nothing at the ground would be a
-		 * degenerate cylinder, which POV-Ray rejects */
-		if (!strcmp(a, e))
-			continue;
-		zprintf(f, "cylinder{%s,%s," NUM "*Zap_Skeleton_Scale}\n", a, e, b->seg[i].w.x);
+	for (i = 0; i <= b->nseg; i++) {
+		if (i < b->nseg) {
+			if (!near(b->seg[i].a, b->seg[i].b))
+				continue;
+			fmt_vec(a, b->seg[i].a);
+			fmt_vec(e, b->seg[i].b);
+			if (strcmp(a, e))
+				continue;
+		}
+		if (i > from)
+			zprintf(f, "Zap_Skeleton_Range(%s_Start, %s_End, %s_W, %d, %d)\n", P, P, P, from, i);
+		from = i + 1;
 	}
 	zprintf(f, "texture{Zap_Skeleton_Texture} no_shadow\n}\n");
 }

@@ -325,9 +325,10 @@ frame(Vec u, Vec *e1, Vec *e2)
 
 /* Segment a-b's frame as #local P_T_k: a transform taking the unit of
  * its templates, R, to the world, centred on the segment's middle with y
- * along it. Returns the segment's half length in that unit. */
+ * along it and stretched along it by st. Returns the segment's half
+ * length in that unit. */
 static double
-seg_frame(FILE *f, const char *P, int k, Vec a, Vec b, double R)
+seg_frame(FILE *f, const char *P, int k, Vec a, Vec b, double R, double st)
 {
 	Vec d = vec_sub(b, a), u, e1, e2;
 	double len = vec_len(d);
@@ -335,7 +336,7 @@ seg_frame(FILE *f, const char *P, int k, Vec a, Vec b, double R)
 	u = len > 0 ? vec_scale(d, 1 / len) : vec(0, 1, 0);
 	frame(u, &e1, &e2);
 	zprintf(f, "#local %s_T_%d = transform{", P, k);
-	matrix(f, vec_scale(e1, R), vec_scale(u, R), vec_scale(e2, R), vec_scale(vec_add(a, b), 0.5));
+	matrix(f, vec_scale(e1, R), vec_scale(u, R * st), vec_scale(e2, R), vec_scale(vec_add(a, b), 0.5));
 	zprintf(f, "}\n");
 	return len / (2 * R);
 }
@@ -403,6 +404,40 @@ typedef struct {
 	double lo, span, total;
 } Slabs;
 
+/* Slab k's ends along the axis, s0 = slab_edge(k) and s1 = slab_edge(k + 1). */
+static double
+slab_edge(const Slabs *sl, int k)
+{
+	return sl->lo + sl->span * k / sl->n;
+}
+
+/* The first slab with lo <= s1, the last with s0 <= hi (from the
+ * quotient, then checked against the edges themselves, which grow with
+ * k); an empty range where none is. */
+static int
+slab_first(const Slabs *sl, double lo)
+{
+	int k = (int)fmax(fmin(floor((lo - sl->lo) / sl->span * sl->n), sl->n), 0);
+
+	while (k > 0 && lo <= slab_edge(sl, k))
+		k--;
+	while (k < sl->n && lo > slab_edge(sl, k + 1))
+		k++;
+	return k;
+}
+
+static int
+slab_last(const Slabs *sl, double hi)
+{
+	int k = (int)fmax(fmin(floor((hi - sl->lo) / sl->span * sl->n), sl->n - 1), -1);
+
+	while (k < sl->n - 1 && hi >= slab_edge(sl, k + 1))
+		k++;
+	while (k >= 0 && hi < slab_edge(sl, k))
+		k--;
+	return k;
+}
+
 /* The sum of entries e[0..n-1], sum_k w_k E_k, as POV-Ray can parse it in
  * time linear in n and sample it at the cost of the terms near a point.
  * A POV-Ray function would hold a dozen constants per term, and 3.7
@@ -413,41 +448,70 @@ typedef struct {
  * density to the same total, the sum of all weights, which the emission
  * carries back. Slabs are about width wide (when width is 0, a quarter
  * of the terms' mean extent). */
-static Slabs
-write_slabs(FILE *f, const char *P, const Entry *e, int n, double width, int *in)
+static int
+write_slabs(FILE *f, const char *P, const Entry *e, int n, double width, int *in, Slabs *sl)
 {
 	Vec lo = e[0].lo, hi = e[0].hi;
-	Slabs sl;
-	int i, k, m;
+	int i, k, *first = NULL, *last = NULL, *at = NULL, *ref = NULL;
+	size_t nref = 0;
 
-	sl.total = 0;
+	sl->total = 0;
 	for (i = 0; i < n; i++) {
 		lo = vec_min(lo, e[i].lo);
 		hi = vec_max(hi, e[i].hi);
-		sl.total += e[i].w;
+		sl->total += e[i].w;
 	}
-	sl.axis = hi.x - lo.x >= fmax(hi.y - lo.y, hi.z - lo.z) ? 0 : hi.y - lo.y >= hi.z - lo.z ? 1 : 2;
-	sl.lo = comp(lo, sl.axis);
-	sl.span = fmax(comp(hi, sl.axis) - sl.lo, 1e-9);
+	sl->axis = hi.x - lo.x >= fmax(hi.y - lo.y, hi.z - lo.z) ? 0 : hi.y - lo.y >= hi.z - lo.z ? 1 : 2;
+	sl->lo = comp(lo, sl->axis);
+	sl->span = fmax(comp(hi, sl->axis) - sl->lo, 1e-9);
 	if (width <= 0) {
 		/* a quarter of the terms' mean reach: each term is in about
 		 * five slabs, and a slab holds at most 5/4 of the terms that
 		 * overlap at a point */
 		for (i = 0, width = 0; i < n; i++)
-			width += comp(e[i].hi, sl.axis) - comp(e[i].lo, sl.axis);
+			width += comp(e[i].hi, sl->axis) - comp(e[i].lo, sl->axis);
 		width /= 4 * n;
 	}
-	sl.n = (int)fmin(ceil(sl.span / fmax(width, 1e-9)), n);
-	sl.n = sl.n < 1 ? 1 : sl.n > SHADE_SLABS ? SHADE_SLABS : sl.n;
-	for (k = 0; k < sl.n; k++) {
-		double s0 = sl.lo + sl.span * k / sl.n, s1 = sl.lo + sl.span * (k + 1) / sl.n;
-		for (i = 0, m = 0; i < n; i++)
-			if (comp(e[i].lo, sl.axis) <= s1 && comp(e[i].hi, sl.axis) >= s0)
-				in[m++] = i;
-		zprintf(f, "#local %s_Slab_%d = density{average density_map{\n", P, k);
-		zprintf(f, "[" NUM " rgb 0]}}\n", fmax(sl.total - write_average(f, P, in, m, e), 0));
+	sl->n = (int)fmin(ceil(sl->span / fmax(width, 1e-9)), n);
+	sl->n = sl->n < 1 ? 1 : sl->n > SHADE_SLABS ? SHADE_SLABS : sl->n;
+	/* term i is in slabs first[i] to last[i]: those it reaches into,
+	 * s0 <= hi and lo <= s1; each slab lists its terms in order */
+	first = malloc((size_t)n * sizeof *first);
+	last = malloc((size_t)n * sizeof *last);
+	at = calloc((size_t)sl->n + 1, sizeof *at);
+	if (!first || !last || !at)
+		goto fail;
+	for (i = 0; i < n; i++) {
+		double a = comp(e[i].lo, sl->axis), z = comp(e[i].hi, sl->axis);
+		first[i] = slab_first(sl, a);
+		last[i] = slab_last(sl, z);
+		for (k = first[i]; k <= last[i]; k++)
+			at[k + 1]++;
 	}
-	return sl;
+	for (k = 0; k < sl->n; k++)
+		at[k + 1] += at[k];
+	nref = (size_t)at[sl->n];
+	ref = malloc((nref ? nref : 1) * sizeof *ref);
+	if (!ref)
+		goto fail;
+	for (i = 0; i < n; i++)
+		for (k = first[i]; k <= last[i]; k++)
+			ref[at[k]++] = i;
+	for (k = sl->n; k > 0; k--)
+		at[k] = at[k - 1];
+	at[0] = 0;
+	for (k = 0; k < sl->n; k++) {
+		int m = at[k + 1] - at[k];
+		memcpy(in, ref + at[k], (size_t)m * sizeof *in);
+		zprintf(f, "#local %s_Slab_%d = density{average density_map{\n", P, k);
+		zprintf(f, "[" NUM " rgb 0]}}\n", fmax(sl->total - write_average(f, P, in, m, e), 0));
+	}
+	free(first), free(last), free(at), free(ref);
+	return 0;
+fail:
+	warnf("out of memory writing the shading");
+	free(first), free(last), free(at), free(ref);
+	return -1;
 }
 
 /* The density that picks the slabs: the slab's own average throughout it.
@@ -548,16 +612,15 @@ width_scale(const Segment *g, const Spec *s)
 /* Eq. (1) for one section and one channel group g: the density is
  * sum_i (b_i/s_i) rho_g(d_i / (s_i w_g)), b_i the segment's brightness,
  * s_i its width scale, d_i the distance to it, each term a copy of its
- * class's capsule P_C_g_j (class cls[], half length key[j]) stretched to
- * its half length h[i] and placed by its frame P_T_i (unit s_i; written
- * by write_frames). The container is the merge of the segments'
- * capsules, just wide enough for group g's profile: POV-Ray samples each interval between container
+ * class's capsule P_C_g_j (class cls[]) placed by its frame P_T_i (unit
+ * s_i, stretched to the segment's half length; written by write_frames).
+ * The container is the merge of the segments' capsules, just wide enough
+ * for group g's profile: POV-Ray samples each interval between container
  * walls evenly, and a profile that fills its interval is sampled finely
  * enough. */
-static void
-write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, const double *h,
-              const long *key, const int *cls, int g, const int group[3], double extent, double peak, double grow,
-              Entry *e, int *in, Vec *pt)
+static int
+write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, const int *cls, int g,
+              const int group[3], double extent, double peak, double grow, Entry *e, int *in, Vec *pt)
 {
 	double wc = 0;
 	int c, i;
@@ -568,18 +631,16 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 			wc = comp(s->w, c);
 	for (i = 0; i < n; i++) {
 		const Segment *sg = &b->seg[idx[i]];
-		double sc = width_scale(sg, s), r = sc * wc * extent, hk = class_half(key[cls[idx[i]]]);
-		zprintf(f, "#local %s_E_%d = density{%s_C_%d_%d", P, i, P, g, cls[idx[i]]);
-		if (hk > 0 && h[i] != hk)
-			zprintf(f, " scale<1," NUM ",1>", h[i] / hk);
-		zprintf(f, " transform{%s_T_%d}}\n", P, i);
+		double sc = width_scale(sg, s), r = sc * wc * extent;
+		zprintf(f, "#local %s_E_%d = density{%s_C_%d_%d transform{%s_T_%d}}\n", P, i, P, g, cls[idx[i]], P, i);
 		e[i].lo = vec_sub(vec_min(sg->a, sg->b), vec(r, r, r));
 		e[i].hi = vec_add(vec_max(sg->a, sg->b), vec(r, r, r));
 		e[i].w = sg->bright / sc;
 	}
-	sl = write_slabs(f, P, e, n, 0, in);
+	if (write_slabs(f, P, e, n, 0, in, &sl) < 0)
+		return -1;
 	if (sl.total <= 0)
-		return;
+		return 0;
 	for (i = 0; i < n; i++) {
 		const Segment *sg = &b->seg[idx[i]];
 		pt[2 * i] = sg->a;
@@ -595,6 +656,7 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 	zprintf(f, "> Zap_Channel_Media()\n");
 	write_density(f, P, &sl);
 	zprintf(f, "}}}\n");
+	return 0;
 }
 
 /* A walk along a run of segments idx[i..j] by arc length. */
@@ -675,7 +737,7 @@ walk_weight(Walk *w, double ta, double tb, double norm, Vec *c)
  * 2 exp(-pi^2) = 1e-4 of it. The container is the merge of capsules
  * joining a run's consecutive balls and around the long segments, each
  * of radius the reach of what it holds. */
-static void
+static int
 write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, int sec,
            Entry *e, int *in, Vec *pt, int *ends)
 {
@@ -696,7 +758,7 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 			;
 		if (j == i) {
 			if (g->life * g->bright > 0) {
-				double hl = seg_frame(f, P, ne, g->a, g->b, ext);
+				double hl = seg_frame(f, P, ne, g->a, g->b, ext, 1);
 				e[ne].w = g->life * g->bright * norm * seg_copies(f, P, "_Glow", ne, hl, g->a, g->b, ext, &e[ne]);
 				/* the start sphere unless it is the parent's end
 				 * sphere in this container */
@@ -747,16 +809,18 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 		i = j + 1;
 	}
 	if (ne == 0)
-		return;
+		return 0;
 	/* the capsules, before write_slabs reuses in[] */
 	zprintf(f, "#local %s_Glow_Container = merge{\n", P);
 	write_capsules(f, pt, e, in, ne, ALTERNATE(sec));
 	zprintf(f, "}\n");
-	sl = write_slabs(f, P, e, ne, ext / 2, in);
+	if (write_slabs(f, P, e, ne, ext / 2, in, &sl) < 0)
+		return -1;
 	zprintf(f, "object{%s_Glow_Container Zap_Container()\ninterior{media{emission %s_Glow_Color*" NUM
 	           " Zap_Glow_Media()\n", P, P, sl.total);
 	write_density(f, P, &sl);
 	zprintf(f, "}}}\n");
+	return 0;
 }
 
 /* The Gaussian exp(-(u reach)^2), reach = arg. */
@@ -791,16 +855,19 @@ templates(FILE *f, const char *P, const char *t, const ShadeTable *tab, double a
 }
 
 /* The frames of a section's segments, P_T_0 to P_T_n-1 in units of their
- * width scale, shared by the channel groups; h[i] is segment i's half
- * length in its unit. */
+ * width scale, shared by the channel groups: every group's class of a
+ * segment has the same half length hk (class_templates), so the frame
+ * also stretches it to the segment's own half length h. */
 static void
-write_frames(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, double *h)
+write_frames(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, const double *h,
+             const long *key, const int *cls)
 {
 	int i;
 
 	for (i = 0; i < n; i++) {
 		const Segment *g = &b->seg[idx[i]];
-		h[i] = seg_frame(f, P, i, g->a, g->b, width_scale(g, s));
+		double hk = class_half(key[cls[idx[i]]]);
+		seg_frame(f, P, i, g->a, g->b, width_scale(g, s), hk > 0 ? h[idx[i]] / hk : 1);
 	}
 }
 
@@ -813,11 +880,10 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	int *section = malloc((size_t)b->nseg * sizeof *section);
 	int *idx = malloc((size_t)b->nseg * sizeof *idx);
 	int *in, *ends, nsec, nglow, per;
-	double *h = malloc((size_t)b->nseg * sizeof *h);
 	double *hg = malloc((size_t)b->nseg * sizeof *hg);
 	long *key = malloc((size_t)b->nseg * sizeof *key);
 	int *cls = malloc((size_t)b->nseg * sizeof *cls);
-	int nkey = 0;
+	int nkey = 0, rc = 0;
 	size_t nent = 0;
 	Entry *e;
 	Vec *pt;
@@ -832,10 +898,10 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	ends = malloc((size_t)b->nseg * sizeof *ends);
 	e = malloc(nent * sizeof *e);
 	pt = malloc(2 * nent * sizeof *pt);
-	if (!section || !idx || !h || !hg || !key || !cls || !in || !ends || !e || !pt ||
+	if (!section || !idx || !hg || !key || !cls || !in || !ends || !e || !pt ||
 	    (nsec = shade_sections(b, section, &seclen)) < 0) {
 		warnf("out of memory writing the shading");
-		free(section), free(idx), free(h), free(hg), free(key), free(cls), free(in), free(ends), free(e), free(pt);
+		free(section), free(idx), free(hg), free(key), free(cls), free(in), free(ends), free(e), free(pt);
 		return -1;
 	}
 	/* every segment's half length in its frame's unit, as seg_frame has it */
@@ -866,15 +932,15 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 		zprintf(f, "[" NUM " rgb " NUM "]%s", 1 - tab.u[k], tab.v[k], k % 4 == 0 ? "\n" : "");
 	zprintf(f, "}}\n");
 	zprintf(f, "#declare %s_Channel = %s{\n", P, nsec * ngroups > 1 ? "union" : "object");
-	for (sec = 0; sec < nsec; sec++) {
+	for (sec = 0; sec < nsec && rc == 0; sec++) {
 		int n = 0, i;
 		for (i = 0; i < b->nseg; i++)
 			if (section[i] == sec)
 				idx[n++] = i;
-		write_frames(f, b, s, P, idx, n, h);
-		for (g = 0; g < ngroups; g++)
-			write_channel(f, b, s, P, idx, n, h, key, cls, g, group, extent[g], peak[g], ALTERNATE(sec), e,
-			              in, pt);
+		write_frames(f, b, s, P, idx, n, hg, key, cls);
+		for (g = 0; g < ngroups && rc == 0; g++)
+			rc = write_channel(f, b, s, P, idx, n, cls, g, group, extent[g], peak[g], ALTERNATE(sec), e,
+			                   in, pt);
 	}
 	/* glow sections span several channel sections: the glow is wide and
 	 * smooth, and fewer, longer containers cut the rays into fewer
@@ -883,17 +949,16 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	per = per < 1 ? 1 : per;
 	nglow = (nsec + per - 1) / per;
 	zprintf(f, "}\n#declare %s_Glow = %s{\n", P, nglow > 1 ? "union" : "object");
-	for (sec = 0; sec < nglow; sec++) {
+	for (sec = 0; sec < nglow && rc == 0; sec++) {
 		int n = 0, i;
 		for (i = 0; i < b->nseg; i++)
 			if (section[i] / per == sec)
 				idx[n++] = i;
-		write_glow(f, b, s, P, idx, n, sec, e, in, pt, ends);
+		rc = write_glow(f, b, s, P, idx, n, sec, e, in, pt, ends);
 	}
 	zprintf(f, "}\n#declare %s_Bolt = union{object{%s_Channel} object{%s_Glow}}\n", P, P, P);
 	free(section);
 	free(idx);
-	free(h);
 	free(hg);
 	free(key);
 	free(cls);
@@ -901,5 +966,5 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	free(ends);
 	free(e);
 	free(pt);
-	return 0;
+	return rc;
 }

@@ -3,6 +3,7 @@
 #include <errno.h>
 #include <math.h>
 #include <signal.h>
+#include <stdio_ext.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -213,6 +214,10 @@ out_open(Out *o, const char *path)
 		out_abandon(o);
 		return ZAP_EIO;
 	}
+	/* a million-segment include is 600 MB in some 20 million writes:
+	 * one thread writes it, so stdio need not lock for each */
+	__fsetlocking(o->f, FSETLOCKING_BYCALLER);
+	setvbuf(o->f, NULL, _IOFBF, 1 << 20);
 	return ZAP_OK;
 }
 
@@ -286,6 +291,22 @@ scale10(double v, int k)
 	return k >= 0 ? v * p10[k] : v / p10[-k];
 }
 
+/* "00" to "99" */
+static const char pairs[] =
+	"00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+	"40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+	"8081828384858687888990919293949596979899";
+
+/* the 5 digits of n < 100000 into d[0..4] */
+static void
+digits5(char *d, unsigned n)
+{
+	d[0] = (char)('0' + n / 10000);
+	n %= 10000;
+	memcpy(d + 1, pairs + 2 * (n / 100), 2);
+	memcpy(d + 3, pairs + 2 * (n % 100), 2);
+}
+
 char *
 fmt_g(char *p, double v)
 {
@@ -303,8 +324,11 @@ fmt_g(char *p, double v)
 		*p = 0;
 		return p;
 	}
-	/* m: the 10 significant digits, v = m 10^(e - 9) */
-	e = (int)floor(log10(v));
+	/* m: the 10 significant digits, v = m 10^(e - 9); e starts from the
+	 * binary exponent (2^(k-1) <= v < 2^k), at most one too low, which
+	 * the loop mends */
+	frexp(v, &e);
+	e = (int)floor((e - 1) * 0.30102999566398120);
 	for (;;) {
 		x = nearbyint(scale10(v, 9 - e));
 		if (x >= 1e10)
@@ -315,8 +339,8 @@ fmt_g(char *p, double v)
 			break;
 	}
 	m = (long long)x;
-	for (i = 9; i >= 0; i--, m /= 10)
-		d[i] = (char)('0' + m % 10);
+	digits5(d, (unsigned)(m / 100000));
+	digits5(d + 5, (unsigned)(m % 100000));
 	for (nd = 10; nd > 1 && d[nd - 1] == '0'; nd--)
 		;
 	if (e < -4 || e >= 10) {
@@ -344,6 +368,23 @@ fmt_g(char *p, double v)
 	}
 	*p = 0;
 	return p;
+}
+
+/* n in decimal, as printf's %d */
+static char *
+fmt_d(char *p, int n)
+{
+	char d[12];
+	unsigned u = n < 0 ? 0u - (unsigned)n : (unsigned)n;
+	int i = 12;
+
+	if (n < 0)
+		*p++ = '-';
+	do
+		d[--i] = (char)('0' + u % 10);
+	while (u /= 10);
+	memcpy(p, d + i, (size_t)(12 - i));
+	return p + 12 - i;
 }
 
 void
@@ -384,7 +425,7 @@ zprintf(FILE *f, const char *fmt, ...)
 			p = fmt_g(p, va_arg(ap, double));
 			break;
 		case 'd':
-			p += sprintf(p, "%d", va_arg(ap, int));
+			p = fmt_d(p, va_arg(ap, int));
 			break;
 		case 'c':
 			*p++ = (char)va_arg(ap, int);

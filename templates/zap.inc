@@ -20,6 +20,17 @@
 #if (Zap_Skeleton_Scale <= 0)
   #error "zap.inc: Zap_Skeleton_Scale must be > 0"
 #end
+// A bolt include's P_Skeleton calls this for each run of segments with a
+// length: segments From to To - 1 as cylinders of the arrays' ends.
+// Input:  Start, End, W  the include's P_Start, P_End and P_W
+//         From, To       the run, e.g. 0, P_Count
+#macro Zap_Skeleton_Range(Start, End, W, From, To)
+  #local Zap_I = From;
+  #while (Zap_I < To)
+    cylinder { Start[Zap_I], End[Zap_I], W[Zap_I].x * Zap_Skeleton_Scale }
+    #local Zap_I = Zap_I + 1;
+  #end
+#end
 
 // Shading (README, "Shading"). Every container of a bolt's media gets
 // Zap_Container(), the channel's media Zap_Channel_Media() and the glow's

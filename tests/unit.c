@@ -14,6 +14,7 @@
 #include "../gen/bolt.h"
 #include "../gen/light.h"
 #include "../gen/model.h"
+#include "../gen/pov.h"
 #include "../gen/ref.h"
 #include "../gen/rng.h"
 #include "../gen/shade.h"
@@ -578,22 +579,62 @@ test_classes(void)
 		lo = fmin(lo, h);
 		hi = fmax(hi, h);
 	}
+	/* a term's stretch is its frame's: the length of the matrix's y
+	 * axis over its x axis's, the segment's unit */
 	rewind(f);
 	while (fgets(line, sizeof line, f)) {
-		double st;
-		int g, j;
+		double m[6];
+		int g, j, k;
+		char c;
 		if (strncmp(line, "#declare Zap_C_0_", 17) == 0)
 			classes++;
-		if (sscanf(line, "#local Zap_E_%*d = density{Zap_C_%d_%d scale<1,%lf,1>", &g, &j, &st) == 3)
-			worst = fmax(worst, fabs(log(st)));
-		terms += sscanf(line, "#local Zap_E_%*d = density{Zap_C_%d_%d", &g, &j) == 2;
+		if (sscanf(line, "#local Zap_T_%d = transform{matrix<%lf,%lf,%lf,%lf,%lf,%lf", &k, &m[0], &m[1], &m[2],
+		           &m[3], &m[4], &m[5]) == 7)
+			worst = fmax(worst, fabs(log(sqrt(m[3] * m[3] + m[4] * m[4] + m[5] * m[5]) /
+			                             sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]))));
+		if (sscanf(line, "#local Zap_E_%*d = density{Zap_C_%d_%d transform{Zap_T_%d}%c", &g, &j, &k, &c) == 4 &&
+		    c == '}')
+			terms++;
 	}
 	bound = (int)floor(log(hi / lo) / log(SHADE_CLASS)) + 2;
 	check(terms == 2 * b.nseg && worst <= log(SHADE_CLASS) / 2 + 1e-9,
-	      "every channel term stretches its capsule class by at most sqrt(SHADE_CLASS)",
+	      "every channel term is its class placed by its frame, which stretches it by at most sqrt(SHADE_CLASS)",
 	      "%d terms for %d segments in 2 groups, stretch %g", terms, b.nseg, exp(worst));
 	check(classes > 1 && classes <= bound && classes < b.nseg, "capsule classes are few and bounded",
 	      "%d classes for %d segments, bound %d", classes, b.nseg, bound);
+	fclose(f);
+	bolt_free(&b);
+}
+
+/* The skeleton loops over runs of segments in zap.inc; a segment clipped
+ * to nothing, whose cylinder POV-Ray would reject, splits the run. */
+static void
+test_skeleton_runs(void)
+{
+	Spec s;
+	Bolt b;
+	FILE *f = tmpfile();
+	char line[4096], want[3][128];
+	int k, got[3] = {0, 0, 0}, i;
+
+	must_parse(&s, "LIGHTNING(POINT{0, 10, 0}, 5, 0, segment_length = UNIFORM{0.5, 1})");
+	must_grow(&b, &s);
+	k = b.nseg / 2;
+	b.seg[k].b = b.seg[k].a;
+	if (!f || pov_write_bolt(f, &b, &s, "Zap", 0) != 0) {
+		check(0, "skeleton runs", "pov_write_bolt failed");
+		return;
+	}
+	snprintf(want[0], sizeof want[0], "Zap_Skeleton_Range(Zap_Start, Zap_End, Zap_W, 0, %d)\n", k);
+	snprintf(want[1], sizeof want[1], "Zap_Skeleton_Range(Zap_Start, Zap_End, Zap_W, %d, %d)\n", k + 1, b.nseg);
+	snprintf(want[2], sizeof want[2], "Zap_Skeleton_Range(");
+	rewind(f);
+	while (fgets(line, sizeof line, f))
+		for (i = 0; i < 3; i++)
+			got[i] += i < 2 ? !strcmp(line, want[i]) : !strncmp(line, want[i], strlen(want[i]));
+	check(got[0] == 1 && got[1] == 1 && got[2] == 2, "the skeleton's runs skip a segment of no length",
+	      "segment %d of %d: runs 0-%d %d, %d-%d %d, %d in all", k, b.nseg, k, got[0], k + 1, b.nseg, got[1],
+	      got[2]);
 	fclose(f);
 	bolt_free(&b);
 }
@@ -794,5 +835,6 @@ main(void)
 	test_reference_segment();
 	test_sections();
 	test_classes();
+	test_skeleton_runs();
 	return failures ? 1 : 0;
 }

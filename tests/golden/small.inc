@@ -258,33 +258,7 @@
 }
 
 #declare Zap_Skeleton = union {
-cylinder{<0,3,0>,<0,2.739105833,0>,0.05*Zap_Skeleton_Scale}
-cylinder{<0,2.739105833,0>,<0.1108257104,2.497433544,0.04392065683>,0.05*Zap_Skeleton_Scale}
-cylinder{<0.1108257104,2.497433544,0.04392065683>,<0.1768073178,2.291093886,0.1401696309>,0.05*Zap_Skeleton_Scale}
-cylinder{<0.1768073178,2.291093886,0.1401696309>,<0.2598978598,2.030343027,0.2889675711>,0.05*Zap_Skeleton_Scale}
-cylinder{<0.2598978598,2.030343027,0.2889675711>,<0.3610703107,1.654015554,0.2139696367>,0.05*Zap_Skeleton_Scale}
-cylinder{<0.3610703107,1.654015554,0.2139696367>,<0.2853611434,1.304073586,0.1248415769>,0.05*Zap_Skeleton_Scale}
-cylinder{<0.2853611434,1.304073586,0.1248415769>,<0.3998791804,1.029678043,0.02565685435>,0.05*Zap_Skeleton_Scale}
-cylinder{<0.3998791804,1.029678043,0.02565685435>,<0.5019805694,0.7267795032,0.1269079644>,0.05*Zap_Skeleton_Scale}
-cylinder{<0.5019805694,0.7267795032,0.1269079644>,<0.4489578827,0.3911132595,0.02141471752>,0.05*Zap_Skeleton_Scale}
-cylinder{<0.4489578827,0.3911132595,0.02141471752>,<0.500910631,0.08043314627,-0.01402319258>,0.05*Zap_Skeleton_Scale}
-cylinder{<0.500910631,0.08043314627,-0.01402319258>,<0.4790330129,0,-0.03464126608>,0.05*Zap_Skeleton_Scale}
-cylinder{<0.1768073178,2.291093886,0.1401696309>,<0.3576936755,2.059899168,0.3439686962>,0.02281107903*Zap_Skeleton_Scale}
-cylinder{<0.3576936755,2.059899168,0.3439686962>,<0.5770969861,1.918913397,0.385580378>,0.02167052508*Zap_Skeleton_Scale}
-cylinder{<0.2598978598,2.030343027,0.2889675711>,<0.39237834,1.845997613,0.3760249578>,0.02326125651*Zap_Skeleton_Scale}
-cylinder{<0.39237834,1.845997613,0.3760249578>,<0.5113359007,1.69811674,0.5293666175>,0.02209819368*Zap_Skeleton_Scale}
-cylinder{<0.5113359007,1.69811674,0.5293666175>,<0.6521566906,1.60085247,0.6587809525>,0.020993284*Zap_Skeleton_Scale}
-cylinder{<0.2853611434,1.304073586,0.1248415769>,<0.2531841794,0.9622157866,0.2510725773>,0.02954215012*Zap_Skeleton_Scale}
-cylinder{<0.2531841794,0.9622157866,0.2510725773>,<0.1101375924,0.6890550502,0.2397934387>,0.02806504262*Zap_Skeleton_Scale}
-cylinder{<0.1101375924,0.6890550502,0.2397934387>,<-0.0007643487066,0.3802702595,0.2230435244>,0.02666179049*Zap_Skeleton_Scale}
-cylinder{<-0.0007643487066,0.3802702595,0.2230435244>,<-0.06115104956,0.1074552119,0.2319199704>,0.02532870096*Zap_Skeleton_Scale}
-cylinder{<0.500910631,0.08043314627,-0.01402319258>,<0.5809541352,0,0.00407409406>,0.02570593619*Zap_Skeleton_Scale}
-cylinder{<0.39237834,1.845997613,0.3760249578>,<0.5934903389,1.742346406,0.458018652>,0.02326125651*Zap_Skeleton_Scale}
-cylinder{<0.5934903389,1.742346406,0.458018652>,<0.750685984,1.737816264,0.6101521627>,0.02209819368*Zap_Skeleton_Scale}
-cylinder{<0.1101375924,0.6890550502,0.2397934387>,<-0.1285854739,0.4801471536,0.3031682365>,0.02806504262*Zap_Skeleton_Scale}
-cylinder{<-0.1285854739,0.4801471536,0.3031682365>,<-0.511883661,0.3704914869,0.2890586343>,0.02666179049*Zap_Skeleton_Scale}
-cylinder{<-0.0007643487066,0.3802702595,0.2230435244>,<-0.1185423671,0.1059194084,0.3620223267>,0.02666179049*Zap_Skeleton_Scale}
-cylinder{<-0.1185423671,0.1059194084,0.3620223267>,<-0.1261672492,0,0.3724932052>,0.02532870096*Zap_Skeleton_Scale}
+Zap_Skeleton_Range(Zap_Start, Zap_End, Zap_W, 0, 27)
 texture{Zap_Skeleton_Texture} no_shadow
 }
 
@@ -497,8 +471,8 @@ scale 1}
 [0.982421875 rgb 0.9971581383][0.98828125 rgb 0.9987359518][0.994140625 rgb 0.999683838][1 rgb 1]
 }}
 #declare Zap_Channel = union{
-#local Zap_T_0 = transform{matrix<0,0,-1,0,-1,0,1,0,0,0,2.869552916,0>}
-#local Zap_E_0 = density{Zap_C_0_4 scale<1,0.9991774279,1> transform{Zap_T_0}}
+#local Zap_T_0 = transform{matrix<0,0,-1,0,-0.9991774279,0,1,0,0,0,2.869552916,0>}
+#local Zap_E_0 = density{Zap_C_0_4 transform{Zap_T_0}}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
@@ -507,7 +481,7 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<13.80173915,13.80173915,0> Zap_Channel_Media()
 density{function{floor(min(max((y-2.676675224)/0.3857553855,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_E_0 = density{Zap_C_1_4 scale<1,0.9991774279,1> transform{Zap_T_0}}
+#local Zap_E_0 = density{Zap_C_1_4 transform{Zap_T_0}}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
@@ -516,8 +490,8 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
 density{function{floor(min(max((y-2.599739168)/0.5396274969,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_T_0 = transform{matrix<0,-0.1788075688,-0.983884065,0.4112650453,-0.8968258754,0.162985925,0.9115158049,0.4046371245,-0.07353730287,0.05541285519,2.618269688,0.02196032842>}
-#local Zap_E_0 = density{Zap_C_0_5 scale<1,0.9995704874,1> transform{Zap_T_0}}
+#local Zap_T_0 = transform{matrix<0,-0.1788075688,-0.983884065,0.4110884017,-0.8964406774,0.1629159205,0.9115158049,0.4046371245,-0.07353730287,0.05541285519,2.618269688,0.02196032842>}
+#local Zap_E_0 = density{Zap_C_0_5 transform{Zap_T_0}}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
@@ -526,7 +500,7 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<13.80173915,13.80173915,0> Zap_Channel_Media()
 density{function{floor(min(max((y-2.435002935)/0.3665335069,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_E_0 = density{Zap_C_1_5 scale<1,0.9995704874,1> transform{Zap_T_0}}
+#local Zap_E_0 = density{Zap_C_1_5 transform{Zap_T_0}}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
@@ -535,12 +509,12 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
 density{function{floor(min(max((y-2.358066879)/0.5204056183,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_T_0 = transform{matrix<0,-0.4227308564,-0.9062552748,0.2783427289,-0.8704417151,0.406025302,0.9604818193,0.2522495662,-0.1176640601,0.1438165141,2.394263715,0.09204514385>}
-#local Zap_T_1 = transform{matrix<0,-0.3016826747,-0.3422363136,0.230928644,-0.2951548328,0.2601801618,0.3934591363,0.1732319802,-0.1527046811,0.2672504966,2.175496527,0.2420691635>}
-#local Zap_T_2 = transform{matrix<0.08076028971,0,-0.4258197253,0.3600658378,-0.2313737188,0.06828951233,0.2273214263,0.3664844677,0.04311341902,0.4673953308,1.989406282,0.3647745371>}
-#local Zap_E_0 = density{Zap_C_0_3 scale<1,0.9992447817,1> transform{Zap_T_0}}
-#local Zap_E_1 = density{Zap_C_0_25 scale<1,0.9996763341,1> transform{Zap_T_1}}
-#local Zap_E_2 = density{Zap_C_0_20 scale<1,1.000289185,1> transform{Zap_T_2}}
+#local Zap_T_0 = transform{matrix<0,-0.4227308564,-0.9062552748,0.2781325194,-0.8697843416,0.4057186643,0.9604818193,0.2522495662,-0.1176640601,0.1438165141,2.394263715,0.09204514385>}
+#local Zap_T_1 = transform{matrix<0,-0.3016826747,-0.3422363136,0.2308539002,-0.2950593013,0.2600959504,0.3934591363,0.1732319802,-0.1527046811,0.2672504966,2.175496527,0.2420691635>}
+#local Zap_T_2 = transform{matrix<0.08076028971,0,-0.4258197253,0.3601699635,-0.2314406286,0.06830926065,0.2273214263,0.3664844677,0.04311341902,0.4673953308,1.989406282,0.3647745371>}
+#local Zap_E_0 = density{Zap_C_0_3 transform{Zap_T_0}}
+#local Zap_E_1 = density{Zap_C_0_25 transform{Zap_T_1}}
+#local Zap_E_2 = density{Zap_C_0_20 transform{Zap_T_2}}
 #local Zap_Slab_0 = density{average density_map{
 [2.191917355 Zap_E_1][2.307281426 Zap_E_2][1 rgb 0]}}
 #local Zap_Slab_1 = density{average density_map{
@@ -555,9 +529,9 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<75.8985071,75.8985071,0> Zap_Channel_Media()
 density{function{floor(min(max((y-1.891855315)/0.668008838,0),0.99999)*3)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2]}}}}}
-#local Zap_E_0 = density{Zap_C_1_3 scale<1,0.9992447817,1> transform{Zap_T_0}}
-#local Zap_E_1 = density{Zap_C_1_25 scale<1,0.9996763341,1> transform{Zap_T_1}}
-#local Zap_E_2 = density{Zap_C_1_20 scale<1,1.000289185,1> transform{Zap_T_2}}
+#local Zap_E_0 = density{Zap_C_1_3 transform{Zap_T_0}}
+#local Zap_E_1 = density{Zap_C_1_25 transform{Zap_T_1}}
+#local Zap_E_2 = density{Zap_C_1_20 transform{Zap_T_2}}
 #local Zap_Slab_0 = density{average density_map{
 [2.191917355 Zap_E_1][2.307281426 Zap_E_2][1 rgb 0]}}
 #local Zap_Slab_1 = density{average density_map{
@@ -572,18 +546,18 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,34.84602573> Zap_Channel_Media()
 density{function{floor(min(max((y-1.858510421)/0.7782897882,0),0.99999)*3)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2]}}}}}
-#local Zap_T_0 = transform{matrix<0,-0.4956302527,-0.868533622,0.2667383297,-0.8370657705,0.4776730674,0.9637689886,0.2316712076,-0.1322035858,0.2183525888,2.160718457,0.214568601>}
-#local Zap_T_1 = transform{matrix<0,-0.1986641126,-0.4206744491,0.2534967903,-0.3527385377,0.1665812808,0.3900946027,0.2292215439,-0.1082502032,0.3261380999,1.93817032,0.3324962644>}
-#local Zap_T_2 = transform{matrix<0,-0.3181288966,-0.3067997242,0.2154759361,-0.2678667023,0.2777581977,0.3858784609,0.1495777409,-0.1551011878,0.4518571203,1.772057176,0.4526957876>}
-#local Zap_T_3 = transform{matrix<0.2841053618,0,-0.3091461348,0.2755590433,-0.1903273604,0.2532388177,0.1401375978,0.3742494958,0.1287864814,0.5817462957,1.649484605,0.594073785>}
-#local Zap_T_4 = transform{matrix<0.175636703,0,-0.4307971336,0.3887896653,-0.2003784867,0.1585101888,0.1855499029,0.4198605528,0.07564900192,0.4929343394,1.794172009,0.4170218049>}
-#local Zap_T_5 = transform{matrix<0.3073602169,0,-0.3175874095,0.3175193343,-0.009150429261,0.3072943339,0.006575336353,0.4418691382,0.006363592343,0.6720881615,1.740081335,0.5340854073>}
-#local Zap_E_0 = density{Zap_C_0_6 scale<1,1.000656254,1> transform{Zap_T_0}}
-#local Zap_E_1 = density{Zap_C_0_16 scale<1,1.00059494,1> transform{Zap_T_1}}
-#local Zap_E_2 = density{Zap_C_0_18 scale<1,0.9994842266,1> transform{Zap_T_2}}
-#local Zap_E_3 = density{Zap_C_0_14 scale<1,1.000174823,1> transform{Zap_T_3}}
-#local Zap_E_4 = density{Zap_C_0_15 scale<1,1.000324145,1> transform{Zap_T_4}}
-#local Zap_E_5 = density{Zap_C_0_13 scale<1,1.000409229,1> transform{Zap_T_5}}
+#local Zap_T_0 = transform{matrix<0,-0.4956302527,-0.868533622,0.2669133779,-0.8376150987,0.4779865425,0.9637689886,0.2316712076,-0.1322035858,0.2183525888,2.160718457,0.214568601>}
+#local Zap_T_1 = transform{matrix<0,-0.1986641126,-0.4206744491,0.2536476056,-0.3529483958,0.1666803867,0.3900946027,0.2292215439,-0.1082502032,0.3261380999,1.93817032,0.3324962644>}
+#local Zap_T_2 = transform{matrix<0,-0.3181288966,-0.3067997242,0.2153647993,-0.2677285438,0.2776149374,0.3858784609,0.1495777409,-0.1551011878,0.4518571203,1.772057176,0.4526957876>}
+#local Zap_T_3 = transform{matrix<0.2841053618,0,-0.3091461348,0.2756072173,-0.1903606339,0.2532830896,0.1401375978,0.3742494958,0.1287864814,0.5817462957,1.649484605,0.594073785>}
+#local Zap_T_4 = transform{matrix<0.175636703,0,-0.4307971336,0.3889156895,-0.2004434384,0.1585615691,0.1855499029,0.4198605528,0.07564900192,0.4929343394,1.794172009,0.4170218049>}
+#local Zap_T_5 = transform{matrix<0.3073602169,0,-0.3175874095,0.3176492724,-0.009154173883,0.3074200877,0.006575336353,0.4418691382,0.006363592343,0.6720881615,1.740081335,0.5340854073>}
+#local Zap_E_0 = density{Zap_C_0_6 transform{Zap_T_0}}
+#local Zap_E_1 = density{Zap_C_0_16 transform{Zap_T_1}}
+#local Zap_E_2 = density{Zap_C_0_18 transform{Zap_T_2}}
+#local Zap_E_3 = density{Zap_C_0_14 transform{Zap_T_3}}
+#local Zap_E_4 = density{Zap_C_0_15 transform{Zap_T_4}}
+#local Zap_E_5 = density{Zap_C_0_13 transform{Zap_T_5}}
 #local Zap_Slab_0 = density{average density_map{
 [2.262628372 Zap_E_2][2.381714076 Zap_E_3][7.561622279 rgb 0]}}
 #local Zap_Slab_1 = density{average density_map{
@@ -607,12 +581,12 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<168.4635412,168.4635412,0> Zap_Channel_Media()
 density{function{floor(min(max((y-1.57464)/0.7788844954,0),0.99999)*6)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5]}}}}}
-#local Zap_E_0 = density{Zap_C_1_6 scale<1,1.000656254,1> transform{Zap_T_0}}
-#local Zap_E_1 = density{Zap_C_1_16 scale<1,1.00059494,1> transform{Zap_T_1}}
-#local Zap_E_2 = density{Zap_C_1_18 scale<1,0.9994842266,1> transform{Zap_T_2}}
-#local Zap_E_3 = density{Zap_C_1_14 scale<1,1.000174823,1> transform{Zap_T_3}}
-#local Zap_E_4 = density{Zap_C_1_15 scale<1,1.000324145,1> transform{Zap_T_4}}
-#local Zap_E_5 = density{Zap_C_1_13 scale<1,1.000409229,1> transform{Zap_T_5}}
+#local Zap_E_0 = density{Zap_C_1_6 transform{Zap_T_0}}
+#local Zap_E_1 = density{Zap_C_1_16 transform{Zap_T_1}}
+#local Zap_E_2 = density{Zap_C_1_18 transform{Zap_T_2}}
+#local Zap_E_3 = density{Zap_C_1_14 transform{Zap_T_3}}
+#local Zap_E_4 = density{Zap_C_1_15 transform{Zap_T_4}}
+#local Zap_E_5 = density{Zap_C_1_13 transform{Zap_T_5}}
 #local Zap_Slab_0 = density{average density_map{
 [2.262628372 Zap_E_2][2.381714076 Zap_E_3][2.149496953 Zap_E_4][2.262628372 Zap_E_5][3.149496953 rgb 0]}}
 #local Zap_Slab_1 = density{average density_map{
@@ -636,8 +610,8 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,77.34387824> Zap_Channel_Media()
 density{function{floor(min(max((y-1.54233719)/0.8881233604,0),0.99999)*6)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5]}}}}}
-#local Zap_T_0 = transform{matrix<0,0.1954456415,-0.980714536,0.2549444362,-0.9483075151,-0.188987278,0.9669557045,0.2500277145,0.04982777888,0.3104840852,1.84217929,0.2514686039>}
-#local Zap_E_0 = density{Zap_C_0_12 scale<1,0.9990183276,1> transform{Zap_T_0}}
+#local Zap_T_0 = transform{matrix<0,0.1954456415,-0.980714536,0.2546941643,-0.9473765878,-0.1888017544,0.9669557045,0.2500277145,0.04982777888,0.3104840852,1.84217929,0.2514686039>}
+#local Zap_E_0 = density{Zap_C_0_12 transform{Zap_T_0}}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
@@ -646,7 +620,7 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<13.80173915,13.80173915,0> Zap_Channel_Media()
 density{function{floor(min(max((y-1.591584944)/0.5011886918,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_E_0 = density{Zap_C_1_12 scale<1,0.9990183276,1> transform{Zap_T_0}}
+#local Zap_E_0 = density{Zap_C_1_12 transform{Zap_T_0}}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
@@ -655,24 +629,24 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
 density{function{floor(min(max((y-1.514648889)/0.6550608031,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_T_0 = transform{matrix<0,0.2468143135,-0.9690627919,-0.2051934347,-0.9484425298,-0.24156246,0.9787214386,-0.1988453227,-0.05064467672,0.323215727,1.47904457,0.1694056068>}
-#local Zap_T_1 = transform{matrix<0,-0.2046620944,-0.5542642697,-0.05196729045,-0.5521162156,0.2038689254,0.5885531873,-0.04875002695,0.01800094857,0.2692726614,1.133144686,0.1879570771>}
-#local Zap_T_2 = transform{matrix<0,0.02315706149,-0.5608229644,-0.2602197667,-0.4969137998,-0.02051817445,0.4973372295,-0.2599982172,-0.01073564224,0.1816608859,0.8256354184,0.245433008>}
-#local Zap_T_3 = transform{matrix<0,0.02888271281,-0.5324530192,-0.1800079548,-0.5011969862,-0.02718724111,0.5019338253,-0.179743703,-0.009750129243,0.05468662184,0.5346626548,0.2314184815>}
-#local Zap_T_4 = transform{matrix<0,-0.01647342679,-0.5063060963,-0.1094234216,-0.4943531531,0.01608451989,0.4946147509,-0.1093655484,0.003558371839,-0.03095769913,0.2438627357,0.2274817474>}
-#local Zap_T_5 = transform{matrix<0.3696444647,-0.4223998302,0,-0.414214691,-0.3624816034,0.1099632839,0.08275147321,0.07241627915,0.5504241302,-0.00922394075,0.5846011019,0.2714808376>}
-#local Zap_T_6 = transform{matrix<-0.01961567534,0,0.5328748953,-0.5123480693,-0.1465748365,-0.01886006167,-0.146475629,0.512695081,-0.00539191921,-0.3202345674,0.4253193203,0.2961134354>}
-#local Zap_T_7 = transform{matrix<0,-0.2409684522,-0.4756833336,-0.1907034031,-0.4442224591,0.2250312148,0.4979685139,-0.1701206649,0.08617857811,-0.05965335791,0.2430948339,0.2925329255>}
-#local Zap_T_8 = transform{matrix<0,-0.04983548319,-0.5041167143,-0.03619737843,-0.502828094,0.04970809402,0.5052791177,-0.03602179106,0.003561007426,-0.1223548081,0.05295970418,0.3672577659>}
-#local Zap_E_0 = density{Zap_C_0_11 scale<1,1.000109214,1> transform{Zap_T_0}}
-#local Zap_E_1 = density{Zap_C_0_23 scale<1,1.000316733,1> transform{Zap_T_1}}
-#local Zap_E_2 = density{Zap_C_0_17 scale<1,0.9992066846,1> transform{Zap_T_2}}
-#local Zap_E_3 = density{Zap_C_0_21 scale<1,0.9993219718,1> transform{Zap_T_3}}
-#local Zap_E_4 = density{Zap_C_0_18 scale<1,0.9991108674,1> transform{Zap_T_4}}
-#local Zap_E_5 = density{Zap_C_0_19 scale<1,1.000528363,1> transform{Zap_T_5}}
-#local Zap_E_6 = density{Zap_C_0_24 scale<1,0.9996792066,1> transform{Zap_T_6}}
-#local Zap_E_7 = density{Zap_C_0_22 scale<1,0.9997607086,1> transform{Zap_T_7}}
-#local Zap_E_8 = density{Zap_C_0_1 scale<1,0.9990344402,1> transform{Zap_T_8}}
+#local Zap_T_0 = transform{matrix<0,0.2468143135,-0.9690627919,-0.2052158448,-0.9485461134,-0.2415888421,0.9787214386,-0.1988453227,-0.05064467672,0.323215727,1.47904457,0.1694056068>}
+#local Zap_T_1 = transform{matrix<0,-0.2046620944,-0.5542642697,-0.0519837502,-0.552291089,0.2039334973,0.5885531873,-0.04875002695,0.01800094857,0.2692726614,1.133144686,0.1879570771>}
+#local Zap_T_2 = transform{matrix<0,0.02315706149,-0.5608229644,-0.2600133303,-0.4965195904,-0.02050189707,0.4973372295,-0.2599982172,-0.01073564224,0.1816608859,0.8256354184,0.245433008>}
+#local Zap_T_3 = transform{matrix<0,0.02888271281,-0.5324530192,-0.1798859043,-0.5008571605,-0.0271688074,0.5019338253,-0.179743703,-0.009750129243,0.05468662184,0.5346626548,0.2314184815>}
+#local Zap_T_4 = transform{matrix<0,-0.01647342679,-0.5063060963,-0.1093261297,-0.4939136076,0.01607021862,0.4946147509,-0.1093655484,0.003558371839,-0.03095769913,0.2438627357,0.2274817474>}
+#local Zap_T_5 = transform{matrix<0.3696444647,-0.4223998302,0,-0.4144335466,-0.3626731251,0.1100213844,0.08275147321,0.07241627915,0.5504241302,-0.00922394075,0.5846011019,0.2714808376>}
+#local Zap_T_6 = transform{matrix<-0.01961567534,0,0.5328748953,-0.5121837115,-0.1465278163,-0.01885401149,-0.146475629,0.512695081,-0.00539191921,-0.3202345674,0.4253193203,0.2961134354>}
+#local Zap_T_7 = transform{matrix<0,-0.2409684522,-0.4756833336,-0.1906577694,-0.4441161605,0.2249773668,0.4979685139,-0.1701206649,0.08617857811,-0.05965335791,0.2430948339,0.2925329255>}
+#local Zap_T_8 = transform{matrix<0,-0.04983548319,-0.5041167143,-0.0361624277,-0.5023425834,0.04966009788,0.5052791177,-0.03602179106,0.003561007426,-0.1223548081,0.05295970418,0.3672577659>}
+#local Zap_E_0 = density{Zap_C_0_11 transform{Zap_T_0}}
+#local Zap_E_1 = density{Zap_C_0_23 transform{Zap_T_1}}
+#local Zap_E_2 = density{Zap_C_0_17 transform{Zap_T_2}}
+#local Zap_E_3 = density{Zap_C_0_21 transform{Zap_T_3}}
+#local Zap_E_4 = density{Zap_C_0_18 transform{Zap_T_4}}
+#local Zap_E_5 = density{Zap_C_0_19 transform{Zap_T_5}}
+#local Zap_E_6 = density{Zap_C_0_24 transform{Zap_T_6}}
+#local Zap_E_7 = density{Zap_C_0_22 transform{Zap_T_7}}
+#local Zap_E_8 = density{Zap_C_0_1 transform{Zap_T_8}}
 #local Zap_Slab_0 = density{average density_map{
 [1.974045178 Zap_E_4][1.875342919 Zap_E_7][1.974045178 Zap_E_8][10.00633437 rgb 0]}}
 #local Zap_Slab_1 = density{average density_map{
@@ -706,15 +680,15 @@ interior{media{emission Zap_Channel_Color*<218.4783238,218.4783238,0> Zap_Channe
 density{function{floor(min(max((y--0.03162572459)/1.748071887,0),0.99999)*9)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5][0.046875 Zap_Slab_6][0.0546875 Zap_Slab_7]
 [0.0625 Zap_Slab_8]}}}}}
-#local Zap_E_0 = density{Zap_C_1_11 scale<1,1.000109214,1> transform{Zap_T_0}}
-#local Zap_E_1 = density{Zap_C_1_23 scale<1,1.000316733,1> transform{Zap_T_1}}
-#local Zap_E_2 = density{Zap_C_1_17 scale<1,0.9992066846,1> transform{Zap_T_2}}
-#local Zap_E_3 = density{Zap_C_1_21 scale<1,0.9993219718,1> transform{Zap_T_3}}
-#local Zap_E_4 = density{Zap_C_1_18 scale<1,0.9991108674,1> transform{Zap_T_4}}
-#local Zap_E_5 = density{Zap_C_1_19 scale<1,1.000528363,1> transform{Zap_T_5}}
-#local Zap_E_6 = density{Zap_C_1_24 scale<1,0.9996792066,1> transform{Zap_T_6}}
-#local Zap_E_7 = density{Zap_C_1_22 scale<1,0.9997607086,1> transform{Zap_T_7}}
-#local Zap_E_8 = density{Zap_C_1_1 scale<1,0.9990344402,1> transform{Zap_T_8}}
+#local Zap_E_0 = density{Zap_C_1_11 transform{Zap_T_0}}
+#local Zap_E_1 = density{Zap_C_1_23 transform{Zap_T_1}}
+#local Zap_E_2 = density{Zap_C_1_17 transform{Zap_T_2}}
+#local Zap_E_3 = density{Zap_C_1_21 transform{Zap_T_3}}
+#local Zap_E_4 = density{Zap_C_1_18 transform{Zap_T_4}}
+#local Zap_E_5 = density{Zap_C_1_19 transform{Zap_T_5}}
+#local Zap_E_6 = density{Zap_C_1_24 transform{Zap_T_6}}
+#local Zap_E_7 = density{Zap_C_1_22 transform{Zap_T_7}}
+#local Zap_E_8 = density{Zap_C_1_1 transform{Zap_T_8}}
 #local Zap_Slab_0 = density{average density_map{
 [1.974045178 Zap_E_4][1.875342919 Zap_E_7][1.974045178 Zap_E_8][10.00633437 rgb 0]}}
 #local Zap_Slab_1 = density{average density_map{
@@ -748,8 +722,8 @@ interior{media{emission Zap_Channel_Color*<0,0,100.3063378> Zap_Channel_Media()
 density{function{floor(min(max((y--0.07059953154)/1.86398175,0),0.99999)*9)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5][0.046875 Zap_Slab_6][0.0546875 Zap_Slab_7]
 [0.0625 Zap_Slab_8]}}}}}
-#local Zap_T_0 = transform{matrix<0,0.3399398909,-0.9404471652,0.3653582162,-0.8754312325,-0.3164388268,0.9308670012,0.3436000987,0.1241998321,0.3426201619,1.166875814,0.07524921563>}
-#local Zap_E_0 = density{Zap_C_0_7 scale<1,1.000853708,1> transform{Zap_T_0}}
+#local Zap_T_0 = transform{matrix<0,0.3399398909,-0.9404471652,0.3656701254,-0.876178595,-0.3167089731,0.9308670012,0.3436000987,0.1241998321,0.3426201619,1.166875814,0.07524921563>}
+#local Zap_E_0 = density{Zap_C_0_7 transform{Zap_T_0}}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
@@ -758,7 +732,7 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<13.80173915,13.80173915,0> Zap_Channel_Media()
 density{function{floor(min(max((y-0.9672474335)/0.3992567619,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_E_0 = density{Zap_C_1_7 scale<1,1.000853708,1> transform{Zap_T_0}}
+#local Zap_E_0 = density{Zap_C_1_7 transform{Zap_T_0}}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
@@ -767,8 +741,8 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
 density{function{floor(min(max((y-0.8903113778)/0.5531288732,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_T_0 = transform{matrix<0,-0.3170305916,-0.948415312,0.3045103944,-0.9033741327,0.3019744958,0.9525090129,0.2888023207,-0.09653911048,0.4509298749,0.8782287729,0.07628240939>}
-#local Zap_E_0 = density{Zap_C_0_9 scale<1,1.00032836,1> transform{Zap_T_0}}
+#local Zap_T_0 = transform{matrix<0,-0.3170305916,-0.948415312,0.3046103836,-0.903670765,0.3020736523,0.9525090129,0.2888023207,-0.09653911048,0.4509298749,0.8782287729,0.07628240939>}
+#local Zap_E_0 = density{Zap_C_0_9 transform{Zap_T_0}}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
@@ -777,7 +751,7 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<13.80173915,13.80173915,0> Zap_Channel_Media()
 density{function{floor(min(max((y-0.664348894)/0.4277597577,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_E_0 = density{Zap_C_1_9 scale<1,1.00032836,1> transform{Zap_T_0}}
+#local Zap_E_0 = density{Zap_C_1_9 transform{Zap_T_0}}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
@@ -786,8 +760,8 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
 density{function{floor(min(max((y-0.5874128384)/0.581631869,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_T_0 = transform{matrix<0,0.2998217902,-0.9539952275,-0.1490130132,-0.9433440949,-0.2964743504,0.988835235,-0.1421577035,-0.04467734839,0.4754692261,0.5589463813,0.07416134097>}
-#local Zap_E_0 = density{Zap_C_0_10 scale<1,0.9998133712,1> transform{Zap_T_0}}
+#local Zap_T_0 = transform{matrix<0,0.2998217902,-0.9539952275,-0.1489852031,-0.9431680397,-0.2964190197,0.988835235,-0.1421577035,-0.04467734839,0.4754692261,0.5589463813,0.07416134097>}
+#local Zap_E_0 = density{Zap_C_0_10 transform{Zap_T_0}}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
@@ -796,7 +770,7 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<13.80173915,13.80173915,0> Zap_Channel_Media()
 density{function{floor(min(max((y-0.3286826504)/0.4605274619,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_E_0 = density{Zap_C_1_10 scale<1,0.9998133712,1> transform{Zap_T_0}}
+#local Zap_E_0 = density{Zap_C_1_10 transform{Zap_T_0}}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
@@ -805,12 +779,12 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
 density{function{floor(min(max((y-0.2517465947)/0.6143995732,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_T_0 = transform{matrix<0,0.1133307011,-0.993557322,0.1638985281,-0.9801216483,-0.1117981531,0.9864772032,0.1628425827,0.0185747351,0.4749342569,0.2357732029,0.003695762471>}
-#local Zap_T_1 = transform{matrix<0,0.2483096929,-0.9686806989,-0.2547834769,-0.9367124226,-0.2401150083,0.9669981282,-0.2468038364,-0.0632652069,0.489971822,0.04021657314,-0.02433222933>}
-#local Zap_T_2 = transform{matrix<0.36441844,0.3626530886,-0,0.3581272152,-0.3598705351,0.08097010411,-0.05711532568,0.05739335617,0.5077025747,0.5409323831,0.04021657314,-0.00497454926>}
-#local Zap_E_0 = density{Zap_C_0_8 scale<1,1.000098393,1> transform{Zap_T_0}}
-#local Zap_E_1 = density{Zap_C_0_0 scale<1,1.000755337,1> transform{Zap_T_1}}
-#local Zap_E_2 = density{Zap_C_0_2 scale<1,1.000343816,1> transform{Zap_T_2}}
+#local Zap_T_0 = transform{matrix<0,0.1133307011,-0.993557322,0.1639146545,-0.9802180849,-0.1118091532,0.9864772032,0.1628425827,0.0185747351,0.4749342569,0.2357732029,0.003695762471>}
+#local Zap_T_1 = transform{matrix<0,0.2483096929,-0.9686806989,-0.2549759242,-0.9374199562,-0.240296376,0.9669981282,-0.2468038364,-0.0632652069,0.489971822,0.04021657314,-0.02433222933>}
+#local Zap_T_2 = transform{matrix<0.36441844,0.3626530886,-0,0.3582503449,-0.3599942642,0.0809979429,-0.05711532568,0.05739335617,0.5077025747,0.5409323831,0.04021657314,-0.00497454926>}
+#local Zap_E_0 = density{Zap_C_0_8 transform{Zap_T_0}}
+#local Zap_E_1 = density{Zap_C_0_0 transform{Zap_T_1}}
+#local Zap_E_2 = density{Zap_C_0_2 transform{Zap_T_2}}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][1 Zap_E_1][1.945076018 Zap_E_2][0 rgb 0]}}
 #local Zap_Slab_1 = density{average density_map{
@@ -825,9 +799,9 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<54.44891012,54.44891012,0> Zap_Channel_Media()
 density{function{floor(min(max((y--0.06243060913)/0.5159744778,0),0.99999)*3)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2]}}}}}
-#local Zap_E_0 = density{Zap_C_1_8 scale<1,1.000098393,1> transform{Zap_T_0}}
-#local Zap_E_1 = density{Zap_C_1_0 scale<1,1.000755337,1> transform{Zap_T_1}}
-#local Zap_E_2 = density{Zap_C_1_2 scale<1,1.000343816,1> transform{Zap_T_2}}
+#local Zap_E_0 = density{Zap_C_1_8 transform{Zap_T_0}}
+#local Zap_E_1 = density{Zap_C_1_0 transform{Zap_T_1}}
+#local Zap_E_2 = density{Zap_C_1_2 transform{Zap_T_2}}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][1 Zap_E_1][1.945076018 Zap_E_2][0 rgb 0]}}
 #local Zap_Slab_1 = density{average density_map{
