@@ -19,14 +19,12 @@
 /* rho(r) = -(1/pi) int_r^inf f'(d) / sqrt(d^2 - r^2) dd for f = exp(-d^n);
  * with d = sqrt(r^2 + s^2) this is (n/pi) int_0^inf q^(n-2) exp(-q^n) ds,
  * q = sqrt(r^2 + s^2), an integrand without the singularity. Simpson's
- * rule out to q^n = 60, on 1024 intervals (4096 for n < 2, whose
- * integrand is steep at small q; 1024 agree with 4096 to 1e-14 of the
- * peak for n = 2 to 50). */
+ * rule out to q^n = 60 on m intervals (abel_intervals). */
 static double
-abel_inverse(double n, double r)
+abel_inverse(double n, double r, int m)
 {
 	double qmax = pow(60.0, 1.0 / n), smax, h, sum = 0;
-	int k, m = n < 2 ? 4096 : 1024;
+	int k;
 
 	if (r >= qmax)
 		return 0;
@@ -41,11 +39,44 @@ abel_inverse(double n, double r)
 	return n / PI * sum * h / 3;
 }
 
+/* A profile's n, its extent x and the innermost radius it is read at. */
+typedef struct {
+	double n, x, r0;
+	int m;
+} Abel;
+
+/* The fewest intervals, 128 to 1024 (4096 for n < 2, whose integrand is
+ * steep at small q), whose rule agrees with twice as many to 1e-12 of the
+ * axis value at radii from the axis to 0.9 of the extent, the small ones
+ * where q^(n-2) bends sharply. Even n is smooth there and takes 128 (n = 2
+ * to 20); n = 3 and 5 take 1024, n = 50 512. Checked in Python against
+ * 8192 on 300 radii: as close as 1024 everywhere, 3e-13 of the peak at
+ * worst. */
+static int
+abel_intervals(const Abel *a)
+{
+	double f[7] = {0, 1.0 / 512, 1.0 / 128, 1.0 / 32, 1.0 / 8, 0.5, 0.9};
+	int m, max = a->n < 2 ? 4096 : 1024, i;
+
+	for (m = 128; m < max; m *= 2) {
+		double top = fabs(abel_inverse(a->n, a->r0, 2 * m));
+		for (i = 0; i < 7; i++) {
+			double r = i ? f[i] * a->x : a->r0;
+			if (fabs(abel_inverse(a->n, r, m) - abel_inverse(a->n, r, 2 * m)) > 1e-12 * top)
+				break;
+		}
+		if (i == 7)
+			break;
+	}
+	return m;
+}
+
 /* A profile f over u in [0, 1] on the grid k / SHADE_GRID, evaluated
  * where needed: val[k] once have[k]. */
 typedef struct {
-	double (*f)(double u, double arg);
-	double arg, top, tol;
+	double (*f)(double u, const void *arg);
+	const void *arg;
+	double top, tol;
 	double val[SHADE_GRID + 1];
 	char have[SHADE_GRID + 1];
 } Grid;
@@ -90,7 +121,7 @@ chord_fits(Grid *g, int a, int b, double tol)
  * within the tolerance of all the others. At most SHADE_TABLE entries:
  * failing that, twice the tolerance. Returns the largest value. */
 static double
-profile_table(double (*f)(double u, double arg), double arg, ShadeTable *t)
+profile_table(double (*f)(double u, const void *arg), const void *arg, ShadeTable *t)
 {
 	static Grid g;       /* 37 KB: not on the stack */
 	double tol = SHADE_TOL;
@@ -138,21 +169,26 @@ shade_extent(double n)
 	return pow(log(1 / SHADE_EPS), 1 / n);
 }
 
-/* rho(u x) for n = arg; n < 2 is singular on the axis: there, its value
- * a quarter of a 255th of the extent out */
+/* rho(u x); n < 2 is singular on the axis: there, its value a quarter of
+ * a 255th of the extent out */
 static double
-abel_at(double u, double n)
+abel_at(double u, const void *arg)
 {
-	double x = shade_extent(n);
+	const Abel *a = arg;
 
-	return abel_inverse(n, (u == 0 && n < 2 ? 1.0 / (4 * 255) : u) * x);
+	return abel_inverse(a->n, u == 0 ? a->r0 : u * a->x, a->m);
 }
 
 void
 shade_abel_table(double n, ShadeTable *t, double *extent, double *peak)
 {
-	*extent = shade_extent(n);
-	*peak = profile_table(abel_at, n, t);
+	Abel a;
+
+	a.n = n;
+	a.x = *extent = shade_extent(n);
+	a.r0 = n < 2 ? a.x / (4 * 255) : 0;
+	a.m = abel_intervals(&a);
+	*peak = profile_table(abel_at, &a, t);
 }
 
 static double
@@ -823,11 +859,11 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 	return 0;
 }
 
-/* The Gaussian exp(-(u reach)^2), reach = arg. */
+/* The Gaussian exp(-(u reach)^2), reach = *arg. */
 static double
-gauss_at(double u, double reach)
+gauss_at(double u, const void *reach)
 {
-	return exp(-pow(reach * u, 2));
+	return exp(-pow(*(const double *)reach * u, 2));
 }
 
 /* The templates of the glow's long segments (seg_copies), in units of a
@@ -887,7 +923,7 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	size_t nent = 0;
 	Entry *e;
 	Vec *pt;
-	double seclen;
+	double seclen, reach;
 	char buf[96], name[32];
 
 	/* entries: the glow has at most one ball per segment and one per W
@@ -924,7 +960,8 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 		class_templates(f, P, name, &tab, comp(s->w, c) * extent[g], key, nkey);
 	}
 	zprintf(f, "// the glow's Gaussian exp(-(r/W)^2), r from 0 to " NUM "\n", sqrt(log(1 / SHADE_EPS)));
-	profile_table(gauss_at, sqrt(log(1 / SHADE_EPS)), &tab);
+	reach = sqrt(log(1 / SHADE_EPS));
+	profile_table(gauss_at, &reach, &tab);
 	templates(f, P, "_Glow", &tab, 1);
 	/* the ball's spherical pattern is 1 - r, 0 beyond r = 1 */
 	zprintf(f, "#declare %s_Glow_Point = density{spherical density_map{\n", P);
