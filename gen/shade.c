@@ -485,7 +485,7 @@ slab_last(const Slabs *sl, double hi)
  * carries back. Slabs are about width wide (when width is 0, a quarter
  * of the terms' mean extent). */
 static int
-write_slabs(FILE *f, const char *P, const Entry *e, int n, double width, int *in, Slabs *sl)
+write_slabs(FILE *f, const char *P, const Entry *e, int n, double width, Slabs *sl)
 {
 	Vec lo = e[0].lo, hi = e[0].hi;
 	int i, k, *first = NULL, *last = NULL, *at = NULL, *ref = NULL;
@@ -537,10 +537,10 @@ write_slabs(FILE *f, const char *P, const Entry *e, int n, double width, int *in
 		at[k] = at[k - 1];
 	at[0] = 0;
 	for (k = 0; k < sl->n; k++) {
-		int m = at[k + 1] - at[k];
-		memcpy(in, ref + at[k], (size_t)m * sizeof *in);
+		double t;
 		zprintf(f, "#local %s_Slab_%d = density{average density_map{\n", P, k);
-		zprintf(f, "[" NUM " rgb 0]}}\n", fmax(sl->total - write_average(f, P, in, m, e), 0));
+		t = write_average(f, P, ref + at[k], at[k + 1] - at[k], e);
+		zprintf(f, "[" NUM " rgb 0]}}\n", fmax(sl->total - t, 0));
 	}
 	free(first), free(last), free(at), free(ref);
 	return 0;
@@ -673,7 +673,7 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 		e[i].hi = vec_add(vec_max(sg->a, sg->b), vec(r, r, r));
 		e[i].w = sg->bright / sc;
 	}
-	if (write_slabs(f, P, e, n, 0, in, &sl) < 0)
+	if (write_slabs(f, P, e, n, 0, &sl) < 0)
 		return -1;
 	if (sl.total <= 0)
 		return 0;
@@ -846,11 +846,10 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 	}
 	if (ne == 0)
 		return 0;
-	/* the capsules, before write_slabs reuses in[] */
 	zprintf(f, "#local %s_Glow_Container = merge{\n", P);
 	write_capsules(f, pt, e, in, ne, ALTERNATE(sec));
 	zprintf(f, "}\n");
-	if (write_slabs(f, P, e, ne, ext / 2, in, &sl) < 0)
+	if (write_slabs(f, P, e, ne, ext / 2, &sl) < 0)
 		return -1;
 	zprintf(f, "object{%s_Glow_Container Zap_Container()\ninterior{media{emission %s_Glow_Color*" NUM
 	           " Zap_Glow_Media()\n", P, P, sl.total);
