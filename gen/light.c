@@ -12,10 +12,11 @@ seg_power(const Segment *g)
 	return g->life * g->bright * vec_len(vec_sub(g->b, g->a));
 }
 
-/* Runs of about q light along every channel; out may be NULL (count only).
- * owner[i] is the light segment i's light went to. */
+/* Runs of about q light along every channel, pw[i] segment i's light;
+ * out may be NULL (count only). owner[i] is the light segment i's light
+ * went to. */
 static int
-runs_for(const Bolt *b, double q, Light *out, int *owner)
+runs_for(const Bolt *b, const double *pw, double q, Light *out, int *owner)
 {
 	int n = 0, c, j;
 
@@ -25,7 +26,7 @@ runs_for(const Bolt *b, double q, Light *out, int *owner)
 		double acc = 0;
 
 		for (j = start; j < end; j++) {
-			acc += seg_power(&b->seg[j]);
+			acc += pw[j];
 			owner[j] = n;
 			if (acc >= q) {
 				if (out)
@@ -59,7 +60,7 @@ runs_for(const Bolt *b, double q, Light *out, int *owner)
 int
 light_runs(const Bolt *b, int k, Light **out)
 {
-	double total = 0, lo = 0, hi;
+	double total = 0, lo = 0, hi, *pw;
 	int *owner, n, i, it;
 
 	*out = NULL;
@@ -72,27 +73,31 @@ light_runs(const Bolt *b, int k, Light **out)
 			(*out)[i] = (Light){i, i, seg_power(&b->seg[i])};
 		return b->nseg;
 	}
-	if (!(owner = malloc((size_t)b->nseg * sizeof *owner)))
+	owner = malloc((size_t)b->nseg * sizeof *owner);
+	pw = malloc((size_t)b->nseg * sizeof *pw);
+	if (!owner || !pw) {
+		free(owner), free(pw);
 		return -1;
+	}
 	for (i = 0; i < b->nseg; i++)
-		total += seg_power(&b->seg[i]);
+		total += pw[i] = seg_power(&b->seg[i]);
 	/* the smallest share q that gives at most k lights; at q = 2 total
 	 * every branch is faint and the main channel is one light */
 	hi = 2 * total;
 	for (it = 0; it < 60 && hi - lo > 1e-12 * hi; it++) {
 		double mid = (lo + hi) / 2;
-		if (runs_for(b, mid, NULL, owner) <= k)
+		if (runs_for(b, pw, mid, NULL, owner) <= k)
 			hi = mid;
 		else
 			lo = mid;
 	}
-	n = runs_for(b, hi, NULL, owner);
+	n = runs_for(b, pw, hi, NULL, owner);
 	if (!(*out = malloc((size_t)n * sizeof **out))) {
-		free(owner);
+		free(owner), free(pw);
 		return -1;
 	}
-	runs_for(b, hi, *out, owner);
-	free(owner);
+	runs_for(b, pw, hi, *out, owner);
+	free(owner), free(pw);
 	return n;
 }
 

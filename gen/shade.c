@@ -906,6 +906,25 @@ write_frames(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *id
 	}
 }
 
+/* The segments by section / per, each section's in order: idx[at[k]] to
+ * idx[at[k + 1] - 1] (a counting sort). */
+static void
+by_section(const int *section, int n, int per, int *idx, int at[SHADE_SECTIONS + 1])
+{
+	int i, k;
+
+	memset(at, 0, (SHADE_SECTIONS + 1) * sizeof *at);
+	for (i = 0; i < n; i++)
+		at[section[i] / per + 1]++;
+	for (k = 0; k < SHADE_SECTIONS; k++)
+		at[k + 1] += at[k];
+	for (i = 0; i < n; i++)
+		idx[at[section[i] / per]++] = i;
+	for (k = SHADE_SECTIONS; k > 0; k--)
+		at[k] = at[k - 1];
+	at[0] = 0;
+}
+
 int
 shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 {
@@ -918,7 +937,7 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	double *hg = malloc((size_t)b->nseg * sizeof *hg);
 	long *key = malloc((size_t)b->nseg * sizeof *key);
 	int *cls = malloc((size_t)b->nseg * sizeof *cls);
-	int nkey = 0, rc = 0;
+	int nkey = 0, rc = 0, at[SHADE_SECTIONS + 1];
 	size_t nent = 0;
 	Entry *e;
 	Vec *pt;
@@ -968,15 +987,13 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 		zprintf(f, "[" NUM " rgb " NUM "]%s", 1 - tab.u[k], tab.v[k], k % 4 == 0 ? "\n" : "");
 	zprintf(f, "}}\n");
 	zprintf(f, "#declare %s_Channel = %s{\n", P, nsec * ngroups > 1 ? "union" : "object");
+	by_section(section, b->nseg, 1, idx, at);
 	for (sec = 0; sec < nsec && rc == 0; sec++) {
-		int n = 0, i;
-		for (i = 0; i < b->nseg; i++)
-			if (section[i] == sec)
-				idx[n++] = i;
-		write_frames(f, b, s, P, idx, n, hg, key, cls);
+		int n = at[sec + 1] - at[sec];
+		write_frames(f, b, s, P, idx + at[sec], n, hg, key, cls);
 		for (g = 0; g < ngroups && rc == 0; g++)
-			rc = write_channel(f, b, s, P, idx, n, cls, g, group, extent[g], peak[g], ALTERNATE(sec), e,
-			                   in, pt);
+			rc = write_channel(f, b, s, P, idx + at[sec], n, cls, g, group, extent[g], peak[g], ALTERNATE(sec),
+			                   e, in, pt);
 	}
 	/* glow sections span several channel sections: the glow is wide and
 	 * smooth, and fewer, longer containers cut the rays into fewer
@@ -985,13 +1002,9 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	per = per < 1 ? 1 : per;
 	nglow = (nsec + per - 1) / per;
 	zprintf(f, "}\n#declare %s_Glow = %s{\n", P, nglow > 1 ? "union" : "object");
-	for (sec = 0; sec < nglow && rc == 0; sec++) {
-		int n = 0, i;
-		for (i = 0; i < b->nseg; i++)
-			if (section[i] / per == sec)
-				idx[n++] = i;
-		rc = write_glow(f, b, s, P, idx, n, sec, e, in, pt, ends);
-	}
+	by_section(section, b->nseg, per, idx, at);
+	for (sec = 0; sec < nglow && rc == 0; sec++)
+		rc = write_glow(f, b, s, P, idx + at[sec], at[sec + 1] - at[sec], sec, e, in, pt, ends);
 	zprintf(f, "}\n#declare %s_Bolt = union{object{%s_Channel} object{%s_Glow}}\n", P, P, P);
 	free(section);
 	free(idx);
