@@ -65,9 +65,9 @@ for n in 10000 100000 1000000; do
 		timed build/zap bolt "$B/n$n.zap" -o "$B/n$n.inc"
 		t="$t $secs" m="$m $kib"
 	done
-	segs=$(count "$B/n$n.inc")
+	segs=$(count "$B/n$n.inc") bytes=$(wc -c <"$B/n$n.inc")
 	row "generation, zap bolt" "$segs segments" "$(stats $t) s" \
-		"$(awk "BEGIN{printf \"%.0f\", $segs / $(med $t)}") segments/s; peak $(awk "BEGIN{printf \"%.0f MiB, %.2f KiB per segment\", $(med $m) / 1024, $(med $m) / $segs}"); include $(awk "BEGIN{printf \"%.0f\", $(wc -c <"$B/n$n.inc") / $segs}") bytes per segment"
+		"$(awk "BEGIN{printf \"%.0f\", $segs / $(med $t)}") segments/s; peak $(awk "BEGIN{printf \"%.0f MiB, %.2f KiB per segment\", $(med $m) / 1024, $(med $m) / $segs}"); include $(awk "BEGIN{printf \"%.0f bytes per segment, %.0f MB/s\", $bytes / $segs, $bytes / $(med $t) / 1e6}")"
 	[ "$n" = 1000000 ] || cp "$B/n$n.inc" "$B/keep$n.inc"
 	rm -f "$B/n$n.inc"
 done
