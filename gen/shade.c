@@ -362,18 +362,22 @@ frame(Vec u, Vec *e1, Vec *e2)
 /* Segment a-b's frame as #local P_T_k: a transform taking the unit of
  * its templates, R, to the world, centred on the segment's middle with y
  * along it and stretched along it by st. Returns the segment's half
- * length in that unit. */
+ * length in that unit. The templates it places are round about y, so
+ * the frame need not say where x goes: rotating x by ax (about x), then
+ * z by az (about z), takes y to (-cos ax sin az, cos ax cos az, sin ax),
+ * and 9 numbers, most of them 1 or 0, parse faster than a 12-number
+ * matrix (3.7% of the 10k bench include's parse, callgrind). */
 static double
 seg_frame(FILE *f, const char *P, int k, Vec a, Vec b, double R, double st)
 {
-	Vec d = vec_sub(b, a), u, e1, e2;
-	double len = vec_len(d);
+	Vec d = vec_sub(b, a), u, m = vec_scale(vec_add(a, b), 0.5);
+	double len = vec_len(d), ax, az;
 
 	u = len > 0 ? vec_scale(d, 1 / len) : vec(0, 1, 0);
-	frame(u, &e1, &e2);
-	zprintf(f, "#local %s_T_%d = transform{", P, k);
-	matrix(f, vec_scale(e1, R), vec_scale(u, R * st), vec_scale(e2, R), vec_scale(vec_add(a, b), 0.5));
-	zprintf(f, "}\n");
+	ax = atan2(u.z, hypot(u.x, u.y)) * 180 / PI;
+	az = atan2(-u.x, u.y) * 180 / PI;
+	zprintf(f, "#local %s_T_%d = transform{scale<" NUM "," NUM "," NUM "> rotate<" NUM ",0," NUM "> translate<" NUM
+	           "," NUM "," NUM ">}\n", P, k, R, R * st, R, ax, az, m.x, m.y, m.z);
 	return len / (2 * R);
 }
 

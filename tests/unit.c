@@ -565,7 +565,7 @@ test_classes(void)
 	FILE *f = tmpfile();
 	char line[4096];
 	double worst = 0, lo = HUGE_VAL, hi = 0;
-	int i, terms = 0, classes = 0, bound;
+	int i, terms = 0, frames = 0, classes = 0, bound;
 
 	must_parse(&s, "LIGHTNING(POINT{0, 30, 0}, 5, 0, segment_length = UNIFORM{0.05, 2},"
 	               " branch_probability = 0.2)");
@@ -579,27 +579,25 @@ test_classes(void)
 		lo = fmin(lo, h);
 		hi = fmax(hi, h);
 	}
-	/* a term's stretch is its frame's: the length of the matrix's y
-	 * axis over its x axis's, the segment's unit */
+	/* a term's stretch is its frame's: the scale along y over the
+	 * scale across, the segment's unit */
 	rewind(f);
 	while (fgets(line, sizeof line, f)) {
-		double m[6];
+		double m[3];
 		int g, j, k;
 		char c;
 		if (strncmp(line, "#declare Zap_C_0_", 17) == 0)
 			classes++;
-		if (sscanf(line, "#local Zap_T_%d = transform{matrix<%lf,%lf,%lf,%lf,%lf,%lf", &k, &m[0], &m[1], &m[2],
-		           &m[3], &m[4], &m[5]) == 7)
-			worst = fmax(worst, fabs(log(sqrt(m[3] * m[3] + m[4] * m[4] + m[5] * m[5]) /
-			                             sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]))));
+		if (sscanf(line, "#local Zap_T_%d = transform{scale<%lf,%lf,%lf>", &k, &m[0], &m[1], &m[2]) == 4)
+			worst = fmax(worst, fabs(log(m[1] / m[0]))), frames++;
 		if (sscanf(line, "#local Zap_E_%*d = density{Zap_C_%d_%d transform{Zap_T_%d}%c", &g, &j, &k, &c) == 4 &&
 		    c == '}')
 			terms++;
 	}
 	bound = (int)floor(log(hi / lo) / log(SHADE_CLASS)) + 2;
-	check(terms == 2 * b.nseg && worst <= log(SHADE_CLASS) / 2 + 1e-9,
+	check(terms == 2 * b.nseg && frames >= b.nseg && worst <= log(SHADE_CLASS) / 2 + 1e-9,
 	      "every channel term is its class placed by its frame, which stretches it by at most sqrt(SHADE_CLASS)",
-	      "%d terms for %d segments in 2 groups, stretch %g", terms, b.nseg, exp(worst));
+	      "%d terms and %d frames for %d segments in 2 groups, stretch %g", terms, frames, b.nseg, exp(worst));
 	check(classes > 1 && classes <= bound && classes < b.nseg, "capsule classes are few and bounded",
 	      "%d classes for %d segments, bound %d", classes, b.nseg, bound);
 	fclose(f);
