@@ -588,8 +588,10 @@ test_classes(void)
 		char c;
 		if (strncmp(line, "#declare Zap_C_0_", 17) == 0)
 			classes++;
-		if (sscanf(line, "#local Zap_T_%d = transform{scale<%lf,%lf,%lf>", &k, &m[0], &m[1], &m[2]) == 4)
-			worst = fmax(worst, fabs(log(m[1] / m[0]))), frames++;
+		if (sscanf(line, "#local Zap_T_%d = transform{scale<%lf,%lf,%lf>", &k, &m[0], &m[1], &m[2]) == 4) {
+			worst = fmax(worst, fabs(log(m[1] / m[0])));
+			frames++;
+		}
 		if (sscanf(line, "#local Zap_E_%*d = density{Zap_C_%d_%d transform{Zap_T_%d}%c", &g, &j, &k, &c) == 4 &&
 		    c == '}')
 			terms++;
