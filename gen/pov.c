@@ -29,14 +29,6 @@ pov_prefix_ok(const char *p)
 
 enum { A_START, A_END, A_W, A_LIFE, A_LEVEL, A_POS, A_PARENT, A_AGE };
 
-/* Whether a and b are the same vector, bit for bit. */
-static int
-same(Vec a, Vec b)
-{
-	return a.x == b.x && a.y == b.y && a.z == b.z && signbit(a.x) == signbit(b.x) &&
-	       signbit(a.y) == signbit(b.y) && signbit(a.z) == signbit(b.z);
-}
-
 static void
 write_array(FILE *f, const Bolt *b, const char *P, const char *name, int what)
 {
@@ -52,8 +44,9 @@ write_array(FILE *f, const Bolt *b, const char *P, const char *name, int what)
 		case A_START: fmt_vec(buf, s->a); zprintf(f, "%s%s\n", buf, sep); break;
 		case A_END: fmt_vec(buf, s->b); zprintf(f, "%s%s\n", buf, sep); break;
 		case A_W:
-			/* a channel's w is often its seed's */
-			if (i == 0 || !same(s->w, last))
+			/* a channel's w is often its seed's (w > 0: no -0 to
+			 * print apart from 0) */
+			if (i == 0 || !vec_eq(s->w, last))
 				fmt_vec(buf, s->w), last = s->w;
 			zprintf(f, "%s%s\n", buf, sep);
 			break;
