@@ -70,19 +70,21 @@ near(Vec a, Vec b)
 	       fabs(a.z - b.z) <= 1e-6 * fmax(fabs(a.z), fabs(b.z));
 }
 
-/* The skeleton from the arrays: Zap_Skeleton_Range in zap.inc loops over
- * a run of segments, which POV-Ray parses as fast as literal cylinders and
- * which keeps 200 bytes a segment out of the include. A segment clipped to
- * nothing at the ground would be a degenerate cylinder, which POV-Ray
- * rejects, so the runs skip those; its ends print alike exactly when the
- * arrays' ends do. */
+/* The skeleton from the arrays, as the macro P_Skeleton(): built only
+ * where a scene asks for it, as building it takes 14% of the include's
+ * parse (at 10k segments) that a scene of the bolt alone need not pay.
+ * Zap_Skeleton_Range in zap.inc loops over a run of segments, which
+ * POV-Ray parses as fast as literal cylinders and which keeps 200 bytes a
+ * segment out of the include. A segment clipped to nothing at the ground
+ * would be a degenerate cylinder, which POV-Ray rejects, so the runs skip
+ * those; its ends print alike exactly when the arrays' ends do. */
 static void
 write_skeleton(FILE *f, const Bolt *b, const char *P)
 {
 	char a[128], e[128];
 	int i, from = 0;
 
-	zprintf(f, "#declare %s_Skeleton = %s {\n", P, b->nseg > 1 ? "union" : "object");
+	zprintf(f, "#macro %s_Skeleton() %s {\n", P, b->nseg > 1 ? "union" : "object");
 	for (i = 0; i <= b->nseg; i++) {
 		if (i < b->nseg) {
 			if (!near(b->seg[i].a, b->seg[i].b))
@@ -96,7 +98,7 @@ write_skeleton(FILE *f, const Bolt *b, const char *P)
 			zprintf(f, "Zap_Skeleton_Range(%s_Start, %s_End, %s_W, %d, %d)\n", P, P, P, from, i);
 		from = i + 1;
 	}
-	zprintf(f, "texture{Zap_Skeleton_Texture} no_shadow\n}\n");
+	zprintf(f, "texture{Zap_Skeleton_Texture} no_shadow\n} #end\n");
 }
 
 int

@@ -6,4 +6,4 @@ global_settings { assumed_gamma 1.0 }
 #include "light.inc"
 background { rgb 0 }
 Zap_Frame_Camera(Zap_Min, Zap_Max, image_width / image_height, 0.04)
-object { Zap_Skeleton }
+object { Zap_Skeleton() }

@@ -72,22 +72,27 @@ for n in 10000 100000 1000000; do
 	rm -f "$B/n$n.inc"
 done
 
-# Parsing: POV-Ray's parse time for the whole include (tests/parse.pov);
-# 100k segments one run.
+# Parsing: POV-Ray's parse time for the include alone and for a scene
+# that places Zap_Bolt in it (tests/bench/parse.pov), alternating; cheap,
+# so 2 RUNS + 1 runs, and the 100k segments one.
 for n in 1000 10000 100000; do
 	spec $n
 	mkdir -p "$B/p$n"
 	build/zap bolt "$B/n$n.zap" -o "$B/p$n/bolt.inc"
-	runs=$RUNS
+	runs=$((2 * RUNS + 1))
 	[ "$n" = 100000 ] && runs=1
-	t=""
+	t="" tb=""
 	for i in $(seq "$runs"); do
-		povray +Itests/parse.pov +O"$B/parse.png" +W1 +H1 -D +L"$B/p$n" +Ltemplates >"$B/parse.log" 2>&1
-		t="$t $(sed -n 's/.*Parse Time:.*(\([0-9.]*\) seconds).*/\1/p' "$B/parse.log")"
+		for bolt in 0 1; do
+			povray +Itests/bench/parse.pov Declare=Bolt=$bolt +O"$B/parse.png" +W1 +H1 -D +L"$B/p$n" +Ltemplates \
+				>"$B/parse.log" 2>&1
+			v=$(sed -n 's/.*Parse Time:.*(\([0-9.]*\) seconds).*/\1/p' "$B/parse.log")
+			if [ $bolt = 0 ]; then t="$t $v"; else tb="$tb $v"; fi
+		done
 	done
 	segs=$(count "$B/p$n/bolt.inc")
 	row "POV-Ray parse" "$segs segments" "$(stats $t) s$([ "$runs" = 1 ] && echo ", 1 run")" \
-		"$(awk "BEGIN{printf \"%.2f\", $(med $t) / $segs * 10000}") s per 10k segments"
+		"$(awk "BEGIN{printf \"%.2f\", $(med $t) / $segs * 10000}") s per 10k segments; placing Zap_Bolt too: $(stats $tb) s, $(awk "BEGIN{printf \"%.2f\", $(med $tb) / $segs * 10000}") s per 10k"
 	rm -rf "$B/p$n"
 done
 

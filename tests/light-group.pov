@@ -25,5 +25,5 @@ Zap_Light_Group(object { Square translate <C.x - Half, Zap_Ground, C.z> }, off)
 object { Square translate <C.x + Half, Zap_Ground, C.z> }
 #if (Bolt)
   object { Zap_Bolt no_image }
-  object { Zap_Skeleton no_image }
+  object { Zap_Skeleton() no_image }
 #end

@@ -257,10 +257,10 @@
 10
 }
 
-#declare Zap_Skeleton = union {
+#macro Zap_Skeleton() union {
 Zap_Skeleton_Range(Zap_Start, Zap_End, Zap_W, 0, 27)
 texture{Zap_Skeleton_Texture} no_shadow
-}
+} #end
 
 #ifndef (Zap_Channel_Color) #declare Zap_Channel_Color = rgb <0.7,1,0.7>; #end
 #ifndef (Zap_Glow_Color) #declare Zap_Glow_Color = rgb <0.1,0.05,0.07>; #end
