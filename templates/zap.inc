@@ -20,7 +20,7 @@
 #if (Zap_Skeleton_Scale <= 0)
   #error "zap.inc: Zap_Skeleton_Scale must be > 0"
 #end
-// A bolt include's P_Skeleton calls this for each run of segments with a
+// A bolt include's P_Skeleton() calls this for each run of segments with a
 // length: segments From to To - 1 as cylinders of the arrays' ends.
 // Input:  Start, End, W  the include's P_Start, P_End and P_W
 //         From, To       the run, e.g. 0, P_Count
@@ -49,9 +49,18 @@
 #if (Zap_Channel_Samples < 5)
   #warning "zap.inc: Zap_Channel_Samples below 5 undersamples the channel's rim"
 #end
+// The confidence changes nothing seen: it only sets the thresholds for the
+// extra samples that "samples N" (as many at most as at least) never takes.
+// But POV-Ray works them out for every piece of every container as a
+// scene places the bolt, one per sample, and near 1 they cost it a tenth
+// of what they do at the default 0.9.
 #macro Zap_Container() hollow no_shadow pigment { rgbt 1 } #end
-#macro Zap_Channel_Media() method 2 intervals 2 samples Zap_Channel_Samples jitter 0 #end
-#macro Zap_Glow_Media() method 2 intervals 1 samples Zap_Glow_Samples jitter 0 #end
+#macro Zap_Channel_Media()
+  method 2 intervals 2 samples Zap_Channel_Samples jitter 0 confidence 0.999999999999
+#end
+#macro Zap_Glow_Media()
+  method 2 intervals 1 samples Zap_Glow_Samples jitter 0 confidence 0.999999999999
+#end
 
 // Lights (README, "Lights"). A bolt include's P_Lights() calls this once per
 // line light. POV-Ray puts an area light's N samples on its axis from end to
