@@ -71,8 +71,9 @@ near(Vec a, Vec b)
 }
 
 /* The skeleton from the arrays, as the macro P_Skeleton(): built only
- * where a scene asks for it, as building it takes 14% of the include's
- * parse (at 10k segments) that a scene of the bolt alone need not pay.
+ * where a scene asks for it, as building it takes 15% of the include's
+ * parse instructions at 10k segments, which a scene of the bolt alone
+ * need not pay.
  * Zap_Skeleton_Range in zap.inc loops over a run of segments, which
  * POV-Ray parses as fast as literal cylinders and which keeps 200 bytes a
  * segment out of the include. A segment clipped to nothing at the ground
