@@ -38,9 +38,14 @@ grow_array(void **p, int *cap, int need, int most, size_t size)
 	while (nc < need)
 		nc = nc > most / 2 ? most : nc * 2;
 	nc = nc < need ? need : nc;
-	np = realloc(*p, (size_t)nc * size);
+	/* not realloc: the hint must come before the copy faults pages in */
+	np = malloc((size_t)nc * size);
 	if (!np)
 		return -1;
+	mem_huge(np, (size_t)nc * size);
+	if (*cap)
+		memcpy(np, *p, (size_t)*cap * size);
+	free(*p);
 	*p = np;
 	*cap = nc;
 	return 0;

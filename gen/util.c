@@ -1,11 +1,14 @@
 /* Messages and atomic output; see util.h. */
 #define _POSIX_C_SOURCE 200809L
+#define _DEFAULT_SOURCE  /* madvise */
 #include <errno.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio_ext.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -277,6 +280,21 @@ out_abandon(Out *o)
 }
 
 /* Powers of ten that doubles hold exactly. */
+void
+mem_huge(void *p, size_t n)
+{
+#ifdef MADV_HUGEPAGE
+	const uintptr_t huge = (uintptr_t)2 << 20;
+	uintptr_t a = ((uintptr_t)p + huge - 1) & ~(huge - 1), z = ((uintptr_t)p + n) & ~(huge - 1);
+
+	/* a hint: where it fails, the pages are small */
+	if (z > a)
+		(void)madvise((void *)a, z - a, MADV_HUGEPAGE);
+#else
+	(void)p, (void)n;
+#endif
+}
+
 static const double p10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
                              1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 

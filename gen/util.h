@@ -34,6 +34,10 @@ int out_open(Out *o, const char *path);
 int out_close(Out *o);
 void out_abandon(Out *o);
 
+/* Ask for huge pages under the n bytes at p, where the system has them:
+ * growing a large array then faults a page in per 2 MiB, not per 4 KiB. */
+void mem_huge(void *p, size_t n);
+
 /* The generated files' numbers: v as printf's "%.10g" writes it, 10
  * significant digits without trailing zeros (the last digit may differ
  * where v is within a rounding error of a tie), at p; returns the end. */
