@@ -9,6 +9,11 @@ SANFLAGS = -std=c11 -Wall -Wextra -Wpedantic -Werror -ffp-contract=off -O1 -g \
 LDLIBS  = -lm
 PREFIX  = /usr/local
 POVRAY  = povray
+# POV-Ray's malloc with huge pages from one arena: its parser otherwise
+# faults its memory in a 4 KiB page at a time, which made a bolt's parse
+# 25-40% slower on this machine (make bench); images are the same.
+# POVENV= runs POV-Ray as it is.
+POVENV  = GLIBC_TUNABLES=glibc.malloc.hugetlb=1:glibc.malloc.arena_max=1
 # +A0.0: every pixel supersampled, so sub-pixel channels keep their light;
 # -J: no jitter, so renders repeat exactly (goldens depend on it).
 POVFLAGS = +Q9 +A0.0 +AM1 +R3 -J -D +WT2
@@ -91,7 +96,7 @@ build/light.inc: scenes/light.zap build/zap
 # render SCENE, OUTPUT, WIDTH, HEIGHT, LIBRARY-DIR[, MORE-OPTIONS]: POV-Ray
 # writes a temporary file that is renamed only when it succeeded; on
 # failure make stops with POV-Ray's own log and the scene that failed.
-render = $(POVRAY) +I$(1) +O$(2).tmp$(suffix $(2)) +W$(3) +H$(4) $(POVFLAGS) \
+render = $(POVENV) $(POVRAY) +I$(1) +O$(2).tmp$(suffix $(2)) +W$(3) +H$(4) $(POVFLAGS) \
 	$(if $(filter .exr,$(suffix $(2))),+FE +UA,+FN) +L$(5) +Ltemplates $(6) \
 	>$(2).log 2>&1 || { cat $(2).log; rm -f $(2).tmp$(suffix $(2)); \
 	echo "zap: povray failed rendering $(1) to $(2)$(if $(7), (frame $(7)))"; exit 1; }; \
@@ -290,7 +295,7 @@ build/peak: tests/bench/peak.c | deps
 	$(CC) $(CFLAGS) -o $@ tests/bench/peak.c
 
 bench: build/zap build/imgcmp build/peak
-	sh tests/bench.sh
+	POVENV='$(POVENV)' sh tests/bench.sh
 
 clean:
 	rm -rf build

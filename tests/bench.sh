@@ -11,6 +11,9 @@
 # 320x240 / ADIV (default 4 DIV; the MP4 pads odd sizes).
 set -u
 cd "$(dirname "$0")/.." || exit 3
+# POV-Ray's environment as make runs it (the Makefile's POVENV, which make
+# bench passes): every POV-Ray run but the parse rows' plain ones uses it.
+POVENV=${POVENV-}
 B=build/bench
 RUNS=${RUNS:-3}
 DIV=${DIV:-4}
@@ -38,7 +41,7 @@ timed() {
 pov() {
 	scene=$1 out=$2 w=$3 h=$4 lib=$5
 	shift 5
-	timed povray +I"$scene" +O"$out" +W"$w" +H"$h" $POVFLAGS +L"$lib" +Ltemplates "$@"
+	timed env $POVENV povray +I"$scene" +O"$out" +W"$w" +H"$h" $POVFLAGS +L"$lib" +Ltemplates "$@"
 }
 # trace: POV-Ray's own trace seconds from the last pov run
 trace() { sed -n 's/.*Trace Time:.*(\([0-9.]*\) seconds).*/\1/p' "$B/last.err"; }
@@ -53,6 +56,7 @@ count() { sed -n 's/^#declare Zap_Count = \(.*\);/\1/p' "$1"; }
 
 echo "machine: $(nproc) cores, $(awk '/MemTotal/{printf "%.0f GiB", $2/1048576}' /proc/meminfo), $(sed -n 's/^model name[^:]*: //p' /proc/cpuinfo | head -1)"
 echo "povray $(povray --version 2>&1 | sed -n 's/^POV-Ray \([0-9.]*\).*/\1/p' | head -1); $RUNS runs per figure; images at 1/$DIV of the issue's size"
+echo "POV-Ray's environment as make runs it: ${POVENV:-(none)}"
 echo
 row "measure" "size" "median (min-max)" "result"
 row "---" "---" "---" "---"
@@ -73,26 +77,31 @@ for n in 10000 100000 1000000; do
 done
 
 # Parsing: POV-Ray's parse time for the include alone and for a scene
-# that places Zap_Bolt in it (tests/bench/parse.pov), alternating; cheap,
-# so 2 RUNS + 1 runs, and the 100k segments one.
+# that places Zap_Bolt in it (tests/bench/parse.pov), each as POV-Ray runs
+# by itself and as make runs it (POVENV), the four alternating; cheap, so
+# 2 RUNS + 1 runs, and the 100k segments one.
 for n in 1000 10000 100000; do
 	spec $n
 	mkdir -p "$B/p$n"
 	build/zap bolt "$B/n$n.zap" -o "$B/p$n/bolt.inc"
 	runs=$((2 * RUNS + 1))
 	[ "$n" = 100000 ] && runs=1
-	t="" tb=""
+	t00="" t01="" t10="" t11=""
 	for i in $(seq "$runs"); do
-		for bolt in 0 1; do
-			povray +Itests/bench/parse.pov Declare=Bolt=$bolt +O"$B/parse.png" +W1 +H1 -D +L"$B/p$n" +Ltemplates \
-				>"$B/parse.log" 2>&1
-			v=$(sed -n 's/.*Parse Time:.*(\([0-9.]*\) seconds).*/\1/p' "$B/parse.log")
-			if [ $bolt = 0 ]; then t="$t $v"; else tb="$tb $v"; fi
+		for how in 0 1; do
+			for bolt in 0 1; do
+				if [ $how = 0 ]; then e=""; else e=$POVENV; fi
+				env $e povray +Itests/bench/parse.pov Declare=Bolt=$bolt +O"$B/parse.png" +W1 +H1 -D +L"$B/p$n" +Ltemplates \
+					>"$B/parse.log" 2>&1
+				v=$(sed -n 's/.*Parse Time:.*(\([0-9.]*\) seconds).*/\1/p' "$B/parse.log")
+				eval "t$how$bolt=\"\$t$how$bolt $v\""
+			done
 		done
 	done
 	segs=$(count "$B/p$n/bolt.inc")
-	row "POV-Ray parse" "$segs segments" "$(stats $t) s$([ "$runs" = 1 ] && echo ", 1 run")" \
-		"$(awk "BEGIN{printf \"%.2f\", $(med $t) / $segs * 10000}") s per 10k segments; placing Zap_Bolt too: $(stats $tb) s, $(awk "BEGIN{printf \"%.2f\", $(med $tb) / $segs * 10000}") s per 10k"
+	per() { awk "BEGIN{printf \"%.2f\", $(med "$@") / $segs * 10000}"; }
+	row "POV-Ray parse" "$segs segments" "$(stats $t00) s$([ "$runs" = 1 ] && echo ", 1 run")" \
+		"$(per $t00) s per 10k segments; as make runs POV-Ray: $(stats $t10) s, $(per $t10) s per 10k; placing Zap_Bolt too: $(per $t01) s per 10k, as make runs it $(per $t11)"
 	rm -rf "$B/p$n"
 done
 
@@ -144,7 +153,7 @@ for i in $(seq "$RUNS"); do
 	done
 done
 for k in $kinds; do
-	povray +Itests/bench/still.pov +O"$A/${k%:*}.exr" +FE +W$W +H$H +Q9 -A -J -D +WT2 +L"$A" +Ltemplates \
+	env $POVENV povray +Itests/bench/still.pov +O"$A/${k%:*}.exr" +FE +W$W +H$H +Q9 -A -J -D +WT2 +L"$A" +Ltemplates \
 		Declare=Kind=${k#*:} >"$A/${k%:*}.log" 2>&1
 	dump "$A/${k%:*}.exr"
 done
@@ -211,7 +220,7 @@ for i in $(seq "$RUNS"); do
 	done
 done
 for d in each k; do
-	povray +Iscenes/figure8.pov +O"$L/$d/figure8.exr" +FE +W$((W / 2)) +H$((H / 2)) +Q9 -A -J -D +WT2 +L"$L/$d" +Ltemplates >/dev/null 2>&1
+	env $POVENV povray +Iscenes/figure8.pov +O"$L/$d/figure8.exr" +FE +W$((W / 2)) +H$((H / 2)) +Q9 -A -J -D +WT2 +L"$L/$d" +Ltemplates >/dev/null 2>&1
 	dump "$L/$d/figure8.exr"
 done
 lights() { sed -n 's/^#declare Zap_Light_Count = \(.*\);/\1/p' "$L/$1/light.inc"; }

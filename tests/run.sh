@@ -518,7 +518,8 @@ anim() {
 	${MAKE:-make} --no-print-directory --no-silent anim SCENE=tiny ANIM_POV=tests/anim/tiny.pov ANIM_SPEC="$A/tiny.zap" \
 		ANIM_DIR="$dir" ANIM_WIDTH=80 ANIM_HEIGHT=60 "$@"
 }
-renders() { grep -c '^povray' "$1"; }
+# the recipes make echoes that run POV-Ray (after the Makefile's POVENV)
+renders() { grep -c '^\([A-Z_]*=[^ ]* \)*povray ' "$1"; }
 if anim "$A/out" >"$A/run1.log" 2>&1 && [ "$(ls "$A"/out/frame-*.png | wc -l)" -eq 6 ] &&
 	[ -s "$A/out/tiny.gif" ] && [ -s "$A/out/tiny.mp4" ] && [ -s "$A/out/sheet.png" ]; then
 	ok "make anim renders 6 frames, the GIF, the MP4 and the contact sheet"
