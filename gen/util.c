@@ -420,25 +420,34 @@ fmt_vec(char *buf, Vec v)
 	*p = 0;
 }
 
+/* zprintf's formats are short: their literal text fits in the room its
+ * buffer keeps past the bound, which it checks at conversions only (the
+ * check per character was a third of writing a bolt, callgrind). */
+#define ZP_FMT 512
+
 void
 zprintf(FILE *f, const char *fmt, ...)
 {
-	char buf[1024], *p = buf;
+	char buf[4096], *p = buf, *const lim = buf + sizeof buf - ZP_FMT - 64;
 	const char *s;
 	size_t n;
 	va_list ap;
+	int c;
 
+	if (strlen(fmt) >= ZP_FMT)
+		abort();
 	va_start(ap, fmt);
-	for (; *fmt; fmt++) {
-		if (p - buf > (ptrdiff_t)sizeof buf - 64) {
+	for (;;) {
+		while ((c = *fmt++) != '%') {
+			if (c == 0)
+				goto done;
+			*p++ = (char)c;
+		}
+		if (p > lim) {
 			fwrite(buf, 1, (size_t)(p - buf), f);
 			p = buf;
 		}
-		if (*fmt != '%') {
-			*p++ = *fmt;
-			continue;
-		}
-		switch (*++fmt) {
+		switch (*fmt++) {
 		case 'g':
 			p = fmt_g(p, va_arg(ap, double));
 			break;
@@ -451,7 +460,7 @@ zprintf(FILE *f, const char *fmt, ...)
 		case 's':
 			s = va_arg(ap, const char *);
 			n = strlen(s);
-			if (n > 512) {
+			if (n > 64) {
 				fwrite(buf, 1, (size_t)(p - buf), f);
 				fwrite(s, 1, n, f);
 				p = buf;
@@ -467,6 +476,7 @@ zprintf(FILE *f, const char *fmt, ...)
 			abort();
 		}
 	}
+done:
 	fwrite(buf, 1, (size_t)(p - buf), f);
 	va_end(ap);
 }

@@ -45,7 +45,8 @@ char *fmt_g(char *p, double v);
 /* "<x,y,z>" in fmt_g's numbers, at most 56 characters with the NUL. */
 void fmt_vec(char *buf, Vec v);
 /* fprintf for the generated files, several times faster: %g is fmt_g,
- * and %s, %d, %c and %% are as printf's; a write error shows in ferror. */
+ * and %s, %d, %c and %% are as printf's; a write error shows in ferror.
+ * A format of 512 characters or more aborts (they are literals here). */
 void zprintf(FILE *f, const char *fmt, ...);
 
 #endif

@@ -813,10 +813,46 @@ test_fmt(void)
 	      "%d differ, %d by more than the last digit", bad, far);
 }
 
+/* zprintf against fprintf: one call whose output passes its buffer's
+ * bound (4096 bytes, strings of 60 characters) and then writes a string
+ * of 100 past it, with every conversion it takes. */
+static void
+test_zprintf(void)
+{
+	char fmt[512] = "", pfmt[1024] = "", s60[61], s100[101], got[8192], want[8192];
+	FILE *f = tmpfile();
+	size_t n = 0;
+	int i;
+
+	memset(s60, 'a', 60), s60[60] = 0;
+	memset(s100, 'b', 100), s100[100] = 0;
+	for (i = 0; i < 20; i++) {
+		strcat(fmt, "%s%s%s%s|%g %d%c%%\n");
+		strcat(pfmt, "%s%s%s%s|%.10g %d%c%%\n");
+	}
+	strcat(fmt, "%s"), strcat(pfmt, "%s");
+	if (f) {
+#define ARGS(i) s60, s60, s60, s60, -1.234567891e-100 * (i + 1), -2147483647 + (i), 'A' + (i)
+		zprintf(f, fmt, ARGS(0), ARGS(1), ARGS(2), ARGS(3), ARGS(4), ARGS(5), ARGS(6), ARGS(7), ARGS(8), ARGS(9),
+		        ARGS(10), ARGS(11), ARGS(12), ARGS(13), ARGS(14), ARGS(15), ARGS(16), ARGS(17), ARGS(18), ARGS(19), s100);
+		snprintf(want, sizeof want, pfmt, ARGS(0), ARGS(1), ARGS(2), ARGS(3), ARGS(4), ARGS(5), ARGS(6), ARGS(7),
+		         ARGS(8), ARGS(9), ARGS(10), ARGS(11), ARGS(12), ARGS(13), ARGS(14), ARGS(15), ARGS(16), ARGS(17),
+		         ARGS(18), ARGS(19), s100);
+#undef ARGS
+		rewind(f);
+		n = fread(got, 1, sizeof got - 1, f);
+		fclose(f);
+	}
+	got[n] = 0;
+	check(f && n > 5000 && !strcmp(got, want), "zprintf writes what fprintf writes, past its buffer",
+	      "%zu bytes, %zu wanted", n, strlen(want));
+}
+
 int
 main(void)
 {
 	test_fmt();
+	test_zprintf();
 	test_normal();
 	test_int_ends();
 	test_twist_geometry();
