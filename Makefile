@@ -10,9 +10,9 @@ LDLIBS  = -lm
 PREFIX  = /usr/local
 POVRAY  = povray
 # POV-Ray's malloc with huge pages from one arena: its parser otherwise
-# faults its memory in a 4 KiB page at a time, which made a bolt's parse
-# 25-40% slower on this machine (make bench); images are the same.
-# POVENV= runs POV-Ray as it is.
+# faults its memory in a 4 KiB page at a time, and a bolt's parse took
+# 24-43% less time with it on this machine (make bench); images are the
+# same. POVENV= runs POV-Ray as it is.
 POVENV  = GLIBC_TUNABLES=glibc.malloc.hugetlb=1:glibc.malloc.arena_max=1
 # +A0.0: every pixel supersampled, so sub-pixel channels keep their light;
 # -J: no jitter, so renders repeat exactly (goldens depend on it).
