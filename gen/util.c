@@ -279,7 +279,6 @@ out_abandon(Out *o)
 	memset(o, 0, sizeof *o);
 }
 
-/* Powers of ten that doubles hold exactly. */
 void
 mem_huge(void *p, size_t n)
 {
@@ -295,6 +294,7 @@ mem_huge(void *p, size_t n)
 #endif
 }
 
+/* Powers of ten that doubles hold exactly. */
 static const double p10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
                              1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
@@ -421,8 +421,9 @@ fmt_vec(char *buf, Vec v)
 }
 
 /* zprintf's formats are short: their literal text fits in the room its
- * buffer keeps past the bound, which it checks at conversions only (the
- * check per character was a third of writing a bolt, callgrind). */
+ * buffer keeps past the bound, which it checks at conversions only (with
+ * a check per character, zprintf's own loop was a third of writing a
+ * bolt, callgrind). */
 #define ZP_FMT 512
 
 void
