@@ -1,4 +1,4 @@
-/* Messages and atomic output; see util.h. */
+/* Messages, atomic output and its numbers; see util.h. */
 #define _POSIX_C_SOURCE 200809L
 #define _DEFAULT_SOURCE  /* madvise */
 #include <errno.h>

@@ -1,6 +1,7 @@
 /*
 ** Messages and files: compiler-style diagnostics ("zap: file:line:col: ..."),
-** whole-file reads, and output written under a temporary name then renamed.
+** whole-file reads, output written under a temporary name then renamed,
+** its numbers, and a huge-page hint for large arrays.
 */
 #ifndef ZAP_UTIL_H
 #define ZAP_UTIL_H

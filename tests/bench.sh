@@ -27,6 +27,8 @@ t_start=$(date +%s)
 med() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { printf "%.3g", NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 stats() { printf '%s (%s-%s)' "$(med "$@")" "$(printf '%s\n' "$@" | sort -g | head -1)" "$(printf '%s\n' "$@" | sort -g | tail -1)"; }
 ratio() { awk "BEGIN { printf \"%.3g\", $1 / $2 }"; }
+# per V...: the median of parse times V for $segs segments, per 10k
+per() { awk "BEGIN{printf \"%.2f\", $(med "$@") / $segs * 10000}"; }
 row() { printf '| %s | %s | %s | %s |\n' "$1" "$2" "$3" "$4"; }
 # timed CMD...: run it, leave its exit status in $st, wall seconds in $secs,
 # peak KiB in $kib and its standard error in $B/last.err
@@ -99,7 +101,6 @@ for n in 1000 10000 100000; do
 		done
 	done
 	segs=$(count "$B/p$n/bolt.inc")
-	per() { awk "BEGIN{printf \"%.2f\", $(med "$@") / $segs * 10000}"; }
 	row "POV-Ray parse" "$segs segments" "$(stats $t00) s$([ "$runs" = 1 ] && echo ", 1 run")" \
 		"$(per $t00) s per 10k segments; as make runs POV-Ray: $(stats $t10) s, $(per $t10) s per 10k; placing Zap_Bolt too: $(per $t01) s per 10k, as make runs it $(per $t11)"
 	rm -rf "$B/p$n"
