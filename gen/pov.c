@@ -29,8 +29,12 @@ pov_prefix_ok(const char *p)
 
 enum { A_START, A_END, A_W, A_LIFE, A_LEVEL, A_POS, A_PARENT, A_AGE };
 
+/* Array P_name. POV-Ray parses a reference to an identifier or an array
+ * element in half the time of a literal vector or less (callgrind), and
+ * the value is the same double: a segment's start is its parent's end
+ * (P_End comes first), and the main channel's w the spec's (P_Seed_W). */
 static void
-write_array(FILE *f, const Bolt *b, const char *P, const char *name, int what)
+write_array(FILE *f, const Bolt *b, const Spec *sp, const char *P, const char *name, int what)
 {
 	char buf[128];
 	Vec last = vec(0, 0, 0);
@@ -41,14 +45,22 @@ write_array(FILE *f, const Bolt *b, const char *P, const char *name, int what)
 		const Segment *s = &b->seg[i];
 		const char *sep = i + 1 < b->nseg ? "," : "";
 		switch (what) {
-		case A_START: fmt_vec(buf, s->a); zprintf(f, "%s%s\n", buf, sep); break;
+		case A_START:
+			if (s->parent >= 0 && vec_eq(s->a, b->seg[s->parent].b))
+				zprintf(f, "%s_End[%d]%s\n", P, s->parent, sep);
+			else
+				fmt_vec(buf, s->a), zprintf(f, "%s%s\n", buf, sep);
+			break;
 		case A_END: fmt_vec(buf, s->b); zprintf(f, "%s%s\n", buf, sep); break;
 		case A_W:
-			/* a channel's w is often its seed's (w > 0: no -0 to
-			 * print apart from 0) */
-			if (i == 0 || !vec_eq(s->w, last))
-				fmt_vec(buf, s->w), last = s->w;
-			zprintf(f, "%s%s\n", buf, sep);
+			/* a branch's w changes along it */
+			if (vec_eq(s->w, sp->w))
+				zprintf(f, "%s_Seed_W%s\n", P, sep);
+			else {
+				if (i == 0 || !vec_eq(s->w, last))
+					fmt_vec(buf, s->w), last = s->w;
+				zprintf(f, "%s%s\n", buf, sep);
+			}
 			break;
 		case A_LIFE: zprintf(f, NUM "%s\n", s->life, sep); break;
 		case A_LEVEL: zprintf(f, "%d%s\n", s->level, sep); break;
@@ -58,16 +70,6 @@ write_array(FILE *f, const Bolt *b, const char *P, const char *name, int what)
 		}
 	}
 	zprintf(f, "}\n");
-}
-
-/* Whether a and b may print alike: every coordinate within 1e-6 of the
- * other, far more than the 10 digits' 1e-9. */
-static int
-near(Vec a, Vec b)
-{
-	return fabs(a.x - b.x) <= 1e-6 * fmax(fabs(a.x), fabs(b.x)) &&
-	       fabs(a.y - b.y) <= 1e-6 * fmax(fabs(a.y), fabs(b.y)) &&
-	       fabs(a.z - b.z) <= 1e-6 * fmax(fabs(a.z), fabs(b.z));
 }
 
 /* The skeleton from the arrays, as the macro P_Skeleton(): built only
@@ -82,19 +84,12 @@ near(Vec a, Vec b)
 static void
 write_skeleton(FILE *f, const Bolt *b, const char *P)
 {
-	char a[128], e[128];
 	int i, from = 0;
 
 	zprintf(f, "#macro %s_Skeleton() %s {\n", P, b->nseg > 1 ? "union" : "object");
 	for (i = 0; i <= b->nseg; i++) {
-		if (i < b->nseg) {
-			if (!near(b->seg[i].a, b->seg[i].b))
-				continue;
-			fmt_vec(a, b->seg[i].a);
-			fmt_vec(e, b->seg[i].b);
-			if (strcmp(a, e))
-				continue;
-		}
+		if (i < b->nseg && !vec_prints_alike(b->seg[i].a, b->seg[i].b))
+			continue;
 		if (i > from)
 			zprintf(f, "Zap_Skeleton_Range(%s_Start, %s_End, %s_W, %d, %d)\n", P, P, P, from, i);
 		from = i + 1;
@@ -136,15 +131,17 @@ pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P, int frame)
 	zprintf(f, "#declare %s_Frame = %d;\n", P, frame);
 	fprintf(f, "#declare %s_Contact_Frame = %.0f;\n", P, s->leader_frames);
 	zprintf(f, "#declare %s_Main_Intensity = " NUM ";\n", P, frame ? anim_main(s, frame) : 1.0);
-	zprintf(f, "#declare %s_Branch_Intensity = " NUM ";\n\n", P, frame ? anim_branch(s, frame) : 1.0);
-	write_array(f, b, P, "Start", A_START);
-	write_array(f, b, P, "End", A_END);
-	write_array(f, b, P, "W", A_W);
-	write_array(f, b, P, "Life", A_LIFE);
-	write_array(f, b, P, "Level", A_LEVEL);
-	write_array(f, b, P, "Position", A_POS);
-	write_array(f, b, P, "Parent", A_PARENT);
-	write_array(f, b, P, "Age", A_AGE);
+	zprintf(f, "#declare %s_Branch_Intensity = " NUM ";\n", P, frame ? anim_branch(s, frame) : 1.0);
+	fmt_vec(buf, s->w);
+	zprintf(f, "#declare %s_Seed_W = %s;\n\n", P, buf);
+	write_array(f, b, s, P, "End", A_END);
+	write_array(f, b, s, P, "Start", A_START);
+	write_array(f, b, s, P, "W", A_W);
+	write_array(f, b, s, P, "Life", A_LIFE);
+	write_array(f, b, s, P, "Level", A_LEVEL);
+	write_array(f, b, s, P, "Position", A_POS);
+	write_array(f, b, s, P, "Parent", A_PARENT);
+	write_array(f, b, s, P, "Age", A_AGE);
 	fputc('\n', f);
 	write_skeleton(f, b, P);
 	fputc('\n', f);

@@ -270,18 +270,36 @@ table(FILE *f, const ShadeTable *t)
 	zprintf(f, "}\n");
 }
 
-/* A capsule: the points within r of segment a-b (a ball where a is b).
- * The start sphere is left out where the previous capsule's end sphere
- * covers it: coincident surfaces in a merge lose the ray's entry, and
- * with it the media. */
+/* A point of a container: v, which is segment k's start where ref is
+ * 2k, its end where ref is 2k + 1, and neither where ref is -1. */
+typedef struct {
+	Vec v;
+	int ref;
+} Joint;
+
+/* j as POV-Ray reads it: P_Start[k] or P_End[k], which POV-Ray parses
+ * in half the time of the literal vector (callgrind), or the literal. */
 static void
-capsule(FILE *f, Vec a, Vec b, double r, int start)
+joint_text(char *buf, const char *P, Joint j)
+{
+	if (j.ref >= 0)
+		snprintf(buf, 96, "%s_%s[%d]", P, j.ref % 2 ? "End" : "Start", j.ref / 2);
+	else
+		fmt_vec(buf, j.v);
+}
+
+/* A capsule: the points within r of segment a-b (a ball where a is b:
+ * where they print alike, as POV-Ray reads them). The start sphere is
+ * left out where the previous capsule's end sphere covers it: coincident
+ * surfaces in a merge lose the ray's entry, and with it the media. */
+static void
+capsule(FILE *f, const char *P, Joint a, Joint b, double r, int start)
 {
 	char ta[96], tb[96];
 
-	fmt_vec(ta, a);
-	fmt_vec(tb, b);
-	if (strcmp(ta, tb)) {
+	joint_text(ta, P, a);
+	joint_text(tb, P, b);
+	if (!vec_prints_alike(a.v, b.v)) {
 		zprintf(f, "cylinder{%s,%s," NUM "}", ta, tb, r);
 		if (start)
 			zprintf(f, "sphere{%s," NUM "}", ta, r);
@@ -306,25 +324,25 @@ typedef struct {
  * links ends inside the next, which starts one link back: two end discs
  * in one plane would be coincident surfaces. */
 static void
-write_capsules(FILE *f, const Vec *pt, const Entry *e, const int *start, int n, double grow)
+write_capsules(FILE *f, const char *P, const Joint *pt, const Entry *e, const int *start, int n, double grow)
 {
 	int i = 0, j, k, cut;
 
 	while (i < n) {
 		double R = e[i].r, stray = 0, m;
-		for (j = i, cut = 0; j + 1 < n && !start[j + 1] && vec_eq(pt[2 * j + 2], pt[2 * j + 1]); j++) {
+		for (j = i, cut = 0; j + 1 < n && !start[j + 1] && vec_eq(pt[2 * j + 2].v, pt[2 * j + 1].v); j++) {
 			if (j + 1 - i >= SHADE_CHAIN) {
 				cut = 1;
 				break;
 			}
 			for (k = i, m = 0; k <= j; k++)
-				m = fmax(m, sqrt(vec_seg_dist2(pt[2 * k + 1], pt[2 * i], pt[2 * j + 3])));
+				m = fmax(m, sqrt(vec_seg_dist2(pt[2 * k + 1].v, pt[2 * i].v, pt[2 * j + 3].v)));
 			if (m > SHADE_STRAY * fmax(R, e[j + 1].r))
 				break;
 			R = fmax(R, e[j + 1].r);
 			stray = m;
 		}
-		capsule(f, pt[2 * i], pt[2 * j + 1], (R + stray) * grow, start[i]);
+		capsule(f, P, pt[2 * i], pt[2 * j + 1], (R + stray) * grow, start[i]);
 		i = cut ? j : j + 1;
 	}
 }
@@ -401,7 +419,7 @@ seg_copies(FILE *f, const char *P, const char *t, int k, double h, Vec a, Vec b,
 	zprintf(f, "#local %s_E_%d = density{average density_map{", P, k);
 	if (h > 0)
 		zprintf(f, "[1 %s_Body%s scale<1,%s,1>]", P, t, hs);
-	zprintf(f, "[1 %s_Cap%s translate %s*y][1 %s_Cap0%s translate -%s*y]} transform{%s_T_%d}}\n", P, t, hs, P, t,
+	zprintf(f, "[1 %s_Cap%s translate %s*y][1 %s_Cap0%s translate -%s*y]} transform %s_T_%d}\n", P, t, hs, P, t,
 	        hs, P, k);
 	e->lo = vec_sub(vec_min(a, b), vec(r, r, r));
 	e->hi = vec_add(vec_max(a, b), vec(r, r, r));
@@ -660,7 +678,7 @@ width_scale(const Segment *g, const Spec *s)
  * enough. */
 static int
 write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, const int *cls, int g,
-              const int group[3], double extent, double peak, double grow, Entry *e, int *in, Vec *pt)
+              const int group[3], double extent, double peak, double grow, Entry *e, int *in, Joint *pt)
 {
 	double wc = 0;
 	int c, i;
@@ -672,7 +690,7 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 	for (i = 0; i < n; i++) {
 		const Segment *sg = &b->seg[idx[i]];
 		double sc = width_scale(sg, s), r = sc * wc * extent;
-		zprintf(f, "#local %s_E_%d = density{%s_C_%d_%d transform{%s_T_%d}}\n", P, i, P, g, cls[idx[i]], P, i);
+		zprintf(f, "#local %s_E_%d = density{%s_C_%d_%d transform %s_T_%d}\n", P, i, P, g, cls[idx[i]], P, i);
 		e[i].lo = vec_sub(vec_min(sg->a, sg->b), vec(r, r, r));
 		e[i].hi = vec_add(vec_max(sg->a, sg->b), vec(r, r, r));
 		e[i].w = sg->bright / sc;
@@ -683,13 +701,15 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 		return 0;
 	for (i = 0; i < n; i++) {
 		const Segment *sg = &b->seg[idx[i]];
-		pt[2 * i] = sg->a;
-		pt[2 * i + 1] = sg->b;
+		pt[2 * i].v = sg->a;
+		pt[2 * i].ref = 2 * idx[i];
+		pt[2 * i + 1].v = sg->b;
+		pt[2 * i + 1].ref = 2 * idx[i] + 1;
 		e[i].r = width_scale(sg, s) * wc * extent;
 		in[i] = needs_start(b, idx, i);
 	}
 	zprintf(f, "merge{\n");
-	write_capsules(f, pt, e, in, n, grow);
+	write_capsules(f, P, pt, e, in, n, grow);
 	zprintf(f, "Zap_Container()\ninterior{media{emission %s_Channel_Color*<", P);
 	for (c = 0; c < 3; c++)
 		zprintf(f, "%s" NUM, c ? "," : "", group[c] == g ? peak / wc * sl.total : 0.0);
@@ -779,7 +799,7 @@ walk_weight(Walk *w, double ta, double tb, double norm, Vec *c)
  * of radius the reach of what it holds. */
 static int
 write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, int sec,
-           Entry *e, int *in, Vec *pt, int *ends)
+           Entry *e, int *in, Joint *pt, int *ends)
 {
 	double W = s->glow_width, ext = sqrt(log(1 / SHADE_EPS)) * W, norm = 1 / (W * sqrt(PI));
 	int i = 0, j, k, ne = 0, start;
@@ -802,8 +822,10 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 				e[ne].w = g->life * g->bright * norm * seg_copies(f, P, "_Glow", ne, hl, g->a, g->b, ext, &e[ne]);
 				/* the start sphere unless it is the parent's end
 				 * sphere in this container */
-				pt[2 * ne] = g->a;
-				pt[2 * ne + 1] = g->b;
+				pt[2 * ne].v = g->a;
+				pt[2 * ne].ref = 2 * idx[i];
+				pt[2 * ne + 1].v = g->b;
+				pt[2 * ne + 1].ref = 2 * idx[i] + 1;
 				e[ne].r = ext;
 				in[ne++] = g->parent < 0 || ends[g->parent] != sec;
 				ends[idx[i]] = sec;
@@ -841,8 +863,9 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 			e[ne].w = w;
 			e[ne].r = r;
 			/* a capsule from the run's previous ball, or the ball alone */
-			pt[2 * ne] = start ? q : pt[2 * ne - 1];
-			pt[2 * ne + 1] = q;
+			pt[2 * ne + 1].v = q;
+			pt[2 * ne + 1].ref = -1;
+			pt[2 * ne] = start ? pt[2 * ne + 1] : pt[2 * ne - 1];
 			in[ne++] = start;
 			start = 0;
 		}
@@ -851,7 +874,7 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 	if (ne == 0)
 		return 0;
 	zprintf(f, "#local %s_Glow_Container = merge{\n", P);
-	write_capsules(f, pt, e, in, ne, ALTERNATE(sec));
+	write_capsules(f, P, pt, e, in, ne, ALTERNATE(sec));
 	zprintf(f, "}\n");
 	if (write_slabs(f, P, e, ne, ext / 2, &sl) < 0)
 		return -1;
@@ -944,7 +967,7 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	int nkey = 0, rc = 0, at[SHADE_SECTIONS + 1];
 	size_t nent = 0;
 	Entry *e;
-	Vec *pt;
+	Joint *pt;
 	double seclen, reach;
 	char buf[96], name[32];
 

@@ -420,6 +420,21 @@ fmt_vec(char *buf, Vec v)
 	*p = 0;
 }
 
+/* Where some coordinate is off by more than 1e-6 of the other, far more
+ * than the 10 digits' 1e-9, they print apart without printing. */
+int
+vec_prints_alike(Vec a, Vec b)
+{
+	char ta[64], tb[64];
+
+	if (fabs(a.x - b.x) > 1e-6 * fmax(fabs(a.x), fabs(b.x)) || fabs(a.y - b.y) > 1e-6 * fmax(fabs(a.y), fabs(b.y)) ||
+	    fabs(a.z - b.z) > 1e-6 * fmax(fabs(a.z), fabs(b.z)))
+		return 0;
+	fmt_vec(ta, a);
+	fmt_vec(tb, b);
+	return strcmp(ta, tb) == 0;
+}
+
 /* zprintf's formats are short: their literal text fits in the room its
  * buffer keeps past the bound, which it checks at conversions only (with
  * a check per character, zprintf's own loop was a third of writing a

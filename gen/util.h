@@ -45,6 +45,9 @@ void mem_huge(void *p, size_t n);
 char *fmt_g(char *p, double v);
 /* "<x,y,z>" in fmt_g's numbers, at most 56 characters with the NUL. */
 void fmt_vec(char *buf, Vec v);
+/* Whether fmt_vec writes a and b alike: then POV-Ray reads them as one
+ * point. */
+int vec_prints_alike(Vec a, Vec b);
 /* fprintf for the generated files, several times faster: %g is fmt_g,
  * and %s, %d, %c and %% are as printf's; a write error shows in ferror.
  * A format of 512 characters or more aborts (they are literals here). */

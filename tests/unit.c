@@ -592,7 +592,7 @@ test_classes(void)
 			worst = fmax(worst, fabs(log(m[1] / m[0])));
 			frames++;
 		}
-		if (sscanf(line, "#local Zap_E_%*d = density{Zap_C_%d_%d transform{Zap_T_%d}%c", &g, &j, &k, &c) == 4 &&
+		if (sscanf(line, "#local Zap_E_%*d = density{Zap_C_%d_%d transform Zap_T_%d%c", &g, &j, &k, &c) == 4 &&
 		    c == '}')
 			terms++;
 	}
@@ -602,6 +602,99 @@ test_classes(void)
 	      "%d terms and %d frames for %d segments in 2 groups, stretch %g", terms, frames, b.nseg, exp(worst));
 	check(classes > 1 && classes <= bound && classes < b.nseg, "capsule classes are few and bounded",
 	      "%d classes for %d segments, bound %d", classes, b.nseg, bound);
+	fclose(f);
+	bolt_free(&b);
+}
+
+/* A point of a generated capsule at *p: Zap_Start[k], Zap_End[k] or a
+ * literal <x,y,z>, as POV-Ray reads it; moves *p past it. */
+static int
+read_point(const char **p, const Bolt *b, Vec *v)
+{
+	int k, n = 0;
+
+	if (sscanf(*p, "Zap_Start[%d]%n", &k, &n) == 1 && n > 0 && k >= 0 && k < b->nseg)
+		*v = b->seg[k].a;
+	else if (sscanf(*p, "Zap_End[%d]%n", &k, &n) == 1 && n > 0 && k >= 0 && k < b->nseg)
+		*v = b->seg[k].b;
+	else if (sscanf(*p, "<%lf,%lf,%lf>%n", &v->x, &v->y, &v->z, &n) != 3 || n == 0)
+		return 0;
+	*p += n;
+	return 1;
+}
+
+/* The channel's containers hold their segments: where the capsules name
+ * the arrays' points (Zap_Start[k], Zap_End[k]), every segment's ends and
+ * middle lie inside at least one container of each channel group. The
+ * segments are long beside their width, so a capsule around the wrong
+ * segment leaves its own outside. */
+static void
+test_containers(void)
+{
+	Spec s;
+	Bolt b;
+	FILE *f = tmpfile();
+	char line[8192];
+	int in = 0, ncont = 0, caps = 0, refs = 0, bad = -1, worst = 1 << 30, i, t;
+	int *hits;
+	char *last;
+
+	must_parse(&s, "LIGHTNING(POINT{0, 40, 0}, 5, 0, segment_length = UNIFORM{2, 4}, branch_probability = 0.3)");
+	must_grow(&b, &s);
+	hits = calloc((size_t)b.nseg * 3, sizeof *hits);
+	last = malloc((size_t)b.nseg * 3);
+	if (!f || !hits || !last || pov_write_bolt(f, &b, &s, "Zap", 0) != 0) {
+		check(0, "containers hold their segments", "pov_write_bolt failed");
+		return;
+	}
+	rewind(f);
+	while (fgets(line, sizeof line, f)) {
+		const char *p = line;
+		if (!strncmp(line, "#declare Zap_Channel = ", 23))
+			in = 1;
+		else if (!strncmp(line, "#declare Zap_Glow = ", 20))
+			in = 0;
+		if (!in)
+			continue;
+		if (!strcmp(line, "merge{\n")) {
+			ncont++;
+			memset(last, 0, (size_t)b.nseg * 3);
+		}
+		/* cylinder{A,B,r}, sphere{A,r} */
+		while (*p == 'c' || *p == 's') {
+			Vec a, z;
+			double r;
+			int cyl = *p == 'c', n = 0;
+			p += cyl ? 9 : 7;
+			refs += *p == 'Z';
+			if (!read_point(&p, &b, &a) || *p++ != ',')
+				break;
+			z = a;
+			if (cyl && (!read_point(&p, &b, &z) || *p++ != ','))
+				break;
+			if (sscanf(p, "%lf}%n", &r, &n) != 1 || n == 0)
+				break;
+			p += n;
+			caps++;
+			for (i = 0; i < b.nseg; i++)
+				for (t = 0; t < 3; t++) {
+					const Segment *g = &b.seg[i];
+					Vec q = vec_add(g->a, vec_scale(vec_sub(g->b, g->a), t / 2.0));
+					if (!last[3 * i + t] && vec_seg_dist2(q, a, z) <= r * r) {
+						last[3 * i + t] = 1;
+						hits[3 * i + t]++;
+					}
+				}
+		}
+	}
+	for (i = 0; i < 3 * b.nseg; i++)
+		if (hits[i] < worst)
+			worst = hits[i], bad = i / 3;
+	check(caps > 0 && refs > 0 && worst >= 2, "the channel's containers, which name the arrays' points, hold their segments",
+	      "%d containers, %d capsules (%d naming the arrays) for %d segments; segment %d is in %d",
+	      ncont, caps, refs, b.nseg, bad, worst);
+	free(hits);
+	free(last);
 	fclose(f);
 	bolt_free(&b);
 }
@@ -871,6 +964,7 @@ main(void)
 	test_reference_segment();
 	test_sections();
 	test_classes();
+	test_containers();
 	test_skeleton_runs();
 	return failures ? 1 : 0;
 }

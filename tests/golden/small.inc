@@ -23,36 +23,8 @@
 #declare Zap_Contact_Frame = 8;
 #declare Zap_Main_Intensity = 1;
 #declare Zap_Branch_Intensity = 1;
+#declare Zap_Seed_W = <0.05,0.05,0.08>;
 
-#declare Zap_Start = array[27] {
-<0,3,0>,
-<0,2.739105833,0>,
-<0.1108257104,2.497433544,0.04392065683>,
-<0.1768073178,2.291093886,0.1401696309>,
-<0.2598978598,2.030343027,0.2889675711>,
-<0.3610703107,1.654015554,0.2139696367>,
-<0.2853611434,1.304073586,0.1248415769>,
-<0.3998791804,1.029678043,0.02565685435>,
-<0.5019805694,0.7267795032,0.1269079644>,
-<0.4489578827,0.3911132595,0.02141471752>,
-<0.500910631,0.08043314627,-0.01402319258>,
-<0.1768073178,2.291093886,0.1401696309>,
-<0.3576936755,2.059899168,0.3439686962>,
-<0.2598978598,2.030343027,0.2889675711>,
-<0.39237834,1.845997613,0.3760249578>,
-<0.5113359007,1.69811674,0.5293666175>,
-<0.2853611434,1.304073586,0.1248415769>,
-<0.2531841794,0.9622157866,0.2510725773>,
-<0.1101375924,0.6890550502,0.2397934387>,
-<-0.0007643487066,0.3802702595,0.2230435244>,
-<0.500910631,0.08043314627,-0.01402319258>,
-<0.39237834,1.845997613,0.3760249578>,
-<0.5934903389,1.742346406,0.458018652>,
-<0.1101375924,0.6890550502,0.2397934387>,
-<-0.1285854739,0.4801471536,0.3031682365>,
-<-0.0007643487066,0.3802702595,0.2230435244>,
-<-0.1185423671,0.1059194084,0.3620223267>
-}
 #declare Zap_End = array[27] {
 <0,2.739105833,0>,
 <0.1108257104,2.497433544,0.04392065683>,
@@ -82,18 +54,47 @@
 <-0.1185423671,0.1059194084,0.3620223267>,
 <-0.1261672492,0,0.3724932052>
 }
+#declare Zap_Start = array[27] {
+<0,3,0>,
+Zap_End[0],
+Zap_End[1],
+Zap_End[2],
+Zap_End[3],
+Zap_End[4],
+Zap_End[5],
+Zap_End[6],
+Zap_End[7],
+Zap_End[8],
+Zap_End[9],
+Zap_End[2],
+Zap_End[11],
+Zap_End[3],
+Zap_End[13],
+Zap_End[14],
+Zap_End[5],
+Zap_End[16],
+Zap_End[17],
+Zap_End[18],
+Zap_End[9],
+Zap_End[13],
+Zap_End[21],
+Zap_End[17],
+Zap_End[23],
+Zap_End[18],
+Zap_End[25]
+}
 #declare Zap_W = array[27] {
-<0.05,0.05,0.08>,
-<0.05,0.05,0.08>,
-<0.05,0.05,0.08>,
-<0.05,0.05,0.08>,
-<0.05,0.05,0.08>,
-<0.05,0.05,0.08>,
-<0.05,0.05,0.08>,
-<0.05,0.05,0.08>,
-<0.05,0.05,0.08>,
-<0.05,0.05,0.08>,
-<0.05,0.05,0.08>,
+Zap_Seed_W,
+Zap_Seed_W,
+Zap_Seed_W,
+Zap_Seed_W,
+Zap_Seed_W,
+Zap_Seed_W,
+Zap_Seed_W,
+Zap_Seed_W,
+Zap_Seed_W,
+Zap_Seed_W,
+Zap_Seed_W,
 <0.02281107903,0.02281107903,0.03649772644>,
 <0.02167052508,0.02167052508,0.03467284012>,
 <0.02326125651,0.02326125651,0.03721801041>,
@@ -472,39 +473,39 @@ scale 1}
 }}
 #declare Zap_Channel = union{
 #local Zap_T_0 = transform{scale<1,0.9991774279,1> rotate<0,0,-180> translate<0,2.869552916,0>}
-#local Zap_E_0 = density{Zap_C_0_4 transform{Zap_T_0}}
+#local Zap_E_0 = density{Zap_C_0_4 transform Zap_T_0}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{<0,3,0>,<0,2.739105833,0>,0.06243060913}sphere{<0,3,0>,0.06243060913}sphere{<0,2.739105833,0>,0.06243060913}
+cylinder{Zap_Start[0],Zap_End[0],0.06243060913}sphere{Zap_Start[0],0.06243060913}sphere{Zap_End[0],0.06243060913}
 Zap_Container()
 interior{media{emission Zap_Channel_Color*<13.80173915,13.80173915,0> Zap_Channel_Media()
 density{function{floor(min(max((y-2.676675224)/0.3857553855,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_E_0 = density{Zap_C_1_4 transform{Zap_T_0}}
+#local Zap_E_0 = density{Zap_C_1_4 transform Zap_T_0}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{<0,3,0>,<0,2.739105833,0>,0.1393666648}sphere{<0,3,0>,0.1393666648}sphere{<0,2.739105833,0>,0.1393666648}
+cylinder{Zap_Start[0],Zap_End[0],0.1393666648}sphere{Zap_Start[0],0.1393666648}sphere{Zap_End[0],0.1393666648}
 Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
 density{function{floor(min(max((y-2.599739168)/0.5396274969,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_T_0 = transform{scale<1,0.9995704874,1> rotate<9.380252692,0,-155.3648289> translate<0.05541285519,2.618269688,0.02196032842>}
-#local Zap_E_0 = density{Zap_C_0_5 transform{Zap_T_0}}
+#local Zap_E_0 = density{Zap_C_0_5 transform Zap_T_0}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{<0,2.739105833,0>,<0.1108257104,2.497433544,0.04392065683>,0.06305491522}sphere{<0,2.739105833,0>,0.06305491522}sphere{<0.1108257104,2.497433544,0.04392065683>,0.06305491522}
+cylinder{Zap_Start[1],Zap_End[1],0.06305491522}sphere{Zap_Start[1],0.06305491522}sphere{Zap_End[1],0.06305491522}
 Zap_Container()
 interior{media{emission Zap_Channel_Color*<13.80173915,13.80173915,0> Zap_Channel_Media()
 density{function{floor(min(max((y-2.435002935)/0.3665335069,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_E_0 = density{Zap_C_1_5 transform{Zap_T_0}}
+#local Zap_E_0 = density{Zap_C_1_5 transform Zap_T_0}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{<0,2.739105833,0>,<0.1108257104,2.497433544,0.04392065683>,0.1407603314}sphere{<0,2.739105833,0>,0.1407603314}sphere{<0.1108257104,2.497433544,0.04392065683>,0.1407603314}
+cylinder{Zap_Start[1],Zap_End[1],0.1407603314}sphere{Zap_Start[1],0.1407603314}sphere{Zap_End[1],0.1407603314}
 Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
 density{function{floor(min(max((y-2.358066879)/0.5204056183,0),0.99999)*1)/128}density_map{
@@ -512,9 +513,9 @@ density{function{floor(min(max((y-2.358066879)/0.5204056183,0),0.99999)*1)/128}d
 #local Zap_T_0 = transform{scale<1,0.9992447817,1> rotate<23.95539381,0,-162.2671887> translate<0.1438165141,2.394263715,0.09204514385>}
 #local Zap_T_1 = transform{scale<0.4562215805,0.4560739172,0.4562215805> rotate<34.7706888,0,-141.9604336> translate<0.2672504966,2.175496527,0.2420691635>}
 #local Zap_T_2 = transform{scale<0.4334105015,0.4335358374,0.4334105015> rotate<9.065479388,0,-122.7242833> translate<0.4673953308,1.989406282,0.3647745371>}
-#local Zap_E_0 = density{Zap_C_0_3 transform{Zap_T_0}}
-#local Zap_E_1 = density{Zap_C_0_25 transform{Zap_T_1}}
-#local Zap_E_2 = density{Zap_C_0_20 transform{Zap_T_2}}
+#local Zap_E_0 = density{Zap_C_0_3 transform Zap_T_0}
+#local Zap_E_1 = density{Zap_C_0_25 transform Zap_T_1}
+#local Zap_E_2 = density{Zap_C_0_20 transform Zap_T_2}
 #local Zap_Slab_0 = density{average density_map{
 [2.191917355 Zap_E_1][2.307281426 Zap_E_2][1 rgb 0]}}
 #local Zap_Slab_1 = density{average density_map{
@@ -522,16 +523,16 @@ density{function{floor(min(max((y-2.358066879)/0.5204056183,0),0.99999)*1)/128}d
 #local Zap_Slab_2 = density{average density_map{
 [1 Zap_E_0][4.499198781 rgb 0]}}
 merge{
-cylinder{<0.1108257104,2.497433544,0.04392065683>,<0.1768073178,2.291093886,0.1401696309>,0.06243060913}sphere{<0.1108257104,2.497433544,0.04392065683>,0.06243060913}sphere{<0.1768073178,2.291093886,0.1401696309>,0.06243060913}
-cylinder{<0.1768073178,2.291093886,0.1401696309>,<0.3576936755,2.059899168,0.3439686962>,0.02848219117}sphere{<0.1768073178,2.291093886,0.1401696309>,0.02848219117}sphere{<0.3576936755,2.059899168,0.3439686962>,0.02848219117}
-cylinder{<0.3576936755,2.059899168,0.3439686962>,<0.5770969861,1.918913397,0.385580378>,0.02705808161}sphere{<0.5770969861,1.918913397,0.385580378>,0.02705808161}
+cylinder{Zap_Start[2],Zap_End[2],0.06243060913}sphere{Zap_Start[2],0.06243060913}sphere{Zap_End[2],0.06243060913}
+cylinder{Zap_Start[11],Zap_End[11],0.02848219117}sphere{Zap_Start[11],0.02848219117}sphere{Zap_End[11],0.02848219117}
+cylinder{Zap_Start[12],Zap_End[12],0.02705808161}sphere{Zap_End[12],0.02705808161}
 Zap_Container()
 interior{media{emission Zap_Channel_Color*<75.8985071,75.8985071,0> Zap_Channel_Media()
 density{function{floor(min(max((y-1.891855315)/0.668008838,0),0.99999)*3)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2]}}}}}
-#local Zap_E_0 = density{Zap_C_1_3 transform{Zap_T_0}}
-#local Zap_E_1 = density{Zap_C_1_25 transform{Zap_T_1}}
-#local Zap_E_2 = density{Zap_C_1_20 transform{Zap_T_2}}
+#local Zap_E_0 = density{Zap_C_1_3 transform Zap_T_0}
+#local Zap_E_1 = density{Zap_C_1_25 transform Zap_T_1}
+#local Zap_E_2 = density{Zap_C_1_20 transform Zap_T_2}
 #local Zap_Slab_0 = density{average density_map{
 [2.191917355 Zap_E_1][2.307281426 Zap_E_2][1 rgb 0]}}
 #local Zap_Slab_1 = density{average density_map{
@@ -539,9 +540,9 @@ density{function{floor(min(max((y-1.891855315)/0.668008838,0),0.99999)*3)/128}de
 #local Zap_Slab_2 = density{average density_map{
 [1 Zap_E_0][4.499198781 rgb 0]}}
 merge{
-cylinder{<0.1108257104,2.497433544,0.04392065683>,<0.1768073178,2.291093886,0.1401696309>,0.1393666648}sphere{<0.1108257104,2.497433544,0.04392065683>,0.1393666648}sphere{<0.1768073178,2.291093886,0.1401696309>,0.1393666648}
-cylinder{<0.1768073178,2.291093886,0.1401696309>,<0.3576936755,2.059899168,0.3439686962>,0.06358208009}sphere{<0.1768073178,2.291093886,0.1401696309>,0.06358208009}sphere{<0.3576936755,2.059899168,0.3439686962>,0.06358208009}
-cylinder{<0.3576936755,2.059899168,0.3439686962>,<0.5770969861,1.918913397,0.385580378>,0.06040297608}sphere{<0.5770969861,1.918913397,0.385580378>,0.06040297608}
+cylinder{Zap_Start[2],Zap_End[2],0.1393666648}sphere{Zap_Start[2],0.1393666648}sphere{Zap_End[2],0.1393666648}
+cylinder{Zap_Start[11],Zap_End[11],0.06358208009}sphere{Zap_Start[11],0.06358208009}sphere{Zap_End[11],0.06358208009}
+cylinder{Zap_Start[12],Zap_End[12],0.06040297608}sphere{Zap_End[12],0.06040297608}
 Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,34.84602573> Zap_Channel_Media()
 density{function{floor(min(max((y-1.858510421)/0.7782897882,0),0.99999)*3)/128}density_map{
@@ -552,12 +553,12 @@ density{function{floor(min(max((y-1.858510421)/0.7782897882,0),0.99999)*3)/128}d
 #local Zap_T_3 = transform{scale<0.41986568,0.4199390821,0.41986568> rotate<37.09529262,0,-124.6326587> translate<0.5817462957,1.649484605,0.594073785>}
 #local Zap_T_4 = transform{scale<0.4652251302,0.4653759305,0.4652251302> rotate<19.92057383,0,-117.2661469> translate<0.4929343394,1.794172009,0.4170218049>}
 #local Zap_T_5 = transform{scale<0.4419638737,0.4421447382,0.4419638737> rotate<44.05056043,0,-91.65072124> translate<0.6720881615,1.740081335,0.5340854073>}
-#local Zap_E_0 = density{Zap_C_0_6 transform{Zap_T_0}}
-#local Zap_E_1 = density{Zap_C_0_16 transform{Zap_T_1}}
-#local Zap_E_2 = density{Zap_C_0_18 transform{Zap_T_2}}
-#local Zap_E_3 = density{Zap_C_0_14 transform{Zap_T_3}}
-#local Zap_E_4 = density{Zap_C_0_15 transform{Zap_T_4}}
-#local Zap_E_5 = density{Zap_C_0_13 transform{Zap_T_5}}
+#local Zap_E_0 = density{Zap_C_0_6 transform Zap_T_0}
+#local Zap_E_1 = density{Zap_C_0_16 transform Zap_T_1}
+#local Zap_E_2 = density{Zap_C_0_18 transform Zap_T_2}
+#local Zap_E_3 = density{Zap_C_0_14 transform Zap_T_3}
+#local Zap_E_4 = density{Zap_C_0_15 transform Zap_T_4}
+#local Zap_E_5 = density{Zap_C_0_13 transform Zap_T_5}
 #local Zap_Slab_0 = density{average density_map{
 [2.262628372 Zap_E_2][2.381714076 Zap_E_3][7.561622279 rgb 0]}}
 #local Zap_Slab_1 = density{average density_map{
@@ -571,22 +572,22 @@ density{function{floor(min(max((y-1.858510421)/0.7782897882,0),0.99999)*3)/128}d
 #local Zap_Slab_5 = density{average density_map{
 [1 Zap_E_0][11.20596473 rgb 0]}}
 merge{
-cylinder{<0.1768073178,2.291093886,0.1401696309>,<0.2598978598,2.030343027,0.2889675711>,0.06305491522}sphere{<0.1768073178,2.291093886,0.1401696309>,0.06305491522}sphere{<0.2598978598,2.030343027,0.2889675711>,0.06305491522}
-cylinder{<0.2598978598,2.030343027,0.2889675711>,<0.39237834,1.845997613,0.3760249578>,0.02933473114}sphere{<0.2598978598,2.030343027,0.2889675711>,0.02933473114}sphere{<0.39237834,1.845997613,0.3760249578>,0.02933473114}
-cylinder{<0.39237834,1.845997613,0.3760249578>,<0.5113359007,1.69811674,0.5293666175>,0.02786799459}sphere{<0.5113359007,1.69811674,0.5293666175>,0.02786799459}
-cylinder{<0.5113359007,1.69811674,0.5293666175>,<0.6521566906,1.60085247,0.6587809525>,0.02647459486}sphere{<0.6521566906,1.60085247,0.6587809525>,0.02647459486}
-cylinder{<0.39237834,1.845997613,0.3760249578>,<0.5934903389,1.742346406,0.458018652>,0.02933473114}sphere{<0.39237834,1.845997613,0.3760249578>,0.02933473114}sphere{<0.5934903389,1.742346406,0.458018652>,0.02933473114}
-cylinder{<0.5934903389,1.742346406,0.458018652>,<0.750685984,1.737816264,0.6101521627>,0.02786799459}sphere{<0.750685984,1.737816264,0.6101521627>,0.02786799459}
+cylinder{Zap_Start[3],Zap_End[3],0.06305491522}sphere{Zap_Start[3],0.06305491522}sphere{Zap_End[3],0.06305491522}
+cylinder{Zap_Start[13],Zap_End[13],0.02933473114}sphere{Zap_Start[13],0.02933473114}sphere{Zap_End[13],0.02933473114}
+cylinder{Zap_Start[14],Zap_End[14],0.02786799459}sphere{Zap_End[14],0.02786799459}
+cylinder{Zap_Start[15],Zap_End[15],0.02647459486}sphere{Zap_End[15],0.02647459486}
+cylinder{Zap_Start[21],Zap_End[21],0.02933473114}sphere{Zap_Start[21],0.02933473114}sphere{Zap_End[21],0.02933473114}
+cylinder{Zap_Start[22],Zap_End[22],0.02786799459}sphere{Zap_End[22],0.02786799459}
 Zap_Container()
 interior{media{emission Zap_Channel_Color*<168.4635412,168.4635412,0> Zap_Channel_Media()
 density{function{floor(min(max((y-1.57464)/0.7788844954,0),0.99999)*6)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5]}}}}}
-#local Zap_E_0 = density{Zap_C_1_6 transform{Zap_T_0}}
-#local Zap_E_1 = density{Zap_C_1_16 transform{Zap_T_1}}
-#local Zap_E_2 = density{Zap_C_1_18 transform{Zap_T_2}}
-#local Zap_E_3 = density{Zap_C_1_14 transform{Zap_T_3}}
-#local Zap_E_4 = density{Zap_C_1_15 transform{Zap_T_4}}
-#local Zap_E_5 = density{Zap_C_1_13 transform{Zap_T_5}}
+#local Zap_E_0 = density{Zap_C_1_6 transform Zap_T_0}
+#local Zap_E_1 = density{Zap_C_1_16 transform Zap_T_1}
+#local Zap_E_2 = density{Zap_C_1_18 transform Zap_T_2}
+#local Zap_E_3 = density{Zap_C_1_14 transform Zap_T_3}
+#local Zap_E_4 = density{Zap_C_1_15 transform Zap_T_4}
+#local Zap_E_5 = density{Zap_C_1_13 transform Zap_T_5}
 #local Zap_Slab_0 = density{average density_map{
 [2.262628372 Zap_E_2][2.381714076 Zap_E_3][2.149496953 Zap_E_4][2.262628372 Zap_E_5][3.149496953 rgb 0]}}
 #local Zap_Slab_1 = density{average density_map{
@@ -600,31 +601,31 @@ density{function{floor(min(max((y-1.57464)/0.7788844954,0),0.99999)*6)/128}densi
 #local Zap_Slab_5 = density{average density_map{
 [1 Zap_E_0][11.20596473 rgb 0]}}
 merge{
-cylinder{<0.1768073178,2.291093886,0.1401696309>,<0.2598978598,2.030343027,0.2889675711>,0.1407603314}sphere{<0.1768073178,2.291093886,0.1401696309>,0.1407603314}sphere{<0.2598978598,2.030343027,0.2889675711>,0.1407603314}
-cylinder{<0.2598978598,2.030343027,0.2889675711>,<0.39237834,1.845997613,0.3760249578>,0.06548524352}sphere{<0.2598978598,2.030343027,0.2889675711>,0.06548524352}sphere{<0.39237834,1.845997613,0.3760249578>,0.06548524352}
-cylinder{<0.39237834,1.845997613,0.3760249578>,<0.5113359007,1.69811674,0.5293666175>,0.06221098134}sphere{<0.5113359007,1.69811674,0.5293666175>,0.06221098134}
-cylinder{<0.5113359007,1.69811674,0.5293666175>,<0.6521566906,1.60085247,0.6587809525>,0.05910043228}sphere{<0.6521566906,1.60085247,0.6587809525>,0.05910043228}
-cylinder{<0.39237834,1.845997613,0.3760249578>,<0.5934903389,1.742346406,0.458018652>,0.06548524352}sphere{<0.39237834,1.845997613,0.3760249578>,0.06548524352}sphere{<0.5934903389,1.742346406,0.458018652>,0.06548524352}
-cylinder{<0.5934903389,1.742346406,0.458018652>,<0.750685984,1.737816264,0.6101521627>,0.06221098134}sphere{<0.750685984,1.737816264,0.6101521627>,0.06221098134}
+cylinder{Zap_Start[3],Zap_End[3],0.1407603314}sphere{Zap_Start[3],0.1407603314}sphere{Zap_End[3],0.1407603314}
+cylinder{Zap_Start[13],Zap_End[13],0.06548524352}sphere{Zap_Start[13],0.06548524352}sphere{Zap_End[13],0.06548524352}
+cylinder{Zap_Start[14],Zap_End[14],0.06221098134}sphere{Zap_End[14],0.06221098134}
+cylinder{Zap_Start[15],Zap_End[15],0.05910043228}sphere{Zap_End[15],0.05910043228}
+cylinder{Zap_Start[21],Zap_End[21],0.06548524352}sphere{Zap_Start[21],0.06548524352}sphere{Zap_End[21],0.06548524352}
+cylinder{Zap_Start[22],Zap_End[22],0.06221098134}sphere{Zap_End[22],0.06221098134}
 Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,77.34387824> Zap_Channel_Media()
 density{function{floor(min(max((y-1.54233719)/0.8881233604,0),0.99999)*6)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5]}}}}}
 #local Zap_T_0 = transform{scale<1,0.9990183276,1> rotate<-10.8936888,0,-164.9523087> translate<0.3104840852,1.84217929,0.2514686039>}
-#local Zap_E_0 = density{Zap_C_0_12 transform{Zap_T_0}}
+#local Zap_E_0 = density{Zap_C_0_12 transform Zap_T_0}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{<0.2598978598,2.030343027,0.2889675711>,<0.3610703107,1.654015554,0.2139696367>,0.06243060913}sphere{<0.2598978598,2.030343027,0.2889675711>,0.06243060913}sphere{<0.3610703107,1.654015554,0.2139696367>,0.06243060913}
+cylinder{Zap_Start[4],Zap_End[4],0.06243060913}sphere{Zap_Start[4],0.06243060913}sphere{Zap_End[4],0.06243060913}
 Zap_Container()
 interior{media{emission Zap_Channel_Color*<13.80173915,13.80173915,0> Zap_Channel_Media()
 density{function{floor(min(max((y-1.591584944)/0.5011886918,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_E_0 = density{Zap_C_1_12 transform{Zap_T_0}}
+#local Zap_E_0 = density{Zap_C_1_12 transform Zap_T_0}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{<0.2598978598,2.030343027,0.2889675711>,<0.3610703107,1.654015554,0.2139696367>,0.1393666648}sphere{<0.2598978598,2.030343027,0.2889675711>,0.1393666648}sphere{<0.3610703107,1.654015554,0.2139696367>,0.1393666648}
+cylinder{Zap_Start[4],Zap_End[4],0.1393666648}sphere{Zap_Start[4],0.1393666648}sphere{Zap_End[4],0.1393666648}
 Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
 density{function{floor(min(max((y-1.514648889)/0.6550608031,0),0.99999)*1)/128}density_map{
@@ -638,15 +639,15 @@ density{function{floor(min(max((y-1.514648889)/0.6550608031,0),0.99999)*1)/128}d
 #local Zap_T_6 = transform{scale<0.5332358097,0.5330647512,0.5332358097> rotate<-2.026921941,0,105.9650043> translate<-0.3202345674,0.4253193203,0.2961134354>}
 #local Zap_T_7 = transform{scale<0.5332358097,0.533108211,0.5332358097> rotate<24.96159632,0,156.7662937> translate<-0.05965335791,0.2430948339,0.2925329255>}
 #local Zap_T_8 = transform{scale<0.5065740193,0.5060848917,0.5065740193> rotate<5.631268754,0,175.8825182> translate<-0.1223548081,0.05295970418,0.3672577659>}
-#local Zap_E_0 = density{Zap_C_0_11 transform{Zap_T_0}}
-#local Zap_E_1 = density{Zap_C_0_23 transform{Zap_T_1}}
-#local Zap_E_2 = density{Zap_C_0_17 transform{Zap_T_2}}
-#local Zap_E_3 = density{Zap_C_0_21 transform{Zap_T_3}}
-#local Zap_E_4 = density{Zap_C_0_18 transform{Zap_T_4}}
-#local Zap_E_5 = density{Zap_C_0_19 transform{Zap_T_5}}
-#local Zap_E_6 = density{Zap_C_0_24 transform{Zap_T_6}}
-#local Zap_E_7 = density{Zap_C_0_22 transform{Zap_T_7}}
-#local Zap_E_8 = density{Zap_C_0_1 transform{Zap_T_8}}
+#local Zap_E_0 = density{Zap_C_0_11 transform Zap_T_0}
+#local Zap_E_1 = density{Zap_C_0_23 transform Zap_T_1}
+#local Zap_E_2 = density{Zap_C_0_17 transform Zap_T_2}
+#local Zap_E_3 = density{Zap_C_0_21 transform Zap_T_3}
+#local Zap_E_4 = density{Zap_C_0_18 transform Zap_T_4}
+#local Zap_E_5 = density{Zap_C_0_19 transform Zap_T_5}
+#local Zap_E_6 = density{Zap_C_0_24 transform Zap_T_6}
+#local Zap_E_7 = density{Zap_C_0_22 transform Zap_T_7}
+#local Zap_E_8 = density{Zap_C_0_1 transform Zap_T_8}
 #local Zap_Slab_0 = density{average density_map{
 [1.974045178 Zap_E_4][1.875342919 Zap_E_7][1.974045178 Zap_E_8][10.00633437 rgb 0]}}
 #local Zap_Slab_1 = density{average density_map{
@@ -666,29 +667,29 @@ density{function{floor(min(max((y-1.514648889)/0.6550608031,0),0.99999)*1)/128}d
 #local Zap_Slab_8 = density{average density_map{
 [1 Zap_E_0][14.82976764 rgb 0]}}
 merge{
-cylinder{<0.3610703107,1.654015554,0.2139696367>,<0.2853611434,1.304073586,0.1248415769>,0.06305491522}sphere{<0.3610703107,1.654015554,0.2139696367>,0.06305491522}sphere{<0.2853611434,1.304073586,0.1248415769>,0.06305491522}
-cylinder{<0.2853611434,1.304073586,0.1248415769>,<0.2531841794,0.9622157866,0.2510725773>,0.03725555543}sphere{<0.2853611434,1.304073586,0.1248415769>,0.03725555543}sphere{<0.2531841794,0.9622157866,0.2510725773>,0.03725555543}
-cylinder{<0.2531841794,0.9622157866,0.2510725773>,<0.1101375924,0.6890550502,0.2397934387>,0.03539277766}sphere{<0.1101375924,0.6890550502,0.2397934387>,0.03539277766}
-cylinder{<0.1101375924,0.6890550502,0.2397934387>,<-0.0007643487066,0.3802702595,0.2230435244>,0.03362313878}sphere{<-0.0007643487066,0.3802702595,0.2230435244>,0.03362313878}
-cylinder{<-0.0007643487066,0.3802702595,0.2230435244>,<-0.06115104956,0.1074552119,0.2319199704>,0.03194198184}sphere{<-0.06115104956,0.1074552119,0.2319199704>,0.03194198184}
-cylinder{<0.1101375924,0.6890550502,0.2397934387>,<-0.1285854739,0.4801471536,0.3031682365>,0.03539277766}sphere{<0.1101375924,0.6890550502,0.2397934387>,0.03539277766}sphere{<-0.1285854739,0.4801471536,0.3031682365>,0.03539277766}
-cylinder{<-0.1285854739,0.4801471536,0.3031682365>,<-0.511883661,0.3704914869,0.2890586343>,0.03362313878}sphere{<-0.511883661,0.3704914869,0.2890586343>,0.03362313878}
-cylinder{<-0.0007643487066,0.3802702595,0.2230435244>,<-0.1185423671,0.1059194084,0.3620223267>,0.03362313878}sphere{<-0.0007643487066,0.3802702595,0.2230435244>,0.03362313878}sphere{<-0.1185423671,0.1059194084,0.3620223267>,0.03362313878}
-cylinder{<-0.1185423671,0.1059194084,0.3620223267>,<-0.1261672492,0,0.3724932052>,0.03194198184}sphere{<-0.1261672492,0,0.3724932052>,0.03194198184}
+cylinder{Zap_Start[5],Zap_End[5],0.06305491522}sphere{Zap_Start[5],0.06305491522}sphere{Zap_End[5],0.06305491522}
+cylinder{Zap_Start[16],Zap_End[16],0.03725555543}sphere{Zap_Start[16],0.03725555543}sphere{Zap_End[16],0.03725555543}
+cylinder{Zap_Start[17],Zap_End[17],0.03539277766}sphere{Zap_End[17],0.03539277766}
+cylinder{Zap_Start[18],Zap_End[18],0.03362313878}sphere{Zap_End[18],0.03362313878}
+cylinder{Zap_Start[19],Zap_End[19],0.03194198184}sphere{Zap_End[19],0.03194198184}
+cylinder{Zap_Start[23],Zap_End[23],0.03539277766}sphere{Zap_Start[23],0.03539277766}sphere{Zap_End[23],0.03539277766}
+cylinder{Zap_Start[24],Zap_End[24],0.03362313878}sphere{Zap_End[24],0.03362313878}
+cylinder{Zap_Start[25],Zap_End[25],0.03362313878}sphere{Zap_Start[25],0.03362313878}sphere{Zap_End[25],0.03362313878}
+cylinder{Zap_Start[26],Zap_End[26],0.03194198184}sphere{Zap_End[26],0.03194198184}
 Zap_Container()
 interior{media{emission Zap_Channel_Color*<218.4783238,218.4783238,0> Zap_Channel_Media()
 density{function{floor(min(max((y--0.03162572459)/1.748071887,0),0.99999)*9)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5][0.046875 Zap_Slab_6][0.0546875 Zap_Slab_7]
 [0.0625 Zap_Slab_8]}}}}}
-#local Zap_E_0 = density{Zap_C_1_11 transform{Zap_T_0}}
-#local Zap_E_1 = density{Zap_C_1_23 transform{Zap_T_1}}
-#local Zap_E_2 = density{Zap_C_1_17 transform{Zap_T_2}}
-#local Zap_E_3 = density{Zap_C_1_21 transform{Zap_T_3}}
-#local Zap_E_4 = density{Zap_C_1_18 transform{Zap_T_4}}
-#local Zap_E_5 = density{Zap_C_1_19 transform{Zap_T_5}}
-#local Zap_E_6 = density{Zap_C_1_24 transform{Zap_T_6}}
-#local Zap_E_7 = density{Zap_C_1_22 transform{Zap_T_7}}
-#local Zap_E_8 = density{Zap_C_1_1 transform{Zap_T_8}}
+#local Zap_E_0 = density{Zap_C_1_11 transform Zap_T_0}
+#local Zap_E_1 = density{Zap_C_1_23 transform Zap_T_1}
+#local Zap_E_2 = density{Zap_C_1_17 transform Zap_T_2}
+#local Zap_E_3 = density{Zap_C_1_21 transform Zap_T_3}
+#local Zap_E_4 = density{Zap_C_1_18 transform Zap_T_4}
+#local Zap_E_5 = density{Zap_C_1_19 transform Zap_T_5}
+#local Zap_E_6 = density{Zap_C_1_24 transform Zap_T_6}
+#local Zap_E_7 = density{Zap_C_1_22 transform Zap_T_7}
+#local Zap_E_8 = density{Zap_C_1_1 transform Zap_T_8}
 #local Zap_Slab_0 = density{average density_map{
 [1.974045178 Zap_E_4][1.875342919 Zap_E_7][1.974045178 Zap_E_8][10.00633437 rgb 0]}}
 #local Zap_Slab_1 = density{average density_map{
@@ -708,73 +709,73 @@ density{function{floor(min(max((y--0.03162572459)/1.748071887,0),0.99999)*9)/128
 #local Zap_Slab_8 = density{average density_map{
 [1 Zap_E_0][14.82976764 rgb 0]}}
 merge{
-cylinder{<0.3610703107,1.654015554,0.2139696367>,<0.2853611434,1.304073586,0.1248415769>,0.1407603314}sphere{<0.3610703107,1.654015554,0.2139696367>,0.1407603314}sphere{<0.2853611434,1.304073586,0.1248415769>,0.1407603314}
-cylinder{<0.2853611434,1.304073586,0.1248415769>,<0.2531841794,0.9622157866,0.2510725773>,0.08316725686}sphere{<0.2853611434,1.304073586,0.1248415769>,0.08316725686}sphere{<0.2531841794,0.9622157866,0.2510725773>,0.08316725686}
-cylinder{<0.2531841794,0.9622157866,0.2510725773>,<0.1101375924,0.6890550502,0.2397934387>,0.07900889402}sphere{<0.1101375924,0.6890550502,0.2397934387>,0.07900889402}
-cylinder{<0.1101375924,0.6890550502,0.2397934387>,<-0.0007643487066,0.3802702595,0.2230435244>,0.07505844932}sphere{<-0.0007643487066,0.3802702595,0.2230435244>,0.07505844932}
-cylinder{<-0.0007643487066,0.3802702595,0.2230435244>,<-0.06115104956,0.1074552119,0.2319199704>,0.07130552685}sphere{<-0.06115104956,0.1074552119,0.2319199704>,0.07130552685}
-cylinder{<0.1101375924,0.6890550502,0.2397934387>,<-0.1285854739,0.4801471536,0.3031682365>,0.07900889402}sphere{<0.1101375924,0.6890550502,0.2397934387>,0.07900889402}sphere{<-0.1285854739,0.4801471536,0.3031682365>,0.07900889402}
-cylinder{<-0.1285854739,0.4801471536,0.3031682365>,<-0.511883661,0.3704914869,0.2890586343>,0.07505844932}sphere{<-0.511883661,0.3704914869,0.2890586343>,0.07505844932}
-cylinder{<-0.0007643487066,0.3802702595,0.2230435244>,<-0.1185423671,0.1059194084,0.3620223267>,0.07505844932}sphere{<-0.0007643487066,0.3802702595,0.2230435244>,0.07505844932}sphere{<-0.1185423671,0.1059194084,0.3620223267>,0.07505844932}
-cylinder{<-0.1185423671,0.1059194084,0.3620223267>,<-0.1261672492,0,0.3724932052>,0.07130552685}sphere{<-0.1261672492,0,0.3724932052>,0.07130552685}
+cylinder{Zap_Start[5],Zap_End[5],0.1407603314}sphere{Zap_Start[5],0.1407603314}sphere{Zap_End[5],0.1407603314}
+cylinder{Zap_Start[16],Zap_End[16],0.08316725686}sphere{Zap_Start[16],0.08316725686}sphere{Zap_End[16],0.08316725686}
+cylinder{Zap_Start[17],Zap_End[17],0.07900889402}sphere{Zap_End[17],0.07900889402}
+cylinder{Zap_Start[18],Zap_End[18],0.07505844932}sphere{Zap_End[18],0.07505844932}
+cylinder{Zap_Start[19],Zap_End[19],0.07130552685}sphere{Zap_End[19],0.07130552685}
+cylinder{Zap_Start[23],Zap_End[23],0.07900889402}sphere{Zap_Start[23],0.07900889402}sphere{Zap_End[23],0.07900889402}
+cylinder{Zap_Start[24],Zap_End[24],0.07505844932}sphere{Zap_End[24],0.07505844932}
+cylinder{Zap_Start[25],Zap_End[25],0.07505844932}sphere{Zap_Start[25],0.07505844932}sphere{Zap_End[25],0.07505844932}
+cylinder{Zap_Start[26],Zap_End[26],0.07130552685}sphere{Zap_End[26],0.07130552685}
 Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,100.3063378> Zap_Channel_Media()
 density{function{floor(min(max((y--0.07059953154)/1.86398175,0),0.99999)*9)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5][0.046875 Zap_Slab_6][0.0546875 Zap_Slab_7]
 [0.0625 Zap_Slab_8]}}}}}
 #local Zap_T_0 = transform{scale<1,1.000853708,1> rotate<-18.44769632,0,-157.3469505> translate<0.3426201619,1.166875814,0.07524921563>}
-#local Zap_E_0 = density{Zap_C_0_7 transform{Zap_T_0}}
+#local Zap_E_0 = density{Zap_C_0_7 transform Zap_T_0}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{<0.2853611434,1.304073586,0.1248415769>,<0.3998791804,1.029678043,0.02565685435>,0.06243060913}sphere{<0.2853611434,1.304073586,0.1248415769>,0.06243060913}sphere{<0.3998791804,1.029678043,0.02565685435>,0.06243060913}
+cylinder{Zap_Start[6],Zap_End[6],0.06243060913}sphere{Zap_Start[6],0.06243060913}sphere{Zap_End[6],0.06243060913}
 Zap_Container()
 interior{media{emission Zap_Channel_Color*<13.80173915,13.80173915,0> Zap_Channel_Media()
 density{function{floor(min(max((y-0.9672474335)/0.3992567619,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_E_0 = density{Zap_C_1_7 transform{Zap_T_0}}
+#local Zap_E_0 = density{Zap_C_1_7 transform Zap_T_0}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{<0.2853611434,1.304073586,0.1248415769>,<0.3998791804,1.029678043,0.02565685435>,0.1393666648}sphere{<0.2853611434,1.304073586,0.1248415769>,0.1393666648}sphere{<0.3998791804,1.029678043,0.02565685435>,0.1393666648}
+cylinder{Zap_Start[6],Zap_End[6],0.1393666648}sphere{Zap_Start[6],0.1393666648}sphere{Zap_End[6],0.1393666648}
 Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
 density{function{floor(min(max((y-0.8903113778)/0.5531288732,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_T_0 = transform{scale<1,1.00032836,1> rotate<17.57623459,0,-161.3720081> translate<0.4509298749,0.8782287729,0.07628240939>}
-#local Zap_E_0 = density{Zap_C_0_9 transform{Zap_T_0}}
+#local Zap_E_0 = density{Zap_C_0_9 transform Zap_T_0}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{<0.3998791804,1.029678043,0.02565685435>,<0.5019805694,0.7267795032,0.1269079644>,0.06305491522}sphere{<0.3998791804,1.029678043,0.02565685435>,0.06305491522}sphere{<0.5019805694,0.7267795032,0.1269079644>,0.06305491522}
+cylinder{Zap_Start[7],Zap_End[7],0.06305491522}sphere{Zap_Start[7],0.06305491522}sphere{Zap_End[7],0.06305491522}
 Zap_Container()
 interior{media{emission Zap_Channel_Color*<13.80173915,13.80173915,0> Zap_Channel_Media()
 density{function{floor(min(max((y-0.664348894)/0.4277597577,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_E_0 = density{Zap_C_1_9 transform{Zap_T_0}}
+#local Zap_E_0 = density{Zap_C_1_9 transform Zap_T_0}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{<0.3998791804,1.029678043,0.02565685435>,<0.5019805694,0.7267795032,0.1269079644>,0.1407603314}sphere{<0.3998791804,1.029678043,0.02565685435>,0.1407603314}sphere{<0.5019805694,0.7267795032,0.1269079644>,0.1407603314}
+cylinder{Zap_Start[7],Zap_End[7],0.1407603314}sphere{Zap_Start[7],0.1407603314}sphere{Zap_End[7],0.1407603314}
 Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
 density{function{floor(min(max((y-0.5874128384)/0.581631869,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_T_0 = transform{scale<1,0.9998133712,1> rotate<-17.24596695,0,171.023584> translate<0.4754692261,0.5589463813,0.07416134097>}
-#local Zap_E_0 = density{Zap_C_0_10 transform{Zap_T_0}}
+#local Zap_E_0 = density{Zap_C_0_10 transform Zap_T_0}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{<0.5019805694,0.7267795032,0.1269079644>,<0.4489578827,0.3911132595,0.02141471752>,0.06243060913}sphere{<0.5019805694,0.7267795032,0.1269079644>,0.06243060913}sphere{<0.4489578827,0.3911132595,0.02141471752>,0.06243060913}
+cylinder{Zap_Start[8],Zap_End[8],0.06243060913}sphere{Zap_Start[8],0.06243060913}sphere{Zap_End[8],0.06243060913}
 Zap_Container()
 interior{media{emission Zap_Channel_Color*<13.80173915,13.80173915,0> Zap_Channel_Media()
 density{function{floor(min(max((y-0.3286826504)/0.4605274619,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_E_0 = density{Zap_C_1_10 transform{Zap_T_0}}
+#local Zap_E_0 = density{Zap_C_1_10 transform Zap_T_0}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{<0.5019805694,0.7267795032,0.1269079644>,<0.4489578827,0.3911132595,0.02141471752>,0.1393666648}sphere{<0.5019805694,0.7267795032,0.1269079644>,0.1393666648}sphere{<0.4489578827,0.3911132595,0.02141471752>,0.1393666648}
+cylinder{Zap_Start[8],Zap_End[8],0.1393666648}sphere{Zap_Start[8],0.1393666648}sphere{Zap_End[8],0.1393666648}
 Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
 density{function{floor(min(max((y-0.2517465947)/0.6143995732,0),0.99999)*1)/128}density_map{
@@ -782,9 +783,9 @@ density{function{floor(min(max((y-0.2517465947)/0.6143995732,0),0.99999)*1)/128}
 #local Zap_T_0 = transform{scale<1,1.000098393,1> rotate<-6.418981612,0,-170.5066867> translate<0.4749342569,0.2357732029,0.003695762471>}
 #local Zap_T_1 = transform{scale<1,1.000755337,1> rotate<-13.89332834,0,164.7838044> translate<0.489971822,0.04021657314,-0.02433222933>}
 #local Zap_T_2 = transform{scale<0.5141187237,0.5142954858,0.5141187237> rotate<9.061411261,0,-135.1391156> translate<0.5409323831,0.04021657314,-0.00497454926>}
-#local Zap_E_0 = density{Zap_C_0_8 transform{Zap_T_0}}
-#local Zap_E_1 = density{Zap_C_0_0 transform{Zap_T_1}}
-#local Zap_E_2 = density{Zap_C_0_2 transform{Zap_T_2}}
+#local Zap_E_0 = density{Zap_C_0_8 transform Zap_T_0}
+#local Zap_E_1 = density{Zap_C_0_0 transform Zap_T_1}
+#local Zap_E_2 = density{Zap_C_0_2 transform Zap_T_2}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][1 Zap_E_1][1.945076018 Zap_E_2][0 rgb 0]}}
 #local Zap_Slab_1 = density{average density_map{
@@ -792,16 +793,16 @@ density{function{floor(min(max((y-0.2517465947)/0.6143995732,0),0.99999)*1)/128}
 #local Zap_Slab_2 = density{average density_map{
 [1 Zap_E_0][2.945076018 rgb 0]}}
 merge{
-cylinder{<0.4489578827,0.3911132595,0.02141471752>,<0.500910631,0.08043314627,-0.01402319258>,0.06305491522}sphere{<0.4489578827,0.3911132595,0.02141471752>,0.06305491522}sphere{<0.500910631,0.08043314627,-0.01402319258>,0.06305491522}
-cylinder{<0.500910631,0.08043314627,-0.01402319258>,<0.4790330129,0,-0.03464126608>,0.06305491522}sphere{<0.4790330129,0,-0.03464126608>,0.06305491522}
-cylinder{<0.500910631,0.08043314627,-0.01402319258>,<0.5809541352,0,0.00407409406>,0.03241771254}sphere{<0.500910631,0.08043314627,-0.01402319258>,0.03241771254}sphere{<0.5809541352,0,0.00407409406>,0.03241771254}
+cylinder{Zap_Start[9],Zap_End[9],0.06305491522}sphere{Zap_Start[9],0.06305491522}sphere{Zap_End[9],0.06305491522}
+cylinder{Zap_Start[10],Zap_End[10],0.06305491522}sphere{Zap_End[10],0.06305491522}
+cylinder{Zap_Start[20],Zap_End[20],0.03241771254}sphere{Zap_Start[20],0.03241771254}sphere{Zap_End[20],0.03241771254}
 Zap_Container()
 interior{media{emission Zap_Channel_Color*<54.44891012,54.44891012,0> Zap_Channel_Media()
 density{function{floor(min(max((y--0.06243060913)/0.5159744778,0),0.99999)*3)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2]}}}}}
-#local Zap_E_0 = density{Zap_C_1_8 transform{Zap_T_0}}
-#local Zap_E_1 = density{Zap_C_1_0 transform{Zap_T_1}}
-#local Zap_E_2 = density{Zap_C_1_2 transform{Zap_T_2}}
+#local Zap_E_0 = density{Zap_C_1_8 transform Zap_T_0}
+#local Zap_E_1 = density{Zap_C_1_0 transform Zap_T_1}
+#local Zap_E_2 = density{Zap_C_1_2 transform Zap_T_2}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][1 Zap_E_1][1.945076018 Zap_E_2][0 rgb 0]}}
 #local Zap_Slab_1 = density{average density_map{
@@ -809,9 +810,9 @@ density{function{floor(min(max((y--0.06243060913)/0.5159744778,0),0.99999)*3)/12
 #local Zap_Slab_2 = density{average density_map{
 [1 Zap_E_0][2.945076018 rgb 0]}}
 merge{
-cylinder{<0.4489578827,0.3911132595,0.02141471752>,<0.500910631,0.08043314627,-0.01402319258>,0.1407603314}sphere{<0.4489578827,0.3911132595,0.02141471752>,0.1407603314}sphere{<0.500910631,0.08043314627,-0.01402319258>,0.1407603314}
-cylinder{<0.500910631,0.08043314627,-0.01402319258>,<0.4790330129,0,-0.03464126608>,0.1407603314}sphere{<0.4790330129,0,-0.03464126608>,0.1407603314}
-cylinder{<0.500910631,0.08043314627,-0.01402319258>,<0.5809541352,0,0.00407409406>,0.07236752195}sphere{<0.500910631,0.08043314627,-0.01402319258>,0.07236752195}sphere{<0.5809541352,0,0.00407409406>,0.07236752195}
+cylinder{Zap_Start[9],Zap_End[9],0.1407603314}sphere{Zap_Start[9],0.1407603314}sphere{Zap_End[9],0.1407603314}
+cylinder{Zap_Start[10],Zap_End[10],0.1407603314}sphere{Zap_End[10],0.1407603314}
+cylinder{Zap_Start[20],Zap_End[20],0.07236752195}sphere{Zap_Start[20],0.07236752195}sphere{Zap_End[20],0.07236752195}
 Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,24.99822718> Zap_Channel_Media()
 density{function{floor(min(max((y--0.1393666648)/0.6698465891,0),0.99999)*3)/128}density_map{
@@ -833,7 +834,7 @@ density{function{floor(min(max((y--0.1393666648)/0.6698465891,0),0.99999)*3)/128
 #local Zap_E_12 = density{Zap_Glow_Point matrix<0,0.07116990777,-1.515757216,-0.661078259,-1.463342036,-0.06870883848,1.383120436,-0.6234629134,-0.02927368419,0.1323829419,0.7208996355,0.2406698376>}
 #local Zap_E_13 = density{Zap_Glow_Point matrix<0,-0.00491509138,-1.517419169,-0.4158609295,-1.552465678,0.005028610966,1.465751124,-0.3926284736,0.001271767792,-0.01272027595,0.3119455286,0.2272612195>}
 #local Zap_T_14 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<9.061411261,0,-135.1391156> translate<0.5409323831,0.04021657314,-0.00497454926>}
-#local Zap_E_14 = density{average density_map{[1 Zap_Body_Glow scale<1,0.0378629413,1>][1 Zap_Cap_Glow translate 0.0378629413*y][1 Zap_Cap0_Glow translate -0.0378629413*y]} transform{Zap_T_14}}
+#local Zap_E_14 = density{average density_map{[1 Zap_Body_Glow scale<1,0.0378629413,1>][1 Zap_Cap_Glow translate 0.0378629413*y][1 Zap_Cap0_Glow translate -0.0378629413*y]} transform Zap_T_14}
 #local Zap_E_15 = density{Zap_Glow_Point matrix<0.8300363077,0,-1.270285331,1.315365592,-0.3971392353,0.8594928814,0.3112750264,1.471163982,0.2033949124,0.5793384458,1.768084615,0.4734804159>}
 #local Zap_E_16 = density{Zap_Glow_Point matrix<0.9461019101,-1.18637105,0,-1.218083327,-0.9713916753,0.2748415519,0.2061028876,0.1643620144,1.494353312,-0.02119934416,0.5750510104,0.274182901>}
 #local Zap_E_17 = density{Zap_Glow_Point matrix<-0.05582025322,0,1.516400077,-1.520073729,-0.4348695186,-0.05595548416,-0.4168251442,1.458974455,-0.01534376413,-0.3383538586,0.4201356721,0.2954464456>}
@@ -845,7 +846,7 @@ cylinder{<0.3725405679,1.090266906,0.06534491875>,<0.4791214711,0.1728896554,-0.
 cylinder{<0.2554486173,2.190580761,0.228772351>,<0.4516856231,2.000470911,0.3603652603>,1.565502017}sphere{<0.2554486173,2.190580761,0.228772351>,1.565502017}sphere{<0.4516856231,2.000470911,0.3603652603>,1.565502017}
 cylinder{<0.3534833271,1.901271267,0.3553709944>,<0.5427370147,1.683336557,0.5535967665>,1.578461446}sphere{<0.3534833271,1.901271267,0.3553709944>,1.578461446}sphere{<0.5427370147,1.683336557,0.5535967665>,1.578461446}
 cylinder{<0.2646134829,1.102745137,0.197463807>,<-0.01272027595,0.3119455286,0.2272612195>,1.636070653}sphere{<0.2646134829,1.102745137,0.197463807>,1.636070653}sphere{<-0.01272027595,0.3119455286,0.2272612195>,1.636070653}
-cylinder{<0.500910631,0.08043314627,-0.01402319258>,<0.5809541352,0,0.00407409406>,1.517427129}sphere{<0.500910631,0.08043314627,-0.01402319258>,1.517427129}sphere{<0.5809541352,0,0.00407409406>,1.517427129}
+cylinder{Zap_Start[20],Zap_End[20],1.517427129}sphere{Zap_Start[20],1.517427129}sphere{Zap_End[20],1.517427129}
 sphere{<0.5793384458,1.768084615,0.4734804159>,1.620689429}
 cylinder{<-0.02119934416,0.5750510104,0.274182901>,<-0.3383538586,0.4201356721,0.2954464456>,1.582045087}sphere{<-0.02119934416,0.5750510104,0.274182901>,1.582045087}sphere{<-0.3383538586,0.4201356721,0.2954464456>,1.582045087}
 sphere{<-0.08705026621,0.160016776,0.3251833601>,1.610726067}
