@@ -388,8 +388,7 @@ fmt_g(char *p, double v)
 	return p;
 }
 
-/* n in decimal, as printf's %d */
-static char *
+char *
 fmt_d(char *p, int n)
 {
 	char d[12];
