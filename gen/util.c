@@ -397,9 +397,13 @@ fmt_d(char *p, int n)
 
 	if (n < 0)
 		*p++ = '-';
-	do
-		d[--i] = (char)('0' + u % 10);
-	while (u /= 10);
+	/* two digits at a time, as fmt_g makes them */
+	for (; u >= 100; u /= 100)
+		memcpy(d + (i -= 2), pairs + 2 * (u % 100), 2);
+	if (u >= 10)
+		memcpy(d + (i -= 2), pairs + 2 * u, 2);
+	else
+		d[--i] = (char)('0' + u);
 	memcpy(p, d + i, (size_t)(12 - i));
 	return p + 12 - i;
 }

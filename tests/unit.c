@@ -4,6 +4,7 @@
 ** (the density tables reproduce eq. (1), zap render computes eq. (1)-(3)). Prints "ok - name"
 ** or "not ok - name: why" per check; tests/run.sh counts them.
 */
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -904,6 +905,16 @@ test_fmt(void)
 	}
 	check(bad <= n / 100000 && !far, "fmt_g agrees with %.10g on 10^6 random doubles, but for ties",
 	      "%d differ, %d by more than the last digit", bad, far);
+	/* every length of either sign, 0 and 1, and both ends of int */
+	for (i = 0, bad = 0; i < 24; i++) {
+		int v = (int)(rng_range(&r, 1, i < 18 ? 10 : 2.147) * pow(10, i / 2)) * (i % 2 ? -1 : 1);
+		if (i >= 20)
+			v = i == 20 ? 0 : i == 21 ? 1 : i == 22 ? INT_MAX : INT_MIN;
+		*fmt_d(a, v) = 0;
+		snprintf(b, sizeof b, "%d", v);
+		bad += strcmp(a, b) != 0;
+	}
+	check(!bad, "fmt_d writes what %d writes", "%d differ", bad);
 }
 
 /* zprintf against fprintf: one call whose output passes its buffer's
