@@ -386,15 +386,17 @@ frame(Vec u, Vec *e1, Vec *e2)
 }
 
 /* Segment a-b's frame as #local P_T_k: a transform taking the unit of
- * its templates, R, to the world, centred on the segment's middle with y
- * along it and stretched along it by st. Returns the segment's half
- * length in that unit. The templates it places are round about y, so
+ * its templates, R, to the world, with y along the segment and stretched
+ * along it by st, its origin at the segment's middle, or at its start
+ * where that is array element P_Start[start] (start >= 0: POV-Ray
+ * parses the element in half the time of the literal point, callgrind).
+ * Returns the segment's half length in that unit. The templates it places are round about y, so
  * the frame need not say where x goes: rotating x by ax (about x), then
  * z by az (about z), takes y to (-cos ax sin az, cos ax cos az, sin ax),
  * and 9 numbers, most of them 1 or 0, parse faster than a 12-number
  * matrix (3.7% of the 10k bench include's parse, callgrind). */
 static double
-seg_frame(FILE *f, const char *P, int k, Vec a, Vec b, double R, double st)
+seg_frame(FILE *f, const char *P, int k, Vec a, Vec b, double R, double st, int start)
 {
 	Vec d = vec_sub(b, a), u, m = vec_scale(vec_add(a, b), 0.5);
 	double len = vec_len(d), ax, az;
@@ -402,8 +404,12 @@ seg_frame(FILE *f, const char *P, int k, Vec a, Vec b, double R, double st)
 	u = len > 0 ? vec_scale(d, 1 / len) : vec(0, 1, 0);
 	ax = atan2(u.z, hypot(u.x, u.y)) * 180 / PI;
 	az = atan2(-u.x, u.y) * 180 / PI;
-	zprintf(f, "#local %s_T_%d = transform{scale<" NUM "," NUM "," NUM "> rotate<" NUM ",0," NUM "> translate<" NUM
-	           "," NUM "," NUM ">}\n", P, k, R, R * st, R, ax, az, m.x, m.y, m.z);
+	zprintf(f, "#local %s_T_%d = transform{scale<" NUM "," NUM "," NUM "> rotate<" NUM ",0," NUM "> translate",
+	        P, k, R, R * st, R, ax, az);
+	if (start >= 0)
+		zprintf(f, " %s_Start[%d]}\n", P, start);
+	else
+		zprintf(f, "<" NUM "," NUM "," NUM ">}\n", m.x, m.y, m.z);
 	return len / (2 * R);
 }
 
@@ -434,20 +440,48 @@ seg_copies(FILE *f, const char *P, const char *t, int k, double h, Vec a, Vec b,
 	return h > 0 ? 3 : 2;
 }
 
-/* The entries of an average of P_E_in[0..m-1], each weighing its w: at
- * most SHADE_PER_MAP of them, as a map holds at most 256 entries, so past
- * that averages of averages, each weighing its total. Returns the total. */
+/* A term's entry in an average, "[w P_E_k]", made once for the five or
+ * so slabs that list it; its length is in its last byte. */
+typedef char Term[64];
+
+static void
+term_text(Term t, const char *P, size_t np, int k, double w)
+{
+	char *p = t;
+
+	*p++ = '[';
+	p = fmt_g(p, w);
+	*p++ = ' ';
+	memcpy(p, P, np);
+	memcpy(p + np, "_E_", 3);
+	p = fmt_d(p + np + 3, k);
+	*p++ = ']';
+	t[63] = (char)(p - t);
+}
+
+/* The entries of an average of P_E_in[0..m-1], each weighing its w (its
+ * text txt[in[i]]): at most SHADE_PER_MAP of them, as a map holds at most
+ * 256 entries, so past that averages of averages, each weighing its
+ * total. Returns the total. */
 static double
-write_average(FILE *f, const char *P, const int *in, int m, const Entry *e)
+write_average(FILE *f, const int *in, int m, const Entry *e, Term *txt)
 {
 	double sum = 0, t;
 	int i, j, per, end;
 
 	if (m <= SHADE_PER_MAP) {
+		char line[4096];
+		size_t n = 0;
 		for (i = 0; i < m; i++) {
-			zprintf(f, "[" NUM " %s_E_%d]%s", e[in[i]].w, P, in[i], i % 8 == 7 ? "\n" : "");
+			memcpy(line + n, txt[in[i]], (size_t)txt[in[i]][63]);
+			n += (size_t)txt[in[i]][63];
+			if (i % 8 == 7)
+				line[n++] = '\n';
+			if (n > sizeof line - sizeof *txt - 1)
+				fwrite(line, 1, n, f), n = 0;
 			sum += e[in[i]].w;
 		}
+		fwrite(line, 1, n, f);
 		return sum;
 	}
 	per = (m + SHADE_PER_MAP - 1) / SHADE_PER_MAP;
@@ -456,7 +490,7 @@ write_average(FILE *f, const char *P, const int *in, int m, const Entry *e)
 		for (t = 0, i = j; i < end; i++)
 			t += e[in[i]].w;
 		zprintf(f, "[" NUM " average density_map{\n", t);
-		write_average(f, P, in + j, end - j, e);
+		write_average(f, in + j, end - j, e, txt);
 		zprintf(f, "}]\n");
 		sum += t;
 	}
@@ -520,6 +554,7 @@ write_slabs(FILE *f, const char *P, const Entry *e, int n, double width, Slabs *
 	Vec lo = e[0].lo, hi = e[0].hi;
 	int i, k, *first = NULL, *last = NULL, *at = NULL, *ref = NULL;
 	size_t nref = 0;
+	Term *txt = NULL;
 
 	sl->total = 0;
 	for (i = 0; i < n; i++) {
@@ -545,7 +580,8 @@ write_slabs(FILE *f, const char *P, const Entry *e, int n, double width, Slabs *
 	first = malloc((size_t)n * sizeof *first);
 	last = malloc((size_t)n * sizeof *last);
 	at = calloc((size_t)sl->n + 1, sizeof *at);
-	if (!first || !last || !at)
+	txt = malloc((size_t)n * sizeof *txt);
+	if (!first || !last || !at || !txt)
 		goto fail;
 	for (i = 0; i < n; i++) {
 		double a = comp(e[i].lo, sl->axis), z = comp(e[i].hi, sl->axis);
@@ -566,17 +602,19 @@ write_slabs(FILE *f, const char *P, const Entry *e, int n, double width, Slabs *
 	for (k = sl->n; k > 0; k--)
 		at[k] = at[k - 1];
 	at[0] = 0;
+	for (i = 0; i < n; i++)
+		term_text(txt[i], P, strlen(P), i, e[i].w);
 	for (k = 0; k < sl->n; k++) {
 		double t;
 		zprintf(f, "#local %s_Slab_%d = density{average density_map{\n", P, k);
-		t = write_average(f, P, ref + at[k], at[k + 1] - at[k], e);
+		t = write_average(f, ref + at[k], at[k + 1] - at[k], e, txt);
 		zprintf(f, "[" NUM " rgb 0]}}\n", fmax(sl->total - t, 0));
 	}
-	free(first), free(last), free(at), free(ref);
+	free(first), free(last), free(at), free(ref), free(txt);
 	return 0;
 fail:
 	warnf("out of memory writing the shading");
-	free(first), free(last), free(at), free(ref);
+	free(first), free(last), free(at), free(ref), free(txt);
 	return -1;
 }
 
@@ -647,9 +685,11 @@ classes(const double *h, int n, long *key, int *nkey, int *cls)
 
 /* A channel group's templates: P_Prof<t>, the profile's density map over
  * the distance in units of the reach a, and per class j P_C<t>_j, the
- * distance to the class's segment (y from -h to h, h its half length in
- * units of a segment's frame) as that map's function, 1 beyond the
- * reach. A copy with a new pattern keeps the map. */
+ * distance to the class's segment (y from 0 to 2h, h its half length in
+ * units of a segment's frame, so that a frame places it from the
+ * segment's start) as that map's function, 1 beyond the reach. A copy
+ * with a new pattern keeps the map; the template's transform and the
+ * frame's compose into one, so the shift costs the trace nothing. */
 static void
 class_templates(FILE *f, const char *P, const char *t, const ShadeTable *tab, double a, const long *key, int nkey)
 {
@@ -662,7 +702,7 @@ class_templates(FILE *f, const char *P, const char *t, const ShadeTable *tab, do
 		double h = class_half(key[j]) / a;
 		if (h > 0)
 			zprintf(f, "#declare %s_C%s_%d = density{%s_Prof%s function{min(sqrt(x*x+z*z+pow(max(abs(y)-" NUM
-			           ",0),2)),0.99999)}scale " NUM "}\n", P, t, j, P, t, h, a);
+			           ",0),2)),0.99999)}translate<0," NUM ",0>scale " NUM "}\n", P, t, j, P, t, h, h, a);
 		else
 			zprintf(f, "#declare %s_C%s_%d = density{%s_Prof%s function{min(sqrt(x*x+y*y+z*z),0.99999)}scale " NUM
 			           "}\n", P, t, j, P, t, a);
@@ -826,7 +866,7 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 			;
 		if (j == i) {
 			if (g->life * g->bright > 0) {
-				double hl = seg_frame(f, P, ne, g->a, g->b, ext, 1);
+				double hl = seg_frame(f, P, ne, g->a, g->b, ext, 1, -1);
 				e[ne].w = g->life * g->bright * norm * seg_copies(f, P, "_Glow", ne, hl, g->a, g->b, ext, &e[ne]);
 				/* the start sphere unless it is the parent's end
 				 * sphere in this container */
@@ -926,8 +966,9 @@ templates(FILE *f, const char *P, const char *t, const ShadeTable *tab, double a
 
 /* The frames of a section's segments, P_T_0 to P_T_n-1 in units of their
  * width scale, shared by the channel groups: every group's class of a
- * segment has the same half length hk (class_templates), so the frame
- * also stretches it to the segment's own half length h. */
+ * segment has the same half length hk and starts at the origin
+ * (class_templates), so the frame stands at the segment's start and
+ * stretches it to the segment's own half length h. */
 static void
 write_frames(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, const double *h,
              const long *key, const int *cls)
@@ -937,7 +978,7 @@ write_frames(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *id
 	for (i = 0; i < n; i++) {
 		const Segment *g = &b->seg[idx[i]];
 		double hk = class_half(key[cls[idx[i]]]);
-		seg_frame(f, P, i, g->a, g->b, width_scale(g, s), hk > 0 ? h[idx[i]] / hk : 1);
+		seg_frame(f, P, i, g->a, g->b, width_scale(g, s), hk > 0 ? h[idx[i]] / hk : 1, idx[i]);
 	}
 }
 

@@ -301,32 +301,32 @@ texture{Zap_Skeleton_Texture} no_shadow
 [0.9765625 rgb 0.002862176867][0.984375 rgb 0.001615883795][0.994140625 rgb 0.0007422430451][0.99999 rgb 0]
 }
 }
-#declare Zap_C_0_0 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-0.6871844041,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_1 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.688682425,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_2 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.789418438,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_3 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.899956045,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_4 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.091193341,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_5 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.159124731,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_6 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.493180274,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_7 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.508169294,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_8 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.538418217,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_9 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.684475092,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_10 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.850302966,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_11 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.954677005,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_12 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-3.181381189,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_13 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-3.963374194,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_14 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-4.09212246,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_15 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-4.141474113,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_16 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-4.183054844,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_17 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-4.406099684,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_18 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-4.423741708,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_19 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-4.613302297,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_20 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-4.878744971,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_21 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-4.937583417,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_22 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-4.947458584,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_23 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-4.957353501,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_24 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-5.993540362,0),2)),0.99999)}scale 0.06243060913}
-#declare Zap_C_0_25 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-6.275394453,0),2)),0.99999)}scale 0.06243060913}
+#declare Zap_C_0_0 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-0.6871844041,0),2)),0.99999)}translate<0,0.6871844041,0>scale 0.06243060913}
+#declare Zap_C_0_1 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.688682425,0),2)),0.99999)}translate<0,1.688682425,0>scale 0.06243060913}
+#declare Zap_C_0_2 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.789418438,0),2)),0.99999)}translate<0,1.789418438,0>scale 0.06243060913}
+#declare Zap_C_0_3 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.899956045,0),2)),0.99999)}translate<0,1.899956045,0>scale 0.06243060913}
+#declare Zap_C_0_4 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.091193341,0),2)),0.99999)}translate<0,2.091193341,0>scale 0.06243060913}
+#declare Zap_C_0_5 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.159124731,0),2)),0.99999)}translate<0,2.159124731,0>scale 0.06243060913}
+#declare Zap_C_0_6 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.493180274,0),2)),0.99999)}translate<0,2.493180274,0>scale 0.06243060913}
+#declare Zap_C_0_7 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.508169294,0),2)),0.99999)}translate<0,2.508169294,0>scale 0.06243060913}
+#declare Zap_C_0_8 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.538418217,0),2)),0.99999)}translate<0,2.538418217,0>scale 0.06243060913}
+#declare Zap_C_0_9 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.684475092,0),2)),0.99999)}translate<0,2.684475092,0>scale 0.06243060913}
+#declare Zap_C_0_10 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.850302966,0),2)),0.99999)}translate<0,2.850302966,0>scale 0.06243060913}
+#declare Zap_C_0_11 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.954677005,0),2)),0.99999)}translate<0,2.954677005,0>scale 0.06243060913}
+#declare Zap_C_0_12 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-3.181381189,0),2)),0.99999)}translate<0,3.181381189,0>scale 0.06243060913}
+#declare Zap_C_0_13 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-3.963374194,0),2)),0.99999)}translate<0,3.963374194,0>scale 0.06243060913}
+#declare Zap_C_0_14 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-4.09212246,0),2)),0.99999)}translate<0,4.09212246,0>scale 0.06243060913}
+#declare Zap_C_0_15 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-4.141474113,0),2)),0.99999)}translate<0,4.141474113,0>scale 0.06243060913}
+#declare Zap_C_0_16 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-4.183054844,0),2)),0.99999)}translate<0,4.183054844,0>scale 0.06243060913}
+#declare Zap_C_0_17 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-4.406099684,0),2)),0.99999)}translate<0,4.406099684,0>scale 0.06243060913}
+#declare Zap_C_0_18 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-4.423741708,0),2)),0.99999)}translate<0,4.423741708,0>scale 0.06243060913}
+#declare Zap_C_0_19 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-4.613302297,0),2)),0.99999)}translate<0,4.613302297,0>scale 0.06243060913}
+#declare Zap_C_0_20 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-4.878744971,0),2)),0.99999)}translate<0,4.878744971,0>scale 0.06243060913}
+#declare Zap_C_0_21 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-4.937583417,0),2)),0.99999)}translate<0,4.937583417,0>scale 0.06243060913}
+#declare Zap_C_0_22 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-4.947458584,0),2)),0.99999)}translate<0,4.947458584,0>scale 0.06243060913}
+#declare Zap_C_0_23 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-4.957353501,0),2)),0.99999)}translate<0,4.957353501,0>scale 0.06243060913}
+#declare Zap_C_0_24 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-5.993540362,0),2)),0.99999)}translate<0,5.993540362,0>scale 0.06243060913}
+#declare Zap_C_0_25 = density{Zap_Prof_0 function{min(sqrt(x*x+z*z+pow(max(abs(y)-6.275394453,0),2)),0.99999)}translate<0,6.275394453,0>scale 0.06243060913}
 // inverse Abel transform of exp(-x^4), x from 0 to 1.74208331
 #declare Zap_Prof_1 = density{function{0}density_map{
 [0 rgb 0.7694671813][0.009765625 rgb 0.769796539][0.01953125 rgb 0.7707834504][0.029296875 rgb 0.7724244227]
@@ -357,32 +357,32 @@ texture{Zap_Skeleton_Texture} no_shadow
 [0.8984375 rgb 0.006159391989][0.9140625 rgb 0.004080141627][0.93359375 rgb 0.002361226488][0.95703125 rgb 0.001166141649]
 [0.9921875 rgb 0.0003639924617][0.99999 rgb 0]}
 }
-#declare Zap_C_1_0 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-0.3078307212,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_1 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-0.7564611852,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_2 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-0.8015868302,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_3 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-0.8511031918,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_4 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-0.9367697382,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_5 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-0.9672002435,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_6 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.116843568,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_7 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.123558041,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_8 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.137108331,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_9 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.202535882,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_10 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.276820039,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_11 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.323575372,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_12 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.425129645,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_13 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.775430771,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_14 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.833104769,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_15 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.855212306,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_16 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.873838786,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_17 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.973753821,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_18 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.981656732,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_19 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.066572182,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_20 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.185479725,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_21 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.211836961,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_22 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.216260635,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_23 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.220693156,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_24 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.684862813,0),2)),0.99999)}scale 0.1393666648}
-#declare Zap_C_1_25 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.811122006,0),2)),0.99999)}scale 0.1393666648}
+#declare Zap_C_1_0 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-0.3078307212,0),2)),0.99999)}translate<0,0.3078307212,0>scale 0.1393666648}
+#declare Zap_C_1_1 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-0.7564611852,0),2)),0.99999)}translate<0,0.7564611852,0>scale 0.1393666648}
+#declare Zap_C_1_2 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-0.8015868302,0),2)),0.99999)}translate<0,0.8015868302,0>scale 0.1393666648}
+#declare Zap_C_1_3 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-0.8511031918,0),2)),0.99999)}translate<0,0.8511031918,0>scale 0.1393666648}
+#declare Zap_C_1_4 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-0.9367697382,0),2)),0.99999)}translate<0,0.9367697382,0>scale 0.1393666648}
+#declare Zap_C_1_5 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-0.9672002435,0),2)),0.99999)}translate<0,0.9672002435,0>scale 0.1393666648}
+#declare Zap_C_1_6 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.116843568,0),2)),0.99999)}translate<0,1.116843568,0>scale 0.1393666648}
+#declare Zap_C_1_7 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.123558041,0),2)),0.99999)}translate<0,1.123558041,0>scale 0.1393666648}
+#declare Zap_C_1_8 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.137108331,0),2)),0.99999)}translate<0,1.137108331,0>scale 0.1393666648}
+#declare Zap_C_1_9 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.202535882,0),2)),0.99999)}translate<0,1.202535882,0>scale 0.1393666648}
+#declare Zap_C_1_10 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.276820039,0),2)),0.99999)}translate<0,1.276820039,0>scale 0.1393666648}
+#declare Zap_C_1_11 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.323575372,0),2)),0.99999)}translate<0,1.323575372,0>scale 0.1393666648}
+#declare Zap_C_1_12 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.425129645,0),2)),0.99999)}translate<0,1.425129645,0>scale 0.1393666648}
+#declare Zap_C_1_13 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.775430771,0),2)),0.99999)}translate<0,1.775430771,0>scale 0.1393666648}
+#declare Zap_C_1_14 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.833104769,0),2)),0.99999)}translate<0,1.833104769,0>scale 0.1393666648}
+#declare Zap_C_1_15 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.855212306,0),2)),0.99999)}translate<0,1.855212306,0>scale 0.1393666648}
+#declare Zap_C_1_16 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.873838786,0),2)),0.99999)}translate<0,1.873838786,0>scale 0.1393666648}
+#declare Zap_C_1_17 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.973753821,0),2)),0.99999)}translate<0,1.973753821,0>scale 0.1393666648}
+#declare Zap_C_1_18 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-1.981656732,0),2)),0.99999)}translate<0,1.981656732,0>scale 0.1393666648}
+#declare Zap_C_1_19 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.066572182,0),2)),0.99999)}translate<0,2.066572182,0>scale 0.1393666648}
+#declare Zap_C_1_20 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.185479725,0),2)),0.99999)}translate<0,2.185479725,0>scale 0.1393666648}
+#declare Zap_C_1_21 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.211836961,0),2)),0.99999)}translate<0,2.211836961,0>scale 0.1393666648}
+#declare Zap_C_1_22 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.216260635,0),2)),0.99999)}translate<0,2.216260635,0>scale 0.1393666648}
+#declare Zap_C_1_23 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.220693156,0),2)),0.99999)}translate<0,2.220693156,0>scale 0.1393666648}
+#declare Zap_C_1_24 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.684862813,0),2)),0.99999)}translate<0,2.684862813,0>scale 0.1393666648}
+#declare Zap_C_1_25 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.811122006,0),2)),0.99999)}translate<0,2.811122006,0>scale 0.1393666648}
 // the glow's Gaussian exp(-(r/W)^2), r from 0 to 3.034854259
 #declare Zap_Body_Glow = density{function{min(max(select(abs(y)-1,sqrt(x*x+z*z),1),0),0.99999)}density_map{
 [0 rgb 1][0.005859375 rgb 0.999683838][0.01171875 rgb 0.9987359518][0.017578125 rgb 0.9971581383]
@@ -472,7 +472,7 @@ scale 1}
 [0.982421875 rgb 0.9971581383][0.98828125 rgb 0.9987359518][0.994140625 rgb 0.999683838][1 rgb 1]
 }}
 #declare Zap_Channel = union{
-#local Zap_T_0 = transform{scale<1,0.9991774279,1> rotate<0,0,-180> translate<0,2.869552916,0>}
+#local Zap_T_0 = transform{scale<1,0.9991774279,1> rotate<0,0,-180> translate Zap_Start[0]}
 #local Zap_E_0 = density{Zap_C_0_4 transform Zap_T_0}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
@@ -491,7 +491,7 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
 density{function{floor(min(max((y-2.599739168)/0.5396274969,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_T_0 = transform{scale<1,0.9995704874,1> rotate<9.380252692,0,-155.3648289> translate<0.05541285519,2.618269688,0.02196032842>}
+#local Zap_T_0 = transform{scale<1,0.9995704874,1> rotate<9.380252692,0,-155.3648289> translate Zap_Start[1]}
 #local Zap_E_0 = density{Zap_C_0_5 transform Zap_T_0}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
@@ -510,9 +510,9 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
 density{function{floor(min(max((y-2.358066879)/0.5204056183,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_T_0 = transform{scale<1,0.9992447817,1> rotate<23.95539381,0,-162.2671887> translate<0.1438165141,2.394263715,0.09204514385>}
-#local Zap_T_1 = transform{scale<0.4562215805,0.4560739172,0.4562215805> rotate<34.7706888,0,-141.9604336> translate<0.2672504966,2.175496527,0.2420691635>}
-#local Zap_T_2 = transform{scale<0.4334105015,0.4335358374,0.4334105015> rotate<9.065479388,0,-122.7242833> translate<0.4673953308,1.989406282,0.3647745371>}
+#local Zap_T_0 = transform{scale<1,0.9992447817,1> rotate<23.95539381,0,-162.2671887> translate Zap_Start[2]}
+#local Zap_T_1 = transform{scale<0.4562215805,0.4560739172,0.4562215805> rotate<34.7706888,0,-141.9604336> translate Zap_Start[11]}
+#local Zap_T_2 = transform{scale<0.4334105015,0.4335358374,0.4334105015> rotate<9.065479388,0,-122.7242833> translate Zap_Start[12]}
 #local Zap_E_0 = density{Zap_C_0_3 transform Zap_T_0}
 #local Zap_E_1 = density{Zap_C_0_25 transform Zap_T_1}
 #local Zap_E_2 = density{Zap_C_0_20 transform Zap_T_2}
@@ -547,12 +547,12 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,34.84602573> Zap_Channel_Media()
 density{function{floor(min(max((y-1.858510421)/0.7782897882,0),0.99999)*3)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2]}}}}}
-#local Zap_T_0 = transform{scale<1,1.000656254,1> rotate<28.53353635,0,-162.3250653> translate<0.2183525888,2.160718457,0.214568601>}
-#local Zap_T_1 = transform{scale<0.4652251302,0.465501911,0.4652251302> rotate<20.98146716,0,-144.2969538> translate<0.3261380999,1.93817032,0.3324962644>}
-#local Zap_T_2 = transform{scale<0.4419638737,0.4417359204,0.4419638737> rotate<38.9368589,0,-141.1862866> translate<0.4518571203,1.772057176,0.4526957876>}
-#local Zap_T_3 = transform{scale<0.41986568,0.4199390821,0.41986568> rotate<37.09529262,0,-124.6326587> translate<0.5817462957,1.649484605,0.594073785>}
-#local Zap_T_4 = transform{scale<0.4652251302,0.4653759305,0.4652251302> rotate<19.92057383,0,-117.2661469> translate<0.4929343394,1.794172009,0.4170218049>}
-#local Zap_T_5 = transform{scale<0.4419638737,0.4421447382,0.4419638737> rotate<44.05056043,0,-91.65072124> translate<0.6720881615,1.740081335,0.5340854073>}
+#local Zap_T_0 = transform{scale<1,1.000656254,1> rotate<28.53353635,0,-162.3250653> translate Zap_Start[3]}
+#local Zap_T_1 = transform{scale<0.4652251302,0.465501911,0.4652251302> rotate<20.98146716,0,-144.2969538> translate Zap_Start[13]}
+#local Zap_T_2 = transform{scale<0.4419638737,0.4417359204,0.4419638737> rotate<38.9368589,0,-141.1862866> translate Zap_Start[14]}
+#local Zap_T_3 = transform{scale<0.41986568,0.4199390821,0.41986568> rotate<37.09529262,0,-124.6326587> translate Zap_Start[15]}
+#local Zap_T_4 = transform{scale<0.4652251302,0.4653759305,0.4652251302> rotate<19.92057383,0,-117.2661469> translate Zap_Start[21]}
+#local Zap_T_5 = transform{scale<0.4419638737,0.4421447382,0.4419638737> rotate<44.05056043,0,-91.65072124> translate Zap_Start[22]}
 #local Zap_E_0 = density{Zap_C_0_6 transform Zap_T_0}
 #local Zap_E_1 = density{Zap_C_0_16 transform Zap_T_1}
 #local Zap_E_2 = density{Zap_C_0_18 transform Zap_T_2}
@@ -611,7 +611,7 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,77.34387824> Zap_Channel_Media()
 density{function{floor(min(max((y-1.54233719)/0.8881233604,0),0.99999)*6)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5]}}}}}
-#local Zap_T_0 = transform{scale<1,0.9990183276,1> rotate<-10.8936888,0,-164.9523087> translate<0.3104840852,1.84217929,0.2514686039>}
+#local Zap_T_0 = transform{scale<1,0.9990183276,1> rotate<-10.8936888,0,-164.9523087> translate Zap_Start[4]}
 #local Zap_E_0 = density{Zap_C_0_12 transform Zap_T_0}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
@@ -630,15 +630,15 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
 density{function{floor(min(max((y-1.514648889)/0.6550608031,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_T_0 = transform{scale<1,1.000109214,1> rotate<-13.97877638,0,167.7923301> translate<0.323215727,1.47904457,0.1694056068>}
-#local Zap_T_1 = transform{scale<0.5908430025,0.5910301419,0.5908430025> rotate<20.1846979,0,174.6229437> translate<0.2692726614,1.133144686,0.1879570771>}
-#local Zap_T_2 = transform{scale<0.5613008524,0.5608555637,0.5613008524> rotate<-2.094895755,0,152.360215> translate<0.1816608859,0.8256354184,0.245433008>}
-#local Zap_T_3 = transform{scale<0.5332358097,0.5328742608,0.5332358097> rotate<-2.922515362,0,160.2439396> translate<0.05468662184,0.5346626548,0.2314184815>}
-#local Zap_T_4 = transform{scale<0.5065740193,0.5061236078,0.5065740193> rotate<1.819536711,0,167.5190062> translate<-0.03095769913,0.2438627357,0.2274817474>}
-#local Zap_T_5 = transform{scale<0.5613008524,0.5615974227,0.5613008524> rotate<11.29776677,0,131.1893524> translate<-0.00922394075,0.5846011019,0.2714808376>}
-#local Zap_T_6 = transform{scale<0.5332358097,0.5330647512,0.5332358097> rotate<-2.026921941,0,105.9650043> translate<-0.3202345674,0.4253193203,0.2961134354>}
-#local Zap_T_7 = transform{scale<0.5332358097,0.533108211,0.5332358097> rotate<24.96159632,0,156.7662937> translate<-0.05965335791,0.2430948339,0.2925329255>}
-#local Zap_T_8 = transform{scale<0.5065740193,0.5060848917,0.5065740193> rotate<5.631268754,0,175.8825182> translate<-0.1223548081,0.05295970418,0.3672577659>}
+#local Zap_T_0 = transform{scale<1,1.000109214,1> rotate<-13.97877638,0,167.7923301> translate Zap_Start[5]}
+#local Zap_T_1 = transform{scale<0.5908430025,0.5910301419,0.5908430025> rotate<20.1846979,0,174.6229437> translate Zap_Start[16]}
+#local Zap_T_2 = transform{scale<0.5613008524,0.5608555637,0.5613008524> rotate<-2.094895755,0,152.360215> translate Zap_Start[17]}
+#local Zap_T_3 = transform{scale<0.5332358097,0.5328742608,0.5332358097> rotate<-2.922515362,0,160.2439396> translate Zap_Start[18]}
+#local Zap_T_4 = transform{scale<0.5065740193,0.5061236078,0.5065740193> rotate<1.819536711,0,167.5190062> translate Zap_Start[19]}
+#local Zap_T_5 = transform{scale<0.5613008524,0.5615974227,0.5613008524> rotate<11.29776677,0,131.1893524> translate Zap_Start[23]}
+#local Zap_T_6 = transform{scale<0.5332358097,0.5330647512,0.5332358097> rotate<-2.026921941,0,105.9650043> translate Zap_Start[24]}
+#local Zap_T_7 = transform{scale<0.5332358097,0.533108211,0.5332358097> rotate<24.96159632,0,156.7662937> translate Zap_Start[25]}
+#local Zap_T_8 = transform{scale<0.5065740193,0.5060848917,0.5065740193> rotate<5.631268754,0,175.8825182> translate Zap_Start[26]}
 #local Zap_E_0 = density{Zap_C_0_11 transform Zap_T_0}
 #local Zap_E_1 = density{Zap_C_0_23 transform Zap_T_1}
 #local Zap_E_2 = density{Zap_C_0_17 transform Zap_T_2}
@@ -723,7 +723,7 @@ interior{media{emission Zap_Channel_Color*<0,0,100.3063378> Zap_Channel_Media()
 density{function{floor(min(max((y--0.07059953154)/1.86398175,0),0.99999)*9)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5][0.046875 Zap_Slab_6][0.0546875 Zap_Slab_7]
 [0.0625 Zap_Slab_8]}}}}}
-#local Zap_T_0 = transform{scale<1,1.000853708,1> rotate<-18.44769632,0,-157.3469505> translate<0.3426201619,1.166875814,0.07524921563>}
+#local Zap_T_0 = transform{scale<1,1.000853708,1> rotate<-18.44769632,0,-157.3469505> translate Zap_Start[6]}
 #local Zap_E_0 = density{Zap_C_0_7 transform Zap_T_0}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
@@ -742,7 +742,7 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
 density{function{floor(min(max((y-0.8903113778)/0.5531288732,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_T_0 = transform{scale<1,1.00032836,1> rotate<17.57623459,0,-161.3720081> translate<0.4509298749,0.8782287729,0.07628240939>}
+#local Zap_T_0 = transform{scale<1,1.00032836,1> rotate<17.57623459,0,-161.3720081> translate Zap_Start[7]}
 #local Zap_E_0 = density{Zap_C_0_9 transform Zap_T_0}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
@@ -761,7 +761,7 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
 density{function{floor(min(max((y-0.5874128384)/0.581631869,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_T_0 = transform{scale<1,0.9998133712,1> rotate<-17.24596695,0,171.023584> translate<0.4754692261,0.5589463813,0.07416134097>}
+#local Zap_T_0 = transform{scale<1,0.9998133712,1> rotate<-17.24596695,0,171.023584> translate Zap_Start[8]}
 #local Zap_E_0 = density{Zap_C_0_10 transform Zap_T_0}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
@@ -780,9 +780,9 @@ Zap_Container()
 interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
 density{function{floor(min(max((y-0.2517465947)/0.6143995732,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
-#local Zap_T_0 = transform{scale<1,1.000098393,1> rotate<-6.418981612,0,-170.5066867> translate<0.4749342569,0.2357732029,0.003695762471>}
-#local Zap_T_1 = transform{scale<1,1.000755337,1> rotate<-13.89332834,0,164.7838044> translate<0.489971822,0.04021657314,-0.02433222933>}
-#local Zap_T_2 = transform{scale<0.5141187237,0.5142954858,0.5141187237> rotate<9.061411261,0,-135.1391156> translate<0.5409323831,0.04021657314,-0.00497454926>}
+#local Zap_T_0 = transform{scale<1,1.000098393,1> rotate<-6.418981612,0,-170.5066867> translate Zap_Start[9]}
+#local Zap_T_1 = transform{scale<1,1.000755337,1> rotate<-13.89332834,0,164.7838044> translate Zap_Start[10]}
+#local Zap_T_2 = transform{scale<0.5141187237,0.5142954858,0.5141187237> rotate<9.061411261,0,-135.1391156> translate Zap_Start[20]}
 #local Zap_E_0 = density{Zap_C_0_8 transform Zap_T_0}
 #local Zap_E_1 = density{Zap_C_0_0 transform Zap_T_1}
 #local Zap_E_2 = density{Zap_C_0_2 transform Zap_T_2}
