@@ -36,39 +36,55 @@ enum { A_START, A_END, A_W, A_LIFE, A_LEVEL, A_POS, A_PARENT, A_AGE };
 static void
 write_array(FILE *f, const Bolt *b, const Spec *sp, const char *P, const char *name, int what)
 {
-	char buf[128];
+	char out[8192], *p = out, w[64];
+	size_t np = strlen(P), nw = 0;
 	Vec last = vec(0, 0, 0);
 	int i;
 
 	zprintf(f, "#declare %s_%s = array[%d] {\n", P, name, b->nseg);
+	/* a line at a time into out, which every 8 KiB goes out in one
+	 * fwrite: a zprintf per line was a quarter of writing the 100k bench
+	 * include (callgrind) */
 	for (i = 0; i < b->nseg; i++) {
 		const Segment *s = &b->seg[i];
-		const char *sep = i + 1 < b->nseg ? "," : "";
 		switch (what) {
 		case A_START:
-			if (s->parent >= 0 && vec_eq(s->a, b->seg[s->parent].b))
-				zprintf(f, "%s_End[%d]%s\n", P, s->parent, sep);
-			else
-				fmt_vec(buf, s->a), zprintf(f, "%s%s\n", buf, sep);
+			if (s->parent >= 0 && vec_eq(s->a, b->seg[s->parent].b)) {
+				memcpy(p, P, np);
+				memcpy(p + np, "_End[", 5);
+				p = fmt_d(p + np + 5, s->parent);
+				*p++ = ']';
+			} else
+				p = fmt_vec(p, s->a);
 			break;
-		case A_END: fmt_vec(buf, s->b); zprintf(f, "%s%s\n", buf, sep); break;
+		case A_END: p = fmt_vec(p, s->b); break;
 		case A_W:
-			/* a branch's w changes along it */
-			if (vec_eq(s->w, sp->w))
-				zprintf(f, "%s_Seed_W%s\n", P, sep);
-			else {
-				if (i == 0 || !vec_eq(s->w, last))
-					fmt_vec(buf, s->w), last = s->w;
-				zprintf(f, "%s%s\n", buf, sep);
+			/* a branch's w changes along it (w > 0: no -0 to
+			 * print apart from 0) */
+			if (vec_eq(s->w, sp->w)) {
+				memcpy(p, P, np);
+				memcpy(p + np, "_Seed_W", 7);
+				p += np + 7;
+			} else {
+				if (nw == 0 || !vec_eq(s->w, last))
+					nw = (size_t)(fmt_vec(w, s->w) - w), last = s->w;
+				memcpy(p, w, nw);
+				p += nw;
 			}
 			break;
-		case A_LIFE: zprintf(f, NUM "%s\n", s->life, sep); break;
-		case A_LEVEL: zprintf(f, "%d%s\n", s->level, sep); break;
-		case A_POS: zprintf(f, "%d%s\n", s->pos, sep); break;
-		case A_PARENT: zprintf(f, "%d%s\n", s->parent, sep); break;
-		case A_AGE: zprintf(f, "%d%s\n", s->age, sep); break;
+		case A_LIFE: p = fmt_g(p, s->life); break;
+		case A_LEVEL: p = fmt_d(p, s->level); break;
+		case A_POS: p = fmt_d(p, s->pos); break;
+		case A_PARENT: p = fmt_d(p, s->parent); break;
+		case A_AGE: p = fmt_d(p, s->age); break;
 		}
+		if (i + 1 < b->nseg)
+			*p++ = ',';
+		*p++ = '\n';
+		if (p - out > (int)sizeof out - 128)
+			fwrite(out, 1, (size_t)(p - out), f), p = out;
 	}
+	fwrite(out, 1, (size_t)(p - out), f);
 	zprintf(f, "}\n");
 }
 

@@ -655,32 +655,52 @@ class_half(long key)
 	return key == LONG_MIN ? 0 : pow(SHADE_CLASS, (double)key);
 }
 
-static int
-cmp_long(const void *a, const void *b)
+static double
+width_scale(const Segment *g, const Spec *s)
 {
-	long x = *(const long *)a, y = *(const long *)b;
-
-	return (x > y) - (x < y);
+	return g->w.x / s->w.x;
 }
 
-/* The classes of half lengths h[0..n-1], sorted into key[] (*nkey of
- * them); cls[i] is segment i's. */
-static void
-classes(const double *h, int n, long *key, int *nkey, int *cls)
+/* Every segment's half length in its frame's unit, as seg_frame has it,
+ * into h[], and their classes, sorted into key[] (*nkey of them); cls[i]
+ * is segment i's. Returns -1 out of memory. The keys lie
+ * within 730,000 of each other (the doubles' range over log 1.002), a
+ * few thousand in a bolt, so a table over their range sorts them: a
+ * qsort of every segment's key was 14% of writing the 100k bench
+ * include (callgrind). */
+static int
+classes(const Bolt *b, const Spec *s, double *h, long *key, int *nkey, int *cls)
 {
-	int i, m = 0;
+	long lo = LONG_MAX, hi = LONG_MIN;
+	int i, j, m = 0, zero = 0, n = b->nseg, *rank;
 
-	for (i = 0; i < n; i++)
-		key[i] = class_key(h[i]);
-	qsort(key, (size_t)n, sizeof *key, cmp_long);
-	for (i = 0; i < n; i++)
-		if (m == 0 || key[i] != key[m - 1])
-			key[m++] = key[i];
-	*nkey = m;
 	for (i = 0; i < n; i++) {
-		long k = class_key(h[i]);
-		cls[i] = (int)((const long *)bsearch(&k, key, (size_t)m, sizeof *key, cmp_long) - key);
+		h[i] = vec_len(vec_sub(b->seg[i].b, b->seg[i].a)) / (2 * width_scale(&b->seg[i], s));
+		key[i] = class_key(h[i]);
+		if (key[i] == LONG_MIN)
+			zero = 1;
+		else
+			lo = key[i] < lo ? key[i] : lo, hi = key[i] > hi ? key[i] : hi;
 	}
+	rank = calloc(lo <= hi ? (size_t)(hi - lo) + 1 : 1, sizeof *rank);
+	if (!rank)
+		return -1;
+	/* cls[i]: the key's place in the table until the ranks are known */
+	for (i = 0; i < n; i++) {
+		cls[i] = key[i] == LONG_MIN ? -1 : (int)(key[i] - lo);
+		if (cls[i] >= 0)
+			rank[cls[i]] = 1;
+	}
+	if (zero)
+		key[m++] = LONG_MIN;
+	for (j = 0; lo <= hi && j <= (int)(hi - lo); j++)
+		if (rank[j])
+			rank[j] = m, key[m++] = lo + j;
+	for (i = 0; i < n; i++)
+		cls[i] = cls[i] < 0 ? 0 : rank[cls[i]];
+	*nkey = m;
+	free(rank);
+	return 0;
 }
 
 /* A channel group's templates: P_Prof<t>, the profile's density map over
@@ -707,12 +727,6 @@ class_templates(FILE *f, const char *P, const char *t, const ShadeTable *tab, do
 			zprintf(f, "#declare %s_C%s_%d = density{%s_Prof%s function{min(sqrt(x*x+y*y+z*z),0.99999)}scale " NUM
 			           "}\n", P, t, j, P, t, a);
 	}
-}
-
-static double
-width_scale(const Segment *g, const Spec *s)
-{
-	return g->w.x / s->w.x;
 }
 
 /* Eq. (1) for one section and one channel group g: the density is
@@ -1029,15 +1043,11 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	e = malloc(nent * sizeof *e);
 	pt = malloc(2 * nent * sizeof *pt);
 	if (!section || !idx || !hg || !key || !cls || !in || !ends || !e || !pt ||
-	    (nsec = shade_sections(b, section, &seclen)) < 0) {
+	    (nsec = shade_sections(b, section, &seclen)) < 0 || classes(b, s, hg, key, &nkey, cls) < 0) {
 		warnf("out of memory writing the shading");
 		free(section), free(idx), free(hg), free(key), free(cls), free(in), free(ends), free(e), free(pt);
 		return -1;
 	}
-	/* every segment's half length in its frame's unit, as seg_frame has it */
-	for (k = 0; k < b->nseg; k++)
-		hg[k] = vec_len(vec_sub(b->seg[k].b, b->seg[k].a)) / (2 * width_scale(&b->seg[k], s));
-	classes(hg, b->nseg, key, &nkey, cls);
 	for (k = 0; k < b->nseg; k++)
 		ends[k] = -1;
 	fmt_vec(buf, s->m);

@@ -408,7 +408,7 @@ fmt_d(char *p, int n)
 	return p + 12 - i;
 }
 
-void
+char *
 fmt_vec(char *buf, Vec v)
 {
 	char *p = buf;
@@ -421,6 +421,7 @@ fmt_vec(char *buf, Vec v)
 	p = fmt_g(p, v.z);
 	*p++ = '>';
 	*p = 0;
+	return p;
 }
 
 /* Where some coordinate is off by more than 1e-6 of the other, far more

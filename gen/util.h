@@ -45,8 +45,9 @@ void mem_huge(void *p, size_t n);
 char *fmt_g(char *p, double v);
 /* n in decimal, as printf's %d, at p (no NUL); returns the end. */
 char *fmt_d(char *p, int n);
-/* "<x,y,z>" in fmt_g's numbers, at most 56 characters with the NUL. */
-void fmt_vec(char *buf, Vec v);
+/* "<x,y,z>" in fmt_g's numbers, at most 56 characters with the NUL, at
+ * buf; returns the end (the NUL). */
+char *fmt_vec(char *buf, Vec v);
 /* Whether fmt_vec writes a and b alike: then POV-Ray reads them as one
  * point. */
 int vec_prints_alike(Vec a, Vec b);
