@@ -390,11 +390,12 @@ frame(Vec u, Vec *e1, Vec *e2)
  * along it by st, its origin at the segment's middle, or at its start
  * where that is array element P_Start[start] (start >= 0: POV-Ray
  * parses the element in half the time of the literal point, callgrind).
- * Returns the segment's half length in that unit. The templates it places are round about y, so
- * the frame need not say where x goes: rotating x by ax (about x), then
- * z by az (about z), takes y to (-cos ax sin az, cos ax cos az, sin ax),
- * and 9 numbers, most of them 1 or 0, parse faster than a 12-number
- * matrix (3.7% of the 10k bench include's parse, callgrind). */
+ * Returns the segment's half length in that unit. The templates it
+ * places are round about y, so the frame need not say where x goes:
+ * rotating x by ax (about x), then z by az (about z), takes y to
+ * (-cos ax sin az, cos ax cos az, sin ax), and 9 numbers, most of them 1
+ * or 0, parse faster than a 12-number matrix (3.7% of the 10k bench
+ * include's parse, callgrind). */
 static double
 seg_frame(FILE *f, const char *P, int k, Vec a, Vec b, double R, double st, int start)
 {
@@ -663,11 +664,11 @@ width_scale(const Segment *g, const Spec *s)
 
 /* Every segment's half length in its frame's unit, as seg_frame has it,
  * into h[], and their classes, sorted into key[] (*nkey of them); cls[i]
- * is segment i's. Returns -1 out of memory. The keys lie
- * within 730,000 of each other (the doubles' range over log 1.002), a
- * few thousand in a bolt, so a table over their range sorts them: a
- * qsort of every segment's key was 14% of writing the 100k bench
- * include (callgrind). */
+ * is segment i's. Returns -1 out of memory. The keys lie within 730,000
+ * of each other (the doubles' range over log 1.002), a few thousand in a
+ * bolt, so a table over their range sorts them in one pass, where a qsort
+ * and a bsearch per segment took 39 million of the 1.6 billion
+ * instructions that wrote the 100k bench include (callgrind). */
 static int
 classes(const Bolt *b, const Spec *s, double *h, long *key, int *nkey, int *cls)
 {
@@ -960,22 +961,22 @@ gauss_at(double u, const void *reach)
  * -1 to 1, scaled to the segment's half length) and 1 elsewhere; P_Cap<t>
  * and P_Cap0<t>'s the distance from their centre on the side beyond the
  * end (y > 0 and y < 0). tab maps the value to the density; its last
- * entry stands at the clamp, where POV-Ray finds it without a search. */
+ * entry stands at the clamp, where POV-Ray finds it without a search.
+ * The three share P_Prof<t>'s map, which a copy with a new pattern keeps:
+ * one map to parse, not three (1.3 million instructions of the 15
+ * million that every include costs POV-Ray, callgrind). */
 static void
 templates(FILE *f, const char *P, const char *t, const ShadeTable *tab, double a)
 {
-	zprintf(f, "#declare %s_Body%s = density{function{min(max(select(abs(y)-1,sqrt(x*x+z*z),1),0),0.99999)}"
-	           "density_map{\n", P, t);
+	zprintf(f, "#declare %s_Prof%s = density{function{0}density_map{\n", P, t);
 	table(f, tab);
-	zprintf(f, "scale<" NUM ",1," NUM ">}\n", a, a);
-	zprintf(f, "#declare %s_Cap%s = density{function{min(max(select(y,1,sqrt(x*x+y*y+z*z)),0),0.99999)}"
-	           "density_map{\n", P, t);
-	table(f, tab);
-	zprintf(f, "scale " NUM "}\n", a);
-	zprintf(f, "#declare %s_Cap0%s = density{function{min(max(select(-y,1,sqrt(x*x+y*y+z*z)),0),0.99999)}"
-	           "density_map{\n", P, t);
-	table(f, tab);
-	zprintf(f, "scale " NUM "}\n", a);
+	zprintf(f, "}\n");
+	zprintf(f, "#declare %s_Body%s = density{%s_Prof%s function{min(max(select(abs(y)-1,sqrt(x*x+z*z),1),0),0.99999)}"
+	           "scale<" NUM ",1," NUM ">}\n", P, t, P, t, a, a);
+	zprintf(f, "#declare %s_Cap%s = density{%s_Prof%s function{min(max(select(y,1,sqrt(x*x+y*y+z*z)),0),0.99999)}"
+	           "scale " NUM "}\n", P, t, P, t, a);
+	zprintf(f, "#declare %s_Cap0%s = density{%s_Prof%s function{min(max(select(-y,1,sqrt(x*x+y*y+z*z)),0),0.99999)}"
+	           "scale " NUM "}\n", P, t, P, t, a);
 }
 
 /* The frames of a section's segments, P_T_0 to P_T_n-1 in units of their
