@@ -1,5 +1,4 @@
 /* POV-Ray include writer; see pov.h. */
-#include <math.h>
 #include <string.h>
 
 #include "pov.h"
