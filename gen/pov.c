@@ -48,12 +48,9 @@ write_array(FILE *f, const Bolt *b, const Spec *sp, const char *P, const char *n
 		const Segment *s = &b->seg[i];
 		switch (what) {
 		case A_START:
-			if (s->parent >= 0 && vec_eq(s->a, b->seg[s->parent].b)) {
-				memcpy(p, P, np);
-				memcpy(p + np, "_End[", 5);
-				p = fmt_d(p + np + 5, s->parent);
-				*p++ = ']';
-			} else
+			if (s->parent >= 0 && vec_eq(s->a, b->seg[s->parent].b))
+				p = fmt_elem(p, P, "End", s->parent);
+			else
 				p = fmt_vec(p, s->a);
 			break;
 		case A_END: p = fmt_vec(p, s->b); break;

@@ -282,18 +282,10 @@ typedef struct {
 static void
 joint_text(char *buf, const char *P, Joint j)
 {
-	size_t n = strlen(P);
-
-	if (j.ref < 0) {
+	if (j.ref < 0)
 		fmt_vec(buf, j.v);
-		return;
-	}
-	memcpy(buf, P, n);
-	memcpy(buf + n, j.ref % 2 ? "_End[" : "_Start[", j.ref % 2 ? 5 : 7);
-	n += j.ref % 2 ? 5 : 7;
-	buf = fmt_d(buf + n, j.ref / 2);
-	*buf++ = ']';
-	*buf = 0;
+	else
+		*fmt_elem(buf, P, j.ref % 2 ? "End" : "Start", j.ref / 2) = 0;
 }
 
 /* A capsule: the points within r of segment a-b (a ball where a is b:

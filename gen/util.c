@@ -409,6 +409,21 @@ fmt_d(char *p, int n)
 }
 
 char *
+fmt_elem(char *p, const char *P, const char *name, int k)
+{
+	size_t np = strlen(P), nn = strlen(name);
+
+	memcpy(p, P, np);
+	p[np] = '_';
+	memcpy(p + np + 1, name, nn);
+	p += np + 1 + nn;
+	*p++ = '[';
+	p = fmt_d(p, k);
+	*p++ = ']';
+	return p;
+}
+
+char *
 fmt_vec(char *buf, Vec v)
 {
 	char *p = buf;

@@ -45,6 +45,9 @@ void mem_huge(void *p, size_t n);
 char *fmt_g(char *p, double v);
 /* n in decimal, as printf's %d, at p (no NUL); returns the end. */
 char *fmt_d(char *p, int n);
+/* "P_name[k]", element k of the include's array P_name, at p (no NUL);
+ * returns the end. */
+char *fmt_elem(char *p, const char *P, const char *name, int k);
 /* "<x,y,z>" in fmt_g's numbers, at most 56 characters with the NUL, at
  * buf; returns the end (the NUL). */
 char *fmt_vec(char *buf, Vec v);
