@@ -626,7 +626,7 @@ read_point(const char **p, const Bolt *b, Vec *v)
 
 /* The channel's containers hold their segments: where the capsules name
  * the arrays' points (Zap_Start[k], Zap_End[k]), every segment's ends and
- * middle lie inside at least one container of each channel group. The
+ * middle lie inside at least two containers, one per channel group. The
  * segments are long beside their width, so a capsule around the wrong
  * segment leaves its own outside. */
 static void
@@ -691,9 +691,10 @@ test_containers(void)
 	for (i = 0; i < 3 * b.nseg; i++)
 		if (hits[i] < worst)
 			worst = hits[i], bad = i / 3;
-	check(caps > 0 && refs > 0 && worst >= 2, "the channel's containers, which name the arrays' points, hold their segments",
-	      "%d containers, %d capsules (%d naming the arrays) for %d segments; segment %d is in %d",
-	      ncont, caps, refs, b.nseg, bad, worst);
+	check(caps > 0 && refs > 0 && worst >= 2,
+	      "the channel's containers, which name the arrays' points, hold their segments",
+	      "%d containers, %d capsules (%d naming the arrays) for %d segments; segment %d is in %d", ncont, caps,
+	      refs, b.nseg, bad, worst);
 	free(hits);
 	free(last);
 	fclose(f);
