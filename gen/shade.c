@@ -393,15 +393,17 @@ seg_frame(FILE *f, const char *P, int k, Vec a, Vec b, double R, double st, int 
 {
 	Vec d = vec_sub(b, a), u, m = vec_scale(vec_add(a, b), 0.5);
 	double len = vec_len(d), ax, az;
+	char t[64];
 
 	u = len > 0 ? vec_scale(d, 1 / len) : vec(0, 1, 0);
 	ax = atan2(u.z, hypot(u.x, u.y)) * 180 / PI;
 	az = atan2(-u.x, u.y) * 180 / PI;
 	zprintf(f, "#local %s_T_%d = transform{scale<" NUM "," NUM "," NUM "> rotate<" NUM ",0," NUM "> translate",
 	        P, k, R, R * st, R, ax, az);
-	if (start >= 0)
-		zprintf(f, " %s_Start[%d]}\n", P, start);
-	else
+	if (start >= 0) {
+		*fmt_elem(t, P, "Start", start) = 0;
+		zprintf(f, " %s}\n", t);
+	} else
 		zprintf(f, "<" NUM "," NUM "," NUM ">}\n", m.x, m.y, m.z);
 	return len / (2 * R);
 }
@@ -546,7 +548,7 @@ write_slabs(FILE *f, const char *P, const Entry *e, int n, double width, Slabs *
 {
 	Vec lo = e[0].lo, hi = e[0].hi;
 	int i, k, *first = NULL, *last = NULL, *at = NULL, *ref = NULL;
-	size_t nref = 0;
+	size_t nref = 0, np;
 	Term *txt = NULL;
 
 	sl->total = 0;
@@ -595,8 +597,9 @@ write_slabs(FILE *f, const char *P, const Entry *e, int n, double width, Slabs *
 	for (k = sl->n; k > 0; k--)
 		at[k] = at[k - 1];
 	at[0] = 0;
+	np = strlen(P);
 	for (i = 0; i < n; i++)
-		term_text(txt[i], P, strlen(P), i, e[i].w);
+		term_text(txt[i], P, np, i, e[i].w);
 	for (k = 0; k < sl->n; k++) {
 		double t;
 		zprintf(f, "#local %s_Slab_%d = density{average density_map{\n", P, k);
