@@ -6,7 +6,7 @@ CC      = cc
 CFLAGS  = -std=c11 -Wall -Wextra -Wpedantic -Werror -ffp-contract=off -O2
 SANFLAGS = -std=c11 -Wall -Wextra -Wpedantic -Werror -ffp-contract=off -O1 -g \
            -fsanitize=address,undefined -fno-sanitize-recover=all
-LDLIBS  = -lm
+LDLIBS  = -lm -pthread
 PREFIX  = /usr/local
 POVRAY  = povray
 # POV-Ray's malloc with huge pages from one arena: its parser otherwise
@@ -272,7 +272,7 @@ deps-fuzz:
 
 build/fuzz/%: tests/fuzz/%.c tests/fuzz/fuzz.h $(FUZZ_LIB) $(HDR) | deps-fuzz
 	@mkdir -p build/fuzz
-	$(FUZZ_CC) $(FUZZFLAGS) -o $@ $< $(FUZZ_LIB) -lm
+	$(FUZZ_CC) $(FUZZFLAGS) -o $@ $< $(FUZZ_LIB) $(LDLIBS)
 
 fuzz: fuzz-spec fuzz-model
 

@@ -1,8 +1,8 @@
 /* Messages, atomic output and its numbers; see util.h. */
-#define _POSIX_C_SOURCE 200809L
-#define _DEFAULT_SOURCE  /* madvise */
+#define _GNU_SOURCE  /* fopencookie, madvise */
 #include <errno.h>
 #include <math.h>
+#include <pthread.h>
 #include <signal.h>
 #include <stdio_ext.h>
 #include <stdint.h>
@@ -159,6 +159,155 @@ watch_signals(void)
 	}
 }
 
+/* A writer thread: stdio hands it each full buffer, which it writes to fd
+ * while zap fills the next. The kernel's copy into the page cache was a
+ * third of the time of writing a million-segment include (perf). */
+#define OUT_BUF (1 << 20)
+typedef struct {
+	int fd, err, full, stop;
+	size_t n;
+	char *buf;
+	pthread_t th;
+	pthread_mutex_t mu;
+	pthread_cond_t cv;
+} Writer;
+
+/* 0, or the errno of a failed write */
+static int
+write_all(int fd, const char *p, size_t n)
+{
+	while (n > 0) {
+		ssize_t k = write(fd, p, n);
+		if (k > 0)
+			p += k, n -= (size_t)k;
+		else if (k == 0 || errno != EINTR)
+			return k == 0 ? EIO : errno;
+	}
+	return 0;
+}
+
+static void *
+writer_run(void *arg)
+{
+	Writer *w = arg;
+
+	pthread_mutex_lock(&w->mu);
+	for (;;) {
+		int err;
+		while (!w->full && !w->stop)
+			pthread_cond_wait(&w->cv, &w->mu);
+		if (!w->full)
+			break;
+		pthread_mutex_unlock(&w->mu);
+		err = write_all(w->fd, w->buf, w->n);
+		pthread_mutex_lock(&w->mu);
+		if (err && !w->err)
+			w->err = err;
+		w->full = 0;
+		pthread_cond_signal(&w->cv);
+	}
+	pthread_mutex_unlock(&w->mu);
+	return NULL;
+}
+
+/* stdio's write: wait until the writer has written the last buffer, hand
+ * it this one; a failed write is reported at the next. */
+static ssize_t
+writer_write(void *cookie, const char *data, size_t size)
+{
+	Writer *w = cookie;
+	size_t done = 0;
+
+	pthread_mutex_lock(&w->mu);
+	while (done < size) {
+		size_t n = size - done < OUT_BUF ? size - done : OUT_BUF;
+		while (w->full)
+			pthread_cond_wait(&w->cv, &w->mu);
+		if (w->err)
+			break;
+		memcpy(w->buf, data + done, n);
+		w->n = n, w->full = 1, done += n;
+		pthread_cond_signal(&w->cv);
+	}
+	if (w->err) {
+		errno = w->err;
+		pthread_mutex_unlock(&w->mu);
+		return -1;
+	}
+	pthread_mutex_unlock(&w->mu);
+	return (ssize_t)size;
+}
+
+/* The last write done, the thread gone; the first write error, or 0 */
+static int
+writer_stop(Writer *w)
+{
+	int err;
+
+	pthread_mutex_lock(&w->mu);
+	while (w->full)
+		pthread_cond_wait(&w->cv, &w->mu);
+	w->stop = 1;
+	pthread_cond_signal(&w->cv);
+	pthread_mutex_unlock(&w->mu);
+	pthread_join(w->th, NULL);
+	err = w->err;
+	pthread_mutex_destroy(&w->mu);
+	pthread_cond_destroy(&w->cv);
+	free(w->buf);
+	free(w);
+	return err;
+}
+
+/* fclose's: the writer stopped, fd closed */
+static int
+writer_close(void *cookie)
+{
+	int fd = ((Writer *)cookie)->fd, err = writer_stop(cookie);
+
+	if (close(fd) != 0 && !err)
+		err = errno;
+	errno = err;
+	return err ? -1 : 0;
+}
+
+/* fd as a stream written by a writer thread; NULL (fd still open) where
+ * one cannot be had */
+static FILE *
+writer_open(int fd)
+{
+	static const cookie_io_functions_t io = {NULL, writer_write, NULL, writer_close};
+	Writer *w = calloc(1, sizeof *w);
+	sigset_t all, old;
+	FILE *f;
+	int ok;
+
+	if (!w || !(w->buf = malloc(OUT_BUF))) {
+		free(w);
+		return NULL;
+	}
+	w->fd = fd;
+	pthread_mutex_init(&w->mu, NULL);
+	pthread_cond_init(&w->cv, NULL);
+	/* the thread starts with every signal blocked: zap's own takes them,
+	 * and removes the temporary */
+	sigfillset(&all);
+	pthread_sigmask(SIG_BLOCK, &all, &old);
+	ok = pthread_create(&w->th, NULL, writer_run, w) == 0;
+	pthread_sigmask(SIG_SETMASK, &old, NULL);
+	if (!ok) {
+		pthread_mutex_destroy(&w->mu);
+		pthread_cond_destroy(&w->cv);
+		free(w->buf);
+		free(w);
+		return NULL;
+	}
+	f = fopencookie(w, "w", io);
+	if (!f)
+		writer_stop(w);
+	return f;
+}
+
 /* A regular file (or a new name) is written to a temporary beside it and
  * renamed over it only when complete; a device or pipe, such as /dev/null,
  * is written in place, since renaming would replace the device itself. */
@@ -210,7 +359,9 @@ out_open(Out *o, const char *path)
 	}
 	watch_signals();
 	pending_tmp = o->tmp;
-	o->f = fdopen(fd, "w");
+	o->f = writer_open(fd);
+	if (!o->f)
+		o->f = fdopen(fd, "w");
 	if (!o->f) {
 		warnf("cannot write %s: %s", o->tmp, strerror(errno));
 		close(fd);
@@ -220,7 +371,11 @@ out_open(Out *o, const char *path)
 	/* a million-segment include is 600 MB in some 20 million writes:
 	 * one thread writes it, so stdio need not lock for each */
 	__fsetlocking(o->f, FSETLOCKING_BYCALLER);
-	setvbuf(o->f, NULL, _IOFBF, 1 << 20);
+	/* glibc ignores the size unless it is given the buffer: it wrote
+	 * 4 KiB at a time, a system call for each */
+	o->buf = malloc(OUT_BUF);
+	if (o->buf)
+		setvbuf(o->f, o->buf, _IOFBF, OUT_BUF);
 	return ZAP_OK;
 }
 
@@ -262,7 +417,8 @@ out_close(Out *o)
 	pending_tmp = NULL;
 	free(o->tmp);
 	free(o->path);
-	o->tmp = o->path = NULL;
+	free(o->buf);
+	o->tmp = o->path = o->buf = NULL;
 	return ZAP_OK;
 }
 
@@ -276,6 +432,7 @@ out_abandon(Out *o)
 	pending_tmp = NULL;
 	free(o->tmp);
 	free(o->path);
+	free(o->buf);
 	memset(o, 0, sizeof *o);
 }
 

@@ -29,6 +29,7 @@ typedef struct {
 	FILE *f;
 	char *path;
 	char *tmp;
+	char *buf;  /* stdio's */
 } Out;
 
 int out_open(Out *o, const char *path);
