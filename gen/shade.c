@@ -20,6 +20,23 @@
  * with d = sqrt(r^2 + s^2) this is (n/pi) int_0^inf q^(n-2) exp(-q^n) ds,
  * q = sqrt(r^2 + s^2), an integrand without the singularity. Simpson's
  * rule out to q^n = 60 on m intervals (abel_intervals). */
+/* x^e, by multiplying where e is a whole number up to 64 (n = 10 and 4
+ * take q^(n/2) that way): pow was half of the time every include takes,
+ * some 200,000 calls for Figure 4's tables (callgrind) */
+static double
+pow_e(double x, double e)
+{
+	double y = 1;
+	int k = (int)e;
+
+	if (k != e || k < 0 || k > 64)
+		return pow(x, e);
+	for (; k > 0; k >>= 1, x *= x)
+		if (k & 1)
+			y *= x;
+	return y;
+}
+
 static double
 abel_inverse(double n, double r, int m)
 {
@@ -31,7 +48,7 @@ abel_inverse(double n, double r, int m)
 	smax = sqrt(qmax * qmax - r * r);
 	h = smax / m;
 	for (k = 0; k <= m; k++) {
-		double s = k * h, q2 = r * r + s * s, qn = pow(q2, n / 2);
+		double s = k * h, q2 = r * r + s * s, qn = pow_e(q2, n / 2);
 		/* q^(n-2) exp(-q^n); at q = 0 (r = 0 only for n >= 2) q^(n-2) is 1 or 0 */
 		double v = q2 > 0 ? qn / q2 * exp(-qn) : n == 2;
 		sum += v * (k == 0 || k == m ? 1 : k % 2 ? 4 : 2);
