@@ -548,21 +548,22 @@ fmt_g(char *p, double v)
 char *
 fmt_d(char *p, int n)
 {
-	char d[12];
-	unsigned u = n < 0 ? 0u - (unsigned)n : (unsigned)n;
-	int i = 12;
+	unsigned u = n < 0 ? 0u - (unsigned)n : (unsigned)n, v;
+	char *end;
 
 	if (n < 0)
 		*p++ = '-';
-	/* two digits at a time, as fmt_g makes them */
-	for (; u >= 100; u /= 100)
-		memcpy(d + (i -= 2), pairs + 2 * (u % 100), 2);
+	for (end = p + 1, v = u; v >= 10; v /= 10)
+		end++;
+	/* backwards from the end, two digits at a time as fmt_g makes them:
+	 * no memcpy of a length known only here */
+	for (p = end; u >= 100; u /= 100)
+		p -= 2, memcpy(p, pairs + 2 * (u % 100), 2);
 	if (u >= 10)
-		memcpy(d + (i -= 2), pairs + 2 * u, 2);
+		memcpy(p - 2, pairs + 2 * u, 2);
 	else
-		d[--i] = (char)('0' + u);
-	memcpy(p, d + i, (size_t)(12 - i));
-	return p + 12 - i;
+		p[-1] = (char)('0' + u);
+	return end;
 }
 
 char *
@@ -650,14 +651,16 @@ zprintf(FILE *f, const char *fmt, ...)
 			*p++ = (char)va_arg(ap, int);
 			break;
 		case 's':
+			/* byte by byte: the strings are short names, where strlen
+			 * and memcpy cost more in calls than in copying */
 			s = va_arg(ap, const char *);
-			n = strlen(s);
-			if (n > 64) {
+			for (n = 0; s[n] && n < 64; n++)
+				p[n] = s[n];
+			if (s[n]) {
 				fwrite(buf, 1, (size_t)(p - buf), f);
-				fwrite(s, 1, n, f);
+				fputs(s, f);
 				p = buf;
 			} else {
-				memcpy(p, s, n);
 				p += n;
 			}
 			break;

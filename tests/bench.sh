@@ -64,10 +64,13 @@ row "measure" "size" "median (min-max)" "result"
 row "---" "---" "---" "---"
 
 # Generation: zap bolt writing the include, with its peak memory.
+# The two smaller are cheap: 2 RUNS + 1 of them, for a steadier median.
 for n in 10000 100000 1000000; do
 	spec $n
 	t="" m=""
-	for i in $(seq "$RUNS"); do
+	runs=$RUNS
+	[ "$n" = 1000000 ] || runs=$((2 * RUNS + 1))
+	for i in $(seq "$runs"); do
 		timed build/zap bolt "$B/n$n.zap" -o "$B/n$n.inc"
 		t="$t $secs" m="$m $kib"
 	done
@@ -81,12 +84,14 @@ done
 # Parsing: POV-Ray's parse time for the include alone and for a scene
 # that places Zap_Bolt in it (tests/bench/parse.pov), each as POV-Ray runs
 # by itself and as make runs it (POVENV), the four alternating; cheap, so
-# 2 RUNS + 1 runs, and the 100k segments one.
+# 2 RUNS + 1 runs (4 RUNS + 3 at 1k, whose 30 ms parse the machine's
+# drift moves most), and the 100k segments one.
 for n in 1000 10000 100000; do
 	spec $n
 	mkdir -p "$B/p$n"
 	build/zap bolt "$B/n$n.zap" -o "$B/p$n/bolt.inc"
 	runs=$((2 * RUNS + 1))
+	[ "$n" = 1000 ] && runs=$((4 * RUNS + 3))
 	[ "$n" = 100000 ] && runs=1
 	t00="" t01="" t10="" t11=""
 	for i in $(seq "$runs"); do
