@@ -195,6 +195,13 @@ for cmd in "bolt scenes/light.zap" "model scenes/coach.soft"; do
 done
 grep -q "^zap: cannot write $F/keep.inc: File too large; the file is left as it was$" "$T/err" &&
 	ok "a full disk says so and that the file is intact" || bad "a full disk says so and that the file is intact" "$(cat "$T/err")"
+# ... and one that fills after the writer thread has written a megabyte
+# of a 7 MB include: the write that fails is not the first
+expect "a disk full part way through a large include is an I/O error" 3 \
+	sh -c "trap '' XFSZ; ulimit -f 3000; $ZAP bolt scenes/light.zap --split 10 -o $F/keep.inc"
+grep -q "^zap: cannot write $F/keep.inc: File too large; the file is left as it was$" "$T/err" &&
+	ok "a disk full part way says so" || bad "a disk full part way says so" "$(cat "$T/err")"
+kept "$F/keep.inc" "a disk full part way keeps the old output and leaves no temporary"
 expect "/dev/full as the output is an I/O error" 3 $ZAP bolt scenes/light.zap -o /dev/full
 [ -c /dev/full ] && ok "/dev/full is still a device" || bad "/dev/full is still a device"
 for cmd in timeline stats; do
