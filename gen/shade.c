@@ -16,27 +16,28 @@
  * are zero at the old edge. */
 #define ALTERNATE(k) ((k) % 2 ? 1.01 : 1.0)
 
-/* rho(r) = -(1/pi) int_r^inf f'(d) / sqrt(d^2 - r^2) dd for f = exp(-d^n);
- * with d = sqrt(r^2 + s^2) this is (n/pi) int_0^inf q^(n-2) exp(-q^n) ds,
- * q = sqrt(r^2 + s^2), an integrand without the singularity. Simpson's
- * rule out to q^n = 60 on m intervals (abel_intervals). */
 /* x^e, by multiplying where e is a whole number up to 64 (n = 10 and 4
- * take q^(n/2) that way): pow was half of the time every include takes,
- * some 200,000 calls for Figure 4's tables (callgrind) */
+ * take q^(n/2) that way): pow was half of what every include costs
+ * before its first segment, some 200,000 calls for Figure 4's tables
+ * (callgrind) */
 static double
 pow_e(double x, double e)
 {
 	double y = 1;
-	int k = (int)e;
+	int k;
 
-	if (k != e || k < 0 || k > 64)
+	if (!(e >= 0 && e <= 64) || e != (int)e)
 		return pow(x, e);
-	for (; k > 0; k >>= 1, x *= x)
+	for (k = (int)e; k > 0; k >>= 1, x *= x)
 		if (k & 1)
 			y *= x;
 	return y;
 }
 
+/* rho(r) = -(1/pi) int_r^inf f'(d) / sqrt(d^2 - r^2) dd for f = exp(-d^n);
+ * with d = sqrt(r^2 + s^2) this is (n/pi) int_0^inf q^(n-2) exp(-q^n) ds,
+ * q = sqrt(r^2 + s^2), an integrand without the singularity. Simpson's
+ * rule out to q^n = 60 on m intervals (abel_intervals). */
 static double
 abel_inverse(double n, double r, int m)
 {

@@ -368,8 +368,8 @@ out_open(Out *o, const char *path)
 		out_abandon(o);
 		return ZAP_EIO;
 	}
-	/* a million-segment include is 600 MB in some 20 million writes:
-	 * one thread writes it, so stdio need not lock for each */
+	/* a million-segment include is 460 MB in some 20 million writes,
+	 * all from zap's own thread: stdio need not lock for each */
 	__fsetlocking(o->f, FSETLOCKING_BYCALLER);
 	/* glibc ignores the size unless it is given the buffer: it wrote
 	 * 4 KiB at a time, a system call for each */
