@@ -84,8 +84,28 @@ done
 # Parsing: POV-Ray's parse time for the include alone and for a scene
 # that places Zap_Bolt in it (tests/bench/parse.pov), each as POV-Ray runs
 # by itself and as make runs it (POVENV), the four alternating; cheap, so
-# 2 RUNS + 1 runs (4 RUNS + 3 at 1k, whose 30 ms parse the machine's
-# drift moves most), and the 100k segments one.
+# 2 RUNS + 1 runs (4 RUNS + 3 at about 1k segments, whose 30 to 100 ms
+# parse the machine's drift moves most), and the 100k segments one.
+# parse LABEL DIR RUNS: the row for DIR/bolt.inc
+parse() {
+	t00="" t01="" t10="" t11=""
+	for i in $(seq "$3"); do
+		for how in 0 1; do
+			for bolt in 0 1; do
+				if [ $how = 0 ]; then e=""; else e=$POVENV; fi
+				env $e povray +Itests/bench/parse.pov Declare=Bolt=$bolt +O"$B/parse.png" +W1 +H1 -D +L"$2" +Ltemplates \
+					>"$B/parse.log" 2>&1
+				v=$(sed -n 's/.*Parse Time:.*(\([0-9.]*\) seconds).*/\1/p' "$B/parse.log")
+				eval "t$how$bolt=\"\$t$how$bolt $v\""
+			done
+		done
+	done
+	segs=$(count "$2/bolt.inc")
+	row "$1" "$segs segments" "$(stats $t00) s$([ "$3" = 1 ] && echo ", 1 run")" \
+		"$(per $t00) s per 10k segments; as make runs POV-Ray: $(stats $t10) s, $(per $t10) s per 10k; placing Zap_Bolt too: $(per $t01) s per 10k, as make runs it $(per $t11)"
+	rm -rf "$2"
+}
+# The straight main channel of N segments of 0.1 ...
 for n in 1000 10000 100000; do
 	spec $n
 	mkdir -p "$B/p$n"
@@ -93,22 +113,16 @@ for n in 1000 10000 100000; do
 	runs=$((2 * RUNS + 1))
 	[ "$n" = 1000 ] && runs=$((4 * RUNS + 3))
 	[ "$n" = 100000 ] && runs=1
-	t00="" t01="" t10="" t11=""
-	for i in $(seq "$runs"); do
-		for how in 0 1; do
-			for bolt in 0 1; do
-				if [ $how = 0 ]; then e=""; else e=$POVENV; fi
-				env $e povray +Itests/bench/parse.pov Declare=Bolt=$bolt +O"$B/parse.png" +W1 +H1 -D +L"$B/p$n" +Ltemplates \
-					>"$B/parse.log" 2>&1
-				v=$(sed -n 's/.*Parse Time:.*(\([0-9.]*\) seconds).*/\1/p' "$B/parse.log")
-				eval "t$how$bolt=\"\$t$how$bolt $v\""
-			done
-		done
-	done
-	segs=$(count "$B/p$n/bolt.inc")
-	row "POV-Ray parse" "$segs segments" "$(stats $t00) s$([ "$runs" = 1 ] && echo ", 1 run")" \
-		"$(per $t00) s per 10k segments; as make runs POV-Ray: $(stats $t10) s, $(per $t10) s per 10k; placing Zap_Bolt too: $(per $t01) s per 10k, as make runs it $(per $t11)"
-	rm -rf "$B/p$n"
+	parse "POV-Ray parse" "$B/p$n" "$runs"
+done
+# ... and a bolt as a scene has one: Figure 4's, with its branches and
+# segments 0.1 to 0.25 long, and the same cut 10 times finer (--split)
+for split in 1 10; do
+	mkdir -p "$B/f$split"
+	build/zap bolt scenes/light.zap --split $split -o "$B/f$split/bolt.inc"
+	runs=$((2 * RUNS + 1))
+	[ "$split" = 1 ] && runs=$((4 * RUNS + 3))
+	parse "POV-Ray parse, Figure 4 bolt$([ $split = 1 ] || echo ", --split $split")" "$B/f$split" "$runs"
 done
 
 # The default still and the alternatives a POV-Ray user would write by
