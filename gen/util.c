@@ -238,6 +238,15 @@ writer_write(void *cookie, const char *data, size_t size)
 	return (ssize_t)size;
 }
 
+static void
+writer_free(Writer *w)
+{
+	pthread_mutex_destroy(&w->mu);
+	pthread_cond_destroy(&w->cv);
+	free(w->buf);
+	free(w);
+}
+
 /* The last write done, the thread gone; the first write error, or 0 */
 static int
 writer_stop(Writer *w)
@@ -252,10 +261,7 @@ writer_stop(Writer *w)
 	pthread_mutex_unlock(&w->mu);
 	pthread_join(w->th, NULL);
 	err = w->err;
-	pthread_mutex_destroy(&w->mu);
-	pthread_cond_destroy(&w->cv);
-	free(w->buf);
-	free(w);
+	writer_free(w);
 	return err;
 }
 
@@ -296,10 +302,7 @@ writer_open(int fd)
 	ok = pthread_create(&w->th, NULL, writer_run, w) == 0;
 	pthread_sigmask(SIG_SETMASK, &old, NULL);
 	if (!ok) {
-		pthread_mutex_destroy(&w->mu);
-		pthread_cond_destroy(&w->cv);
-		free(w->buf);
-		free(w);
+		writer_free(w);
 		return NULL;
 	}
 	f = fopencookie(w, "w", io);
