@@ -786,10 +786,10 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 	}
 	zprintf(f, "merge{\n");
 	write_capsules(f, P, pt, e, in, n, grow);
-	zprintf(f, "Zap_Container()\ninterior{media{emission %s_Channel_Color*<", P);
+	zprintf(f, "interior{media{%s_Channel_Sampling emission %s_Channel_Color*<", P, P);
 	for (c = 0; c < 3; c++)
 		zprintf(f, "%s" NUM, c ? "," : "", group[c] == g ? peak / wc * sl.total : 0.0);
-	zprintf(f, "> Zap_Channel_Media()\n");
+	zprintf(f, ">\n");
 	write_density(f, P, &sl);
 	zprintf(f, "}}}\n");
 	return 0;
@@ -954,8 +954,8 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 	zprintf(f, "}\n");
 	if (write_slabs(f, P, e, ne, ext / 2, &sl) < 0)
 		return -1;
-	zprintf(f, "object{%s_Glow_Container Zap_Container()\ninterior{media{emission %s_Glow_Color*" NUM
-	           " Zap_Glow_Media()\n", P, P, sl.total);
+	zprintf(f, "object{%s_Glow_Container\ninterior{media{%s_Glow_Sampling emission %s_Glow_Color*" NUM "\n", P, P, P,
+	           sl.total);
 	write_density(f, P, &sl);
 	zprintf(f, "}}}\n");
 	return 0;
@@ -1086,6 +1086,13 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	for (k = tab.n - 1; k >= 0; k--)
 		zprintf(f, "[" NUM " rgb " NUM "]%s", 1 - tab.u[k], tab.v[k], k % 4 == 0 ? "\n" : "");
 	zprintf(f, "}}\n");
+	/* zap.inc's macros are called once each, not once per container:
+	 * POV-Ray reopens a macro's file at every call, and the 100 or so
+	 * calls were a fifth of a 1,000-segment include's parse time (though
+	 * not of its instructions). The container's settings go on the
+	 * union, whose pieces take them (hollow, no_shadow, the texture). */
+	zprintf(f, "#local %s_Channel_Sampling = media{Zap_Channel_Media()}\n", P);
+	zprintf(f, "#local %s_Glow_Sampling = media{Zap_Glow_Media()}\n", P);
 	zprintf(f, "#declare %s_Channel = %s{\n", P, nsec * ngroups > 1 ? "union" : "object");
 	by_section(section, b->nseg, 1, idx, at);
 	for (sec = 0; sec < nsec && rc == 0; sec++) {
@@ -1101,11 +1108,11 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	per = (int)ceil(2 * sqrt(log(1 / SHADE_EPS)) * s->glow_width / seclen);
 	per = per < 1 ? 1 : per;
 	nglow = (nsec + per - 1) / per;
-	zprintf(f, "}\n#declare %s_Glow = %s{\n", P, nglow > 1 ? "union" : "object");
+	zprintf(f, "Zap_Container()\n}\n#declare %s_Glow = %s{\n", P, nglow > 1 ? "union" : "object");
 	by_section(section, b->nseg, per, idx, at);
 	for (sec = 0; sec < nglow && rc == 0; sec++)
 		rc = write_glow(f, b, s, P, idx + at[sec], at[sec + 1] - at[sec], sec, e, in, pt, ends);
-	zprintf(f, "}\n#declare %s_Bolt = union{object{%s_Channel} object{%s_Glow}}\n", P, P, P);
+	zprintf(f, "Zap_Container()\n}\n#declare %s_Bolt = union{object{%s_Channel} object{%s_Glow}}\n", P, P, P);
 	free(section);
 	free(idx);
 	free(hg);

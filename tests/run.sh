@@ -362,6 +362,40 @@ if render tests/two-bolts.pov "$T/two.png" 64 48 "$T" && grep -q "two bolts: 2 "
 else
 	bad "two bolts with their own prefixes render in one scene" "$(tail -20 "$T/two.png.log")"
 fi
+# zap.inc's macros are called once per include, not per container: every
+# call from the include reopens zap.inc, which made the calls a fifth of a
+# 1,000-segment include's parse time. Figure 4's include has 52 containers.
+calls="$(grep -cF 'Zap_Container()' "$T/light.inc") $(grep -cF 'Zap_Channel_Media()' "$T/light.inc")"
+calls="$calls $(grep -cF 'Zap_Glow_Media()' "$T/light.inc")"
+if [ "$calls" = "2 1 1" ] && [ "$(grep -c '^merge{' "$T/light.inc")" -gt 40 ]; then
+	ok "Figure 4's include calls the container and media macros once each ($calls)"
+else
+	bad "Figure 4's include calls the container and media macros once each" "calls: $calls"
+fi
+# ... and redefined, they still reach every container: hidden from the
+# camera, or with the channel's or the glow's media zeroed, the bolt (or
+# that part of it) leaves no light (tests/restyle.pov).
+mkdir -p "$T/restyle"
+$ZAP bolt tests/golden/small.zap -o "$T/restyle/bolt.inc"
+for style in 0 1 2 3; do
+	$POVRAY +Itests/restyle.pov +O"$T/restyle/$style.exr" +FE +W32 +H24 $POVFLAGS +L"$T/restyle" +Ltemplates \
+		Declare=Style=$style >"$T/restyle/$style.log" 2>&1
+	peak=$(oiiotool "$T/restyle/$style.exr" --printstats 2>/dev/null |
+		awk '/Stats Max:/ { m = $3; for (i = 4; i <= 5; i++) if ($i > m) m = $i; print m }')
+	case $style in
+	0) what="the bolt as it comes is lit" want=lit ;;
+	1) what="no_image in Zap_Container() hides every container" want=dark ;;
+	2) what="a zero density in Zap_Channel_Media() darkens every channel container" want=dark ;;
+	3) what="a zero density in Zap_Glow_Media() darkens every glow container" want=dark ;;
+	esac
+	if [ -z "$peak" ]; then
+		bad "$what" "$(tail -5 "$T/restyle/$style.log")"
+	elif awk -v p="$peak" -v w=$want 'BEGIN { exit !(w == "lit" ? p > 0.5 : p == 0) }'; then
+		ok "$what (brightest pixel $peak)"
+	else
+		bad "$what" "brightest pixel $peak"
+	fi
+done
 # The skeleton's arrays hold what the generator made: POV-Ray reads back
 # the count and the main channel's end on the ground.
 if render tests/arrays.pov "$T/arrays.png" 8 8 "$T" && grep -q "arrays agree" "$T/arrays.png.log"; then

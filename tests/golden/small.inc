@@ -430,6 +430,8 @@ texture{Zap_Skeleton_Texture} no_shadow
 [0.958984375 rgb 0.9846250352][0.96484375 rgb 0.9886809184][0.970703125 rgb 0.9921258661][0.9765625 rgb 0.9949533861]
 [0.982421875 rgb 0.9971581383][0.98828125 rgb 0.9987359518][0.994140625 rgb 0.999683838][1 rgb 1]
 }}
+#local Zap_Channel_Sampling = media{Zap_Channel_Media()}
+#local Zap_Glow_Sampling = media{Zap_Glow_Media()}
 #declare Zap_Channel = union{
 #local Zap_T_0 = transform{scale<1,0.9991774279,1> rotate<0,0,-180> translate Zap_Start[0]}
 #local Zap_E_0 = density{Zap_C_0_4 transform Zap_T_0}
@@ -437,8 +439,7 @@ texture{Zap_Skeleton_Texture} no_shadow
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[0],Zap_End[0],0.06243060913}sphere{Zap_Start[0],0.06243060913}sphere{Zap_End[0],0.06243060913}
-Zap_Container()
-interior{media{emission Zap_Channel_Color*<13.80173915,13.80173915,0> Zap_Channel_Media()
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<13.80173915,13.80173915,0>
 density{function{floor(min(max((y-2.676675224)/0.3857553855,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_E_0 = density{Zap_C_1_4 transform Zap_T_0}
@@ -446,8 +447,7 @@ density{function{floor(min(max((y-2.676675224)/0.3857553855,0),0.99999)*1)/128}d
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[0],Zap_End[0],0.1393666648}sphere{Zap_Start[0],0.1393666648}sphere{Zap_End[0],0.1393666648}
-Zap_Container()
-interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,6.336564128>
 density{function{floor(min(max((y-2.599739168)/0.5396274969,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_T_0 = transform{scale<1,0.9995704874,1> rotate<9.380252692,0,-155.3648289> translate Zap_Start[1]}
@@ -456,8 +456,7 @@ density{function{floor(min(max((y-2.599739168)/0.5396274969,0),0.99999)*1)/128}d
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[1],Zap_End[1],0.06305491522}sphere{Zap_Start[1],0.06305491522}sphere{Zap_End[1],0.06305491522}
-Zap_Container()
-interior{media{emission Zap_Channel_Color*<13.80173915,13.80173915,0> Zap_Channel_Media()
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<13.80173915,13.80173915,0>
 density{function{floor(min(max((y-2.435002935)/0.3665335069,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_E_0 = density{Zap_C_1_5 transform Zap_T_0}
@@ -465,8 +464,7 @@ density{function{floor(min(max((y-2.435002935)/0.3665335069,0),0.99999)*1)/128}d
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[1],Zap_End[1],0.1407603314}sphere{Zap_Start[1],0.1407603314}sphere{Zap_End[1],0.1407603314}
-Zap_Container()
-interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,6.336564128>
 density{function{floor(min(max((y-2.358066879)/0.5204056183,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_T_0 = transform{scale<1,0.9992447817,1> rotate<23.95539381,0,-162.2671887> translate Zap_Start[2]}
@@ -485,8 +483,7 @@ merge{
 cylinder{Zap_Start[2],Zap_End[2],0.06243060913}sphere{Zap_Start[2],0.06243060913}sphere{Zap_End[2],0.06243060913}
 cylinder{Zap_Start[11],Zap_End[11],0.02848219117}sphere{Zap_Start[11],0.02848219117}sphere{Zap_End[11],0.02848219117}
 cylinder{Zap_Start[12],Zap_End[12],0.02705808161}sphere{Zap_End[12],0.02705808161}
-Zap_Container()
-interior{media{emission Zap_Channel_Color*<75.8985071,75.8985071,0> Zap_Channel_Media()
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<75.8985071,75.8985071,0>
 density{function{floor(min(max((y-1.891855315)/0.668008838,0),0.99999)*3)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2]}}}}}
 #local Zap_E_0 = density{Zap_C_1_3 transform Zap_T_0}
@@ -502,8 +499,7 @@ merge{
 cylinder{Zap_Start[2],Zap_End[2],0.1393666648}sphere{Zap_Start[2],0.1393666648}sphere{Zap_End[2],0.1393666648}
 cylinder{Zap_Start[11],Zap_End[11],0.06358208009}sphere{Zap_Start[11],0.06358208009}sphere{Zap_End[11],0.06358208009}
 cylinder{Zap_Start[12],Zap_End[12],0.06040297608}sphere{Zap_End[12],0.06040297608}
-Zap_Container()
-interior{media{emission Zap_Channel_Color*<0,0,34.84602573> Zap_Channel_Media()
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,34.84602573>
 density{function{floor(min(max((y-1.858510421)/0.7782897882,0),0.99999)*3)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2]}}}}}
 #local Zap_T_0 = transform{scale<1,1.000656254,1> rotate<28.53353635,0,-162.3250653> translate Zap_Start[3]}
@@ -537,8 +533,7 @@ cylinder{Zap_Start[14],Zap_End[14],0.02786799459}sphere{Zap_End[14],0.0278679945
 cylinder{Zap_Start[15],Zap_End[15],0.02647459486}sphere{Zap_End[15],0.02647459486}
 cylinder{Zap_Start[21],Zap_End[21],0.02933473114}sphere{Zap_Start[21],0.02933473114}sphere{Zap_End[21],0.02933473114}
 cylinder{Zap_Start[22],Zap_End[22],0.02786799459}sphere{Zap_End[22],0.02786799459}
-Zap_Container()
-interior{media{emission Zap_Channel_Color*<168.4635412,168.4635412,0> Zap_Channel_Media()
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<168.4635412,168.4635412,0>
 density{function{floor(min(max((y-1.57464)/0.7788844954,0),0.99999)*6)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5]}}}}}
 #local Zap_E_0 = density{Zap_C_1_6 transform Zap_T_0}
@@ -566,8 +561,7 @@ cylinder{Zap_Start[14],Zap_End[14],0.06221098134}sphere{Zap_End[14],0.0622109813
 cylinder{Zap_Start[15],Zap_End[15],0.05910043228}sphere{Zap_End[15],0.05910043228}
 cylinder{Zap_Start[21],Zap_End[21],0.06548524352}sphere{Zap_Start[21],0.06548524352}sphere{Zap_End[21],0.06548524352}
 cylinder{Zap_Start[22],Zap_End[22],0.06221098134}sphere{Zap_End[22],0.06221098134}
-Zap_Container()
-interior{media{emission Zap_Channel_Color*<0,0,77.34387824> Zap_Channel_Media()
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,77.34387824>
 density{function{floor(min(max((y-1.54233719)/0.8881233604,0),0.99999)*6)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5]}}}}}
 #local Zap_T_0 = transform{scale<1,0.9990183276,1> rotate<-10.8936888,0,-164.9523087> translate Zap_Start[4]}
@@ -576,8 +570,7 @@ density{function{floor(min(max((y-1.54233719)/0.8881233604,0),0.99999)*6)/128}de
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[4],Zap_End[4],0.06243060913}sphere{Zap_Start[4],0.06243060913}sphere{Zap_End[4],0.06243060913}
-Zap_Container()
-interior{media{emission Zap_Channel_Color*<13.80173915,13.80173915,0> Zap_Channel_Media()
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<13.80173915,13.80173915,0>
 density{function{floor(min(max((y-1.591584944)/0.5011886918,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_E_0 = density{Zap_C_1_12 transform Zap_T_0}
@@ -585,8 +578,7 @@ density{function{floor(min(max((y-1.591584944)/0.5011886918,0),0.99999)*1)/128}d
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[4],Zap_End[4],0.1393666648}sphere{Zap_Start[4],0.1393666648}sphere{Zap_End[4],0.1393666648}
-Zap_Container()
-interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,6.336564128>
 density{function{floor(min(max((y-1.514648889)/0.6550608031,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_T_0 = transform{scale<1,1.000109214,1> rotate<-13.97877638,0,167.7923301> translate Zap_Start[5]}
@@ -635,8 +627,7 @@ cylinder{Zap_Start[23],Zap_End[23],0.03539277766}sphere{Zap_Start[23],0.03539277
 cylinder{Zap_Start[24],Zap_End[24],0.03362313878}sphere{Zap_End[24],0.03362313878}
 cylinder{Zap_Start[25],Zap_End[25],0.03362313878}sphere{Zap_Start[25],0.03362313878}sphere{Zap_End[25],0.03362313878}
 cylinder{Zap_Start[26],Zap_End[26],0.03194198184}sphere{Zap_End[26],0.03194198184}
-Zap_Container()
-interior{media{emission Zap_Channel_Color*<218.4783238,218.4783238,0> Zap_Channel_Media()
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<218.4783238,218.4783238,0>
 density{function{floor(min(max((y--0.03162572459)/1.748071887,0),0.99999)*9)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5][0.046875 Zap_Slab_6][0.0546875 Zap_Slab_7]
 [0.0625 Zap_Slab_8]}}}}}
@@ -677,8 +668,7 @@ cylinder{Zap_Start[23],Zap_End[23],0.07900889402}sphere{Zap_Start[23],0.07900889
 cylinder{Zap_Start[24],Zap_End[24],0.07505844932}sphere{Zap_End[24],0.07505844932}
 cylinder{Zap_Start[25],Zap_End[25],0.07505844932}sphere{Zap_Start[25],0.07505844932}sphere{Zap_End[25],0.07505844932}
 cylinder{Zap_Start[26],Zap_End[26],0.07130552685}sphere{Zap_End[26],0.07130552685}
-Zap_Container()
-interior{media{emission Zap_Channel_Color*<0,0,100.3063378> Zap_Channel_Media()
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,100.3063378>
 density{function{floor(min(max((y--0.07059953154)/1.86398175,0),0.99999)*9)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5][0.046875 Zap_Slab_6][0.0546875 Zap_Slab_7]
 [0.0625 Zap_Slab_8]}}}}}
@@ -688,8 +678,7 @@ density{function{floor(min(max((y--0.07059953154)/1.86398175,0),0.99999)*9)/128}
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[6],Zap_End[6],0.06243060913}sphere{Zap_Start[6],0.06243060913}sphere{Zap_End[6],0.06243060913}
-Zap_Container()
-interior{media{emission Zap_Channel_Color*<13.80173915,13.80173915,0> Zap_Channel_Media()
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<13.80173915,13.80173915,0>
 density{function{floor(min(max((y-0.9672474335)/0.3992567619,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_E_0 = density{Zap_C_1_7 transform Zap_T_0}
@@ -697,8 +686,7 @@ density{function{floor(min(max((y-0.9672474335)/0.3992567619,0),0.99999)*1)/128}
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[6],Zap_End[6],0.1393666648}sphere{Zap_Start[6],0.1393666648}sphere{Zap_End[6],0.1393666648}
-Zap_Container()
-interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,6.336564128>
 density{function{floor(min(max((y-0.8903113778)/0.5531288732,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_T_0 = transform{scale<1,1.00032836,1> rotate<17.57623459,0,-161.3720081> translate Zap_Start[7]}
@@ -707,8 +695,7 @@ density{function{floor(min(max((y-0.8903113778)/0.5531288732,0),0.99999)*1)/128}
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[7],Zap_End[7],0.06305491522}sphere{Zap_Start[7],0.06305491522}sphere{Zap_End[7],0.06305491522}
-Zap_Container()
-interior{media{emission Zap_Channel_Color*<13.80173915,13.80173915,0> Zap_Channel_Media()
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<13.80173915,13.80173915,0>
 density{function{floor(min(max((y-0.664348894)/0.4277597577,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_E_0 = density{Zap_C_1_9 transform Zap_T_0}
@@ -716,8 +703,7 @@ density{function{floor(min(max((y-0.664348894)/0.4277597577,0),0.99999)*1)/128}d
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[7],Zap_End[7],0.1407603314}sphere{Zap_Start[7],0.1407603314}sphere{Zap_End[7],0.1407603314}
-Zap_Container()
-interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,6.336564128>
 density{function{floor(min(max((y-0.5874128384)/0.581631869,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_T_0 = transform{scale<1,0.9998133712,1> rotate<-17.24596695,0,171.023584> translate Zap_Start[8]}
@@ -726,8 +712,7 @@ density{function{floor(min(max((y-0.5874128384)/0.581631869,0),0.99999)*1)/128}d
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[8],Zap_End[8],0.06243060913}sphere{Zap_Start[8],0.06243060913}sphere{Zap_End[8],0.06243060913}
-Zap_Container()
-interior{media{emission Zap_Channel_Color*<13.80173915,13.80173915,0> Zap_Channel_Media()
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<13.80173915,13.80173915,0>
 density{function{floor(min(max((y-0.3286826504)/0.4605274619,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_E_0 = density{Zap_C_1_10 transform Zap_T_0}
@@ -735,8 +720,7 @@ density{function{floor(min(max((y-0.3286826504)/0.4605274619,0),0.99999)*1)/128}
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[8],Zap_End[8],0.1393666648}sphere{Zap_Start[8],0.1393666648}sphere{Zap_End[8],0.1393666648}
-Zap_Container()
-interior{media{emission Zap_Channel_Color*<0,0,6.336564128> Zap_Channel_Media()
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,6.336564128>
 density{function{floor(min(max((y-0.2517465947)/0.6143995732,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_T_0 = transform{scale<1,1.000098393,1> rotate<-6.418981612,0,-170.5066867> translate Zap_Start[9]}
@@ -755,8 +739,7 @@ merge{
 cylinder{Zap_Start[9],Zap_End[9],0.06305491522}sphere{Zap_Start[9],0.06305491522}sphere{Zap_End[9],0.06305491522}
 cylinder{Zap_Start[10],Zap_End[10],0.06305491522}sphere{Zap_End[10],0.06305491522}
 cylinder{Zap_Start[20],Zap_End[20],0.03241771254}sphere{Zap_Start[20],0.03241771254}sphere{Zap_End[20],0.03241771254}
-Zap_Container()
-interior{media{emission Zap_Channel_Color*<54.44891012,54.44891012,0> Zap_Channel_Media()
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<54.44891012,54.44891012,0>
 density{function{floor(min(max((y--0.06243060913)/0.5159744778,0),0.99999)*3)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2]}}}}}
 #local Zap_E_0 = density{Zap_C_1_8 transform Zap_T_0}
@@ -772,10 +755,10 @@ merge{
 cylinder{Zap_Start[9],Zap_End[9],0.1407603314}sphere{Zap_Start[9],0.1407603314}sphere{Zap_End[9],0.1407603314}
 cylinder{Zap_Start[10],Zap_End[10],0.1407603314}sphere{Zap_End[10],0.1407603314}
 cylinder{Zap_Start[20],Zap_End[20],0.07236752195}sphere{Zap_Start[20],0.07236752195}sphere{Zap_End[20],0.07236752195}
-Zap_Container()
-interior{media{emission Zap_Channel_Color*<0,0,24.99822718> Zap_Channel_Media()
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,24.99822718>
 density{function{floor(min(max((y--0.1393666648)/0.6698465891,0),0.99999)*3)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2]}}}}}
+Zap_Container()
 }
 #declare Zap_Glow = object{
 #local Zap_E_0 = density{Zap_Glow_Point matrix<0,-0.1132566552,-1.513194641,0.3003725717,-1.590448602,0.1190388097,1.491211303,0.2800617008,-0.02096151455,0.01810861962,2.773669232,0.007176515859>}
@@ -836,11 +819,12 @@ sphere{<-0.08705026621,0.160016776,0.3251833601>,1.610726067}
 [0.1950239175 Zap_E_15][10.13503811 rgb 0]}}
 #local Zap_Slab_7 = density{average density_map{
 [2.405600462 Zap_E_0][2.413494134 Zap_E_1][0.2777578782 Zap_E_7][15.26853123 rgb 0]}}
-object{Zap_Glow_Container Zap_Container()
-interior{media{emission Zap_Glow_Color*20.3653837 Zap_Glow_Media()
+object{Zap_Glow_Container
+interior{media{Zap_Glow_Sampling emission Zap_Glow_Color*20.3653837
 density{function{floor(min(max((y--1.517427129)/5.914032181,0),0.99999)*8)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5][0.046875 Zap_Slab_6][0.0546875 Zap_Slab_7]
 }}}}}
+Zap_Container()
 }
 #declare Zap_Bolt = union{object{Zap_Channel} object{Zap_Glow}}
 
