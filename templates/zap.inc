@@ -34,7 +34,10 @@
 
 // Shading (README, "Shading"). Every container of a bolt's media gets
 // Zap_Container(), the channel's media Zap_Channel_Media() and the glow's
-// Zap_Glow_Media(). Method 2 without jitter samples evenly and is exact
+// Zap_Glow_Media(): a bolt's include calls each once (on its P_Channel
+// and P_Glow unions, whose containers take the settings, and into the
+// media that each container's media copies), since every call from
+// another file makes POV-Ray open this one again. Method 2 without jitter samples evenly and is exact
 // for these smooth densities. POV-Ray samples the stretch of a ray between
 // two surfaces with the settings of the media there that has the most
 // intervals, so the channel's 2 intervals of Zap_Channel_Samples govern
