@@ -1088,9 +1088,9 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	zprintf(f, "}}\n");
 	/* zap.inc's macros are called once each, not once per container:
 	 * POV-Ray reopens a macro's file at every call, and the 100 or so
-	 * calls were a fifth of a 1,000-segment include's parse time (though
-	 * not of its instructions). The container's settings go on the
-	 * union, whose pieces take them (hollow, no_shadow, the texture). */
+	 * calls were a fifth to a quarter of a 1,000-segment include's parse
+	 * time (4% of its instructions). The container's settings go on the
+	 * unions, whose pieces take them (hollow, no_shadow, the texture). */
 	zprintf(f, "#local %s_Channel_Sampling = media{Zap_Channel_Media()}\n", P);
 	zprintf(f, "#local %s_Glow_Sampling = media{Zap_Glow_Media()}\n", P);
 	zprintf(f, "#declare %s_Channel = %s{\n", P, nsec * ngroups > 1 ? "union" : "object");

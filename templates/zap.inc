@@ -37,13 +37,14 @@
 // Zap_Glow_Media(): a bolt's include calls each once (on its P_Channel
 // and P_Glow unions, whose containers take the settings, and into the
 // media that each container's media copies), since every call from
-// another file makes POV-Ray open this one again. Method 2 without jitter samples evenly and is exact
-// for these smooth densities. POV-Ray samples the stretch of a ray between
-// two surfaces with the settings of the media there that has the most
-// intervals, so the channel's 2 intervals of Zap_Channel_Samples govern
-// wherever a channel is: 2 x 10 samples reproduce the sharp n = 10 profile
-// to about 3e-4. Where only glow is, its Zap_Glow_Samples (in 1 interval)
-// govern: the glow is a Gaussian W wide, smooth on the scale of a sample.
+// another file makes POV-Ray open this one again. Method 2 without
+// jitter samples evenly and is exact for these smooth densities. POV-Ray
+// samples the stretch of a ray between two surfaces with the settings of
+// the media there that has the most intervals, so the channel's 2
+// intervals of Zap_Channel_Samples govern wherever a channel is: 2 x 10
+// samples reproduce the sharp n = 10 profile to about 3e-4. Where only
+// glow is, its Zap_Glow_Samples (in 1 interval) govern: the glow is a
+// Gaussian W wide, smooth on the scale of a sample.
 #ifndef (Zap_Channel_Samples) #declare Zap_Channel_Samples = 10; #end
 #ifndef (Zap_Glow_Samples) #declare Zap_Glow_Samples = 6; #end
 #if (Zap_Channel_Samples < 1 | Zap_Glow_Samples < 1)
