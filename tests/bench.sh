@@ -30,6 +30,14 @@ ratio() { awk "BEGIN { printf \"%.3g\", $1 / $2 }"; }
 # per V...: the median of parse times V for $segs segments, per 10k
 per() { awk "BEGIN{printf \"%.2f\", $(med "$@") / $segs * 10000}"; }
 row() { printf '| %s | %s | %s | %s |\n' "$1" "$2" "$3" "$4"; }
+# goal TARGET MEASURED COND: a line of the targets' table printed at the
+# end; COND, an awk expression of the measured figures, is true where the
+# issue's target is met
+goals=""
+goal() {
+	goals="$goals$(printf '| %s | %s | %s |' "$1" "$2" "$(awk "BEGIN{print ($3) ? \"met\" : \"not met\"}")")
+"
+}
 # timed CMD...: run it, leave its exit status in $st, wall seconds in $secs,
 # peak KiB in $kib and its standard error in $B/last.err
 timed() {
@@ -65,6 +73,7 @@ row "---" "---" "---" "---"
 
 # Generation: zap bolt writing the include, with its peak memory.
 # The two smaller are cheap: 2 RUNS + 1 of them, for a steadier median.
+kps=""
 for n in 10000 100000 1000000; do
 	spec $n
 	t="" m=""
@@ -75,11 +84,16 @@ for n in 10000 100000 1000000; do
 		t="$t $secs" m="$m $kib"
 	done
 	segs=$(count "$B/n$n.inc") bytes=$(wc -c <"$B/n$n.inc")
+	rate=$(awk "BEGIN{printf \"%.0f\", $segs / $(med $t)}") kps1=$(awk "BEGIN{printf \"%.2f\", $(med $m) / $segs}")
 	row "generation, zap bolt" "$segs segments" "$(stats $t) s" \
-		"$(awk "BEGIN{printf \"%.0f\", $segs / $(med $t)}") segments/s; peak $(awk "BEGIN{printf \"%.0f MiB, %.2f KiB per segment\", $(med $m) / 1024, $(med $m) / $segs}"); include $(awk "BEGIN{printf \"%.0f bytes per segment, %.0f MB/s\", $bytes / $segs, $bytes / $(med $t) / 1e6}")"
+		"$rate segments/s; peak $(awk "BEGIN{printf \"%.0f\", $(med $m) / 1024}") MiB, $kps1 KiB per segment; include $(awk "BEGIN{printf \"%.0f bytes per segment, %.0f MB/s\", $bytes / $segs, $bytes / $(med $t) / 1e6}")"
+	goal "generation at least 2 million segments/s, $segs segments" "$rate segments/s" "$rate >= 2000000"
+	kps="${kps:+$kps, }$kps1 at $segs"
 	[ "$n" = 1000000 ] || cp "$B/n$n.inc" "$B/keep$n.inc"
 	rm -f "$B/n$n.inc"
+	[ "$n" = 10000 ] && kps10k=$kps1
 done
+goal "memory linear in segments: KiB per segment at 1M no more than at 10k" "$kps KiB per segment" "$kps1 <= $kps10k"
 
 # Parsing: POV-Ray's parse time for the include alone and for a scene
 # that places Zap_Bolt in it (tests/bench/parse.pov), each as POV-Ray runs
@@ -103,6 +117,8 @@ parse() {
 	segs=$(count "$2/bolt.inc")
 	row "$1" "$segs segments" "$(stats $t00) s$([ "$3" = 1 ] && echo ", 1 run")" \
 		"$(per $t00) s per 10k segments; as make runs POV-Ray: $(stats $t10) s, $(per $t10) s per 10k; placing Zap_Bolt too: $(per $t01) s per 10k, as make runs it $(per $t11)"
+	goal "parse under 0.3 s per 10k segments, $1, $segs segments" "$(per $t10) s as make runs POV-Ray ($(per $t00) as it comes)" \
+		"$(per $t10) < 0.3"
 	rm -rf "$2"
 }
 # The straight main channel of N segments of 0.1 ...
@@ -189,6 +205,10 @@ row "zap, glow off (Zap_Channel)" "${W}x$H, +A0.0" "$(stats $t_zap_channel) s" \
 	"mean difference from zap render (no glow) $(acc zap_channel channel); the glow costs $(awk "BEGIN{printf \"%.3g\", $(med $t_zap) - $(med $t_zap_channel)}") s on top"
 row "(b) opaque cylinders, emission finish" "${W}x$H, +A0.0" "$(stats $t_opaque) s" \
 	"zap without glow takes $(ratio "$(med $t_zap_channel)" "$(med $t_opaque)")x the time of (b); mean difference from zap render (no glow) $(acc opaque channel)"
+goal "the default still no slower than (a)" "$(ratio "$(med $t_zap)" "$(med $t_naive)")x the time of (a)" \
+	"$(med $t_zap) <= $(med $t_naive)"
+goal "with the glow off, within 3x of (b)" "$(ratio "$(med $t_zap_channel)" "$(med $t_opaque)")x the time of (b)" \
+	"$(med $t_zap_channel) <= 3 * $(med $t_opaque)"
 row "reference renderer, zap render (the same still)" "${W}x$H, pixel centres" "$(stats $tref) s" \
 	"$(ratio "$(med $t_zap)" "$(med $tref)")x faster than POV-Ray's still"
 
@@ -209,7 +229,9 @@ for split in 1 10 100; do
 		[ "$st" = 0 ] || break
 	done
 	[ $split = 1 ] && t1=$t
-	res="$(awk "BEGIN{printf \"%.3g\", $(med $t) / $(med $t1)}")x the time of the uncut bolt; trace $(stats $tt) s"
+	r=$(ratio "$(med $t)" "$(med $t1)")
+	[ $split = 10 ] && goal "ten times the segments at most three times the time" "${r}x" "$st == 0 && $r <= 3"
+	res="${r}x the time of the uncut bolt; trace $(stats $tt) s"
 	[ "$st" = 0 ] || res="POV-Ray failed after $secs s (exit $st, 1 run): $(grep -i -A1 'parse error' "$S/s$split/pov.log" | tr -s ' \n' ' ' | cut -c1-120)"
 	row "scaling: segments x$split" "$(count "$S/s$split/bolt.inc") segments, $((W / 2))x$((H / 2)), -A" "$(stats $t) s$([ "$runs" = 1 ] && echo ", 1 run")" "$res"
 done
@@ -244,10 +266,16 @@ for d in each k; do
 	dump "$L/$d/figure8.exr"
 done
 lights() { sed -n 's/^#declare Zap_Light_Count = \(.*\);/\1/p' "$L/$1/light.inc"; }
+kdiff=$(build/imgcmp mean "$L/each/figure8.exr.txt" "$L/k/figure8.exr.txt" 1000)
+worst=$(echo "$kdiff" | sed -n 's/.*worst pixel \([0-9.]*\) .*/\1/p')
+worst=${worst:-1} # 1 where the images could not be compared
 row "Figure 8, one line light per segment (trace)" "$(lights each) lights, $((W / 2))x$((H / 2)), +A0.0" "$(stats $te) s" \
 	"wall $(stats $we) s"
 row "Figure 8, K line lights (trace)" "$(lights k) lights, $((W / 2))x$((H / 2)), +A0.0" "$(stats $tk) s" \
-	"$(ratio "$(med $te)" "$(med $tk)")x faster (wall $(stats $wk) s, $(ratio "$(med $we)" "$(med $wk)")x); at -A against one per segment: $(build/imgcmp mean "$L/each/figure8.exr.txt" "$L/k/figure8.exr.txt" 1000 | sed 's/|/\\|/g')"
+	"$(ratio "$(med $te)" "$(med $tk)")x faster (wall $(stats $wk) s, $(ratio "$(med $we)" "$(med $wk)")x); at -A against one per segment: $(echo "$kdiff" | sed 's/|/\\|/g')"
+goal "K lights at least 10x faster than one per segment, under 2% difference" \
+	"$(ratio "$(med $te)" "$(med $tk)")x faster (trace), worst pixel $(awk "BEGIN{printf \"%.1f\", 100 * $worst}")% of its value" \
+	"$(med $te) >= 10 * $(med $tk) && $worst < 0.02"
 
 # Animation: the default animation (Figure 6, 30 frames) through make,
 # from nothing, one job and two.
@@ -265,5 +293,13 @@ for j in 1 2; do
 		"$(awk "BEGIN{printf \"%.1f\", $frames * 60 / $(med $t)}") frames per minute$([ $j = 2 ] && echo "; -j2 is $(ratio "$(med $tj1)" "$(med $tj2)")x faster")"
 done
 
+total=$(($(date +%s) - t_start))
+goal "make bench under 10 minutes" "$total s" "$total < 600"
 echo
-echo "bench: $(($(date +%s) - t_start)) s in all"
+echo "The issue's targets, from the figures above:"
+echo
+echo "| target | measured | |"
+echo "| --- | --- | --- |"
+printf '%s' "$goals"
+echo
+echo "bench: $total s in all"
