@@ -98,8 +98,8 @@ goal "memory linear in segments: KiB per segment at 1M no more than at 10k" "$kp
 # Parsing: POV-Ray's parse time for the include alone and for a scene
 # that places Zap_Bolt in it (tests/bench/parse.pov), each as POV-Ray runs
 # by itself and as make runs it (POVENV), the four alternating; cheap, so
-# 2 RUNS + 1 runs (4 RUNS + 3 at about 1k segments, whose 30 to 100 ms
-# parse the machine's drift moves most), and the 100k segments one.
+# 2 RUNS + 1 runs (3 RUNS + 2 at about 1k segments, whose 30 to 100 ms
+# parse the machine's drift moves most), and the 100k segments RUNS.
 # parse LABEL DIR RUNS: the row for DIR/bolt.inc
 parse() {
 	t00="" t01="" t10="" t11=""
@@ -127,8 +127,8 @@ for n in 1000 10000 100000; do
 	mkdir -p "$B/p$n"
 	build/zap bolt "$B/n$n.zap" -o "$B/p$n/bolt.inc"
 	runs=$((2 * RUNS + 1))
-	[ "$n" = 1000 ] && runs=$((4 * RUNS + 3))
-	[ "$n" = 100000 ] && runs=1
+	[ "$n" = 1000 ] && runs=$((3 * RUNS + 2))
+	[ "$n" = 100000 ] && runs=$RUNS
 	parse "POV-Ray parse" "$B/p$n" "$runs"
 done
 # ... and a bolt as a scene has one: Figure 4's, with its branches and
@@ -137,7 +137,7 @@ for split in 1 10; do
 	mkdir -p "$B/f$split"
 	build/zap bolt scenes/light.zap --split $split -o "$B/f$split/bolt.inc"
 	runs=$((2 * RUNS + 1))
-	[ "$split" = 1 ] && runs=$((4 * RUNS + 3))
+	[ "$split" = 1 ] && runs=$((3 * RUNS + 2))
 	parse "POV-Ray parse, Figure 4 bolt$([ $split = 1 ] || echo ", --split $split")" "$B/f$split" "$runs"
 done
 
@@ -213,7 +213,7 @@ row "reference renderer, zap render (the same still)" "${W}x$H, pixel centres" "
 	"$(ratio "$(med $t_zap)" "$(med $tref)")x faster than POV-Ray's still"
 
 # Scaling: the same bolt with every segment cut into 10 and 100 (zap bolt
-# --split; 100, a minute and more, one run), the same view; then the
+# --split; 100, 8 s and more a run), the same view; then the
 # default still at three sizes (-A).
 t1=""
 for split in 1 10 100; do
@@ -221,7 +221,6 @@ for split in 1 10 100; do
 	build/zap bolt scenes/light.zap --split $split -o "$S/s$split/bolt.inc"
 	cp "$S/camera.inc" "$S/s$split/"
 	t="" tt="" runs=$RUNS
-	[ $split = 100 ] && runs=1
 	for i in $(seq "$runs"); do
 		pov tests/bench/still.pov "$S/s$split/still.png" $((W / 2)) $((H / 2)) "$S/s$split" -A
 		t="$t $secs" tt="$tt $(trace)"
