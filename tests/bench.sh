@@ -197,18 +197,17 @@ done
 acc() { build/imgcmp mean "$A/ref-$2.pfm.txt" "$A/$1.exr.txt" 1000 | awk '{ printf "%.1f%%", 100 * $3 }'; }
 row "default still, zap (channel and glow)" "${W}x$H, +A0.0" "$(stats $t_zap) s" \
 	"mean difference from zap render $(acc zap glow)"
+ra=$(ratio "$(med $t_zap)" "$(med $t_naive)") rb=$(ratio "$(med $t_zap_channel)" "$(med $t_opaque)")
 row "(a) naive: an emission-media capsule per segment, a medium per colour, default media" "${W}x$H, +A0.0" "$(stats $t_naive) s" \
-	"zap takes $(ratio "$(med $t_zap)" "$(med $t_naive)")x the time of (a); mean difference from zap render (no glow) $(acc naive channel)"
+	"zap takes ${ra}x the time of (a); mean difference from zap render (no glow) $(acc naive channel)"
 row "(a1) the same with one medium, green's w and n for all colours" "${W}x$H, +A0.0" "$(stats $t_naive1) s" \
 	"zap takes $(ratio "$(med $t_zap)" "$(med $t_naive1)")x the time of (a1); mean difference from zap render (no glow) $(acc naive1 channel)"
 row "zap, glow off (Zap_Channel)" "${W}x$H, +A0.0" "$(stats $t_zap_channel) s" \
 	"mean difference from zap render (no glow) $(acc zap_channel channel); the glow costs $(awk "BEGIN{printf \"%.3g\", $(med $t_zap) - $(med $t_zap_channel)}") s on top"
 row "(b) opaque cylinders, emission finish" "${W}x$H, +A0.0" "$(stats $t_opaque) s" \
-	"zap without glow takes $(ratio "$(med $t_zap_channel)" "$(med $t_opaque)")x the time of (b); mean difference from zap render (no glow) $(acc opaque channel)"
-goal "the default still no slower than (a)" "$(ratio "$(med $t_zap)" "$(med $t_naive)")x the time of (a)" \
-	"$(med $t_zap) <= $(med $t_naive)"
-goal "with the glow off, within 3x of (b)" "$(ratio "$(med $t_zap_channel)" "$(med $t_opaque)")x the time of (b)" \
-	"$(med $t_zap_channel) <= 3 * $(med $t_opaque)"
+	"zap without glow takes ${rb}x the time of (b); mean difference from zap render (no glow) $(acc opaque channel)"
+goal "the default still no slower than (a)" "${ra}x the time of (a)" "$(med $t_zap) <= $(med $t_naive)"
+goal "with the glow off, within 3x of (b)" "${rb}x the time of (b)" "$(med $t_zap_channel) <= 3 * $(med $t_opaque)"
 row "reference renderer, zap render (the same still)" "${W}x$H, pixel centres" "$(stats $tref) s" \
 	"$(ratio "$(med $t_zap)" "$(med $tref)")x faster than POV-Ray's still"
 
@@ -268,12 +267,13 @@ lights() { sed -n 's/^#declare Zap_Light_Count = \(.*\);/\1/p' "$L/$1/light.inc"
 kdiff=$(build/imgcmp mean "$L/each/figure8.exr.txt" "$L/k/figure8.exr.txt" 1000)
 worst=$(echo "$kdiff" | sed -n 's/.*worst pixel \([0-9.]*\) .*/\1/p')
 worst=${worst:-1} # 1 where the images could not be compared
+rk=$(ratio "$(med $te)" "$(med $tk)")
 row "Figure 8, one line light per segment (trace)" "$(lights each) lights, $((W / 2))x$((H / 2)), +A0.0" "$(stats $te) s" \
 	"wall $(stats $we) s"
 row "Figure 8, K line lights (trace)" "$(lights k) lights, $((W / 2))x$((H / 2)), +A0.0" "$(stats $tk) s" \
-	"$(ratio "$(med $te)" "$(med $tk)")x faster (wall $(stats $wk) s, $(ratio "$(med $we)" "$(med $wk)")x); at -A against one per segment: $(echo "$kdiff" | sed 's/|/\\|/g')"
+	"${rk}x faster (wall $(stats $wk) s, $(ratio "$(med $we)" "$(med $wk)")x); at -A against one per segment: $(echo "$kdiff" | sed 's/|/\\|/g')"
 goal "K lights at least 10x faster than one per segment, under 2% difference" \
-	"$(ratio "$(med $te)" "$(med $tk)")x faster (trace), worst pixel $(awk "BEGIN{printf \"%.1f\", 100 * $worst}")% of its value" \
+	"${rk}x faster (trace), worst pixel $(awk "BEGIN{printf \"%.1f\", 100 * $worst}")% of its value" \
 	"$(med $te) >= 10 * $(med $tk) && $worst < 0.02"
 
 # Animation: the default animation (Figure 6, 30 frames) through make,
