@@ -22,6 +22,19 @@ HEIGHT  = 480
 # FORMAT=exr writes build/default.exr (linear half float with alpha) instead.
 FORMAT  = png
 
+# The names and numbers a user sets that reach a recipe's shell command are
+# one word of letters, digits and . _ - / + (README, "Files"): a make run
+# with any other stops at check_names, before any recipe or include. A
+# value from the command line or the environment is checked unexpanded.
+SAFE_CHARS = a b c d e f g h i j k l m n o p q r s t u v w x y z \
+	A B C D E F G H I J K L M N O P Q R S T U V W X Y Z 0 1 2 3 4 5 6 7 8 9 . _ - / +
+# unsafe TEXT,CHARS: what is left of TEXT once CHARS are taken out
+unsafe = $(if $(2),$(call unsafe,$(subst $(firstword $(2)),,$(1)),$(wordlist 2,$(words $(2)),$(2))),$(1))
+given = $(if $(filter file default,$(origin $(1))),$($(1)),$(value $(1)))
+check_names = $(foreach v,$(1),$(if $(or $(call unsafe,$(call given,$(v)),$(SAFE_CHARS)),$(filter-out 1,$(words $(call given,$(v))))),\
+	$(error zap: expected $(v) as one word of letters, digits and . _ - / +, found '$(call given,$(v))')))
+$(call check_names,WIDTH HEIGHT FORMAT)
+
 SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/ref.c gen/stats.c
 HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/stats.h gen/vec.h
 LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/ref.c
@@ -89,6 +102,10 @@ build/asan/unit: tests/unit.c $(LIB) $(HDR) | deps
 build/imgcmp: tests/imgcmp.c | deps
 	@mkdir -p build
 	$(CC) $(CFLAGS) -o $@ tests/imgcmp.c $(LDLIBS)
+
+build/directives: tests/directives.c | deps
+	@mkdir -p build
+	$(CC) $(CFLAGS) -o $@ tests/directives.c
 
 build/light.inc: scenes/light.zap build/zap
 	build/zap bolt scenes/light.zap -o $@
@@ -190,6 +207,8 @@ ANIM_INC    = $(basename $(notdir $(ANIM_SPEC)))
 ANIM_DIR    = build/anim/$(SCENE)
 ANIM_WIDTH  = 320
 ANIM_HEIGHT = 240
+$(call check_names,SCENE ANIM_POV ANIM_SPEC ANIM_DIR ANIM_WIDTH ANIM_HEIGHT)
+
 
 # The frame list, the frame rate and the contact sheet's frames (four of
 # the leader's, up to the contact, then the trough after it and the next
@@ -249,7 +268,7 @@ pictures: $(PICTURES:%=build/%.png) build/figure7.png build/negative.png
 	cp build/anim/figure6/sheet.png scenes/pictures/anim-figure6.png
 	cp build/anim/figure6/figure6.gif scenes/pictures/anim-figure6.gif
 
-test: build/zap build/O0/zap build/asan/zap build/unit build/asan/unit build/imgcmp | deps-test
+test: build/zap build/O0/zap build/asan/zap build/unit build/asan/unit build/imgcmp build/directives | deps-test
 	sh tests/run.sh
 
 # Rewrite the golden files from the current build; review them (git diff,
@@ -261,6 +280,7 @@ goldens: build/zap
 # clang under AddressSanitizer and UBSan, each run for FUZZ_TIME seconds
 # from a corpus seeded with the test cases; crashes land in build/fuzz/.
 FUZZ_TIME  = 180
+$(call check_names,FUZZ_TIME)
 FUZZ_CC    = clang
 FUZZFLAGS  = -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
 FUZZ_LIB   = $(LIB)

@@ -953,11 +953,49 @@ test_zprintf(void)
 	      "%zu bytes, %zu wanted", n, strlen(want));
 }
 
+/* pov_write_text's output for text, in a comment or a string, at out. */
+static void
+shown(const char *text, int in_string, char *out, size_t size)
+{
+	FILE *f = tmpfile();
+	size_t n = 0;
+
+	if (f) {
+		pov_write_text(f, text, in_string);
+		rewind(f);
+		n = fread(out, 1, size - 1, f);
+		fclose(f);
+	}
+	out[n] = 0;
+}
+
+/* A hostile name, shown in a comment and in a string; a long one cut to
+ * its end in a string, within POV-Ray's 255 characters. */
+static void
+test_write_text(void)
+{
+	const char *name = "a\n#fopen \"x\" \\\r\x7f\xc3\xa9";
+	char got[512], big[300];
+
+	shown(name, 0, got, sizeof got);
+	check(!strcmp(got, "a\\x0a#fopen \"x\" \\\\\\x0d\\x7f\\xc3\\xa9"), "a name in a comment: bytes shown as \\xNN",
+	      "%s", got);
+	shown(name, 1, got, sizeof got);
+	check(!strcmp(got, "a\\\\x0a#fopen \\\"x\\\" \\\\\\\\\\\\x0d\\\\x7f\\\\xc3\\\\xa9"),
+	      "a name in a string: quotes and backslashes escaped", "%s", got);
+	memset(big, '\n', sizeof big - 1), big[sizeof big - 1] = 0;
+	big[0] = 'A';
+	shown(big, 1, got, sizeof got);
+	check(!strncmp(got, "...\\\\x0a", 8) && strlen(got) == 3 + 100 && !strchr(got, 'A'),
+	      "a long name in a string: \"...\" and its last 100 characters", "%zu: %s", strlen(got), got);
+}
+
 int
 main(void)
 {
 	test_fmt();
 	test_zprintf();
+	test_write_text();
 	test_normal();
 	test_int_ends();
 	test_twist_geometry();
