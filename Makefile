@@ -35,16 +35,16 @@ check_names = $(foreach v,$(1),$(if $(or $(call unsafe,$(call given,$(v)),$(SAFE
 	$(error zap: expected $(v) as one word of letters, digits and . _ - / +, found '$(call given,$(v))')))
 $(call check_names,WIDTH HEIGHT FORMAT)
 
-SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/ref.c gen/stats.c
-HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/stats.h gen/vec.h
-LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/ref.c
+SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/ref.c gen/media.c gen/stats.c
+HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/media.h gen/stats.h gen/vec.h
+LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/ref.c gen/media.c
 TEMPLATES = templates/zap.inc
 PACKAGES  = povray openimageio-tools ffmpeg
 SEEDS = 1 2 3 4 5 6 7 8
 
 .DELETE_ON_ERROR:
 .SECONDARY:
-.PHONY: all deps deps-test deps-fuzz fuzz fuzz-spec fuzz-model test goldens figure2 figure5 figure6 figure7 figure8 strike negative pictures install bench clean \
+.PHONY: all deps deps-test deps-fuzz fuzz fuzz-spec fuzz-model test verify goldens figure2 figure5 figure6 figure7 figure8 strike negative pictures install bench clean \
 	anim anim-includes
 
 all: build/default.$(FORMAT)
@@ -270,6 +270,17 @@ pictures: $(PICTURES:%=build/%.png) build/figure7.png build/negative.png
 
 test: build/zap build/O0/zap build/asan/zap build/unit build/asan/unit build/imgcmp build/directives | deps-test
 	sh tests/run.sh
+
+# The randomized shading comparison (README, "Shading"): N cases from
+# FIRST (by default a new start every run, printed), each spec seen by
+# five cameras, POV-Ray against zap render; make test runs cases 1-20
+# and tests/verify/regressions.
+N     = 200
+FIRST := $(shell date +%s)
+$(call check_names,N FIRST)
+verify: build/zap build/imgcmp | deps
+	@echo "zap: verify cases $(FIRST) to $$(($(FIRST) + $(N) - 1))"
+	sh tests/verify.sh $(FIRST) $(N)
 
 # Rewrite the golden files from the current build; review them (git diff,
 # and open the images) before committing.

@@ -21,7 +21,7 @@ static const char usage[] =
 	"       zap timeline SPEC [--seed N]\n"
 	"       zap model MODEL.soft [-o FILE.inc] [--prefix NAME] [--bolt NAME]\n"
 	"       zap render SPEC -o FILE.pfm [--seed N] [--split N] [camera options]\n"
-	"                  [--no-glow] [--no-channel] [--glow-colour R,G,B] [--pov-camera FILE]\n"
+	"                  [--media] [--no-glow] [--no-channel] [--glow-colour R,G,B] [--pov-camera FILE]\n"
 	"       zap --help | --version\n";
 
 static void
@@ -43,7 +43,8 @@ help(void)
 	      "          --width N --height N (320x240), --orthographic, --location X,Y,Z,\n"
 	      "          --look-at X,Y,Z, --right X,Y,Z (default width/height,0,0), --up X,Y,Z,\n"
 	      "          --sky X,Y,Z, --angle DEGREES; --pov-camera FILE writes the same\n"
-	      "          camera for POV-Ray\n"
+	      "          camera for POV-Ray; --media: instead, the line integrals of the\n"
+	      "          include's media densities (brighter than eq. 1-3 on oblique rays)\n"
 	      "  --seed N       use seed N instead of the spec's (0 .. 2^53-1)\n"
 	      "  --prefix NAME  name everything the include declares NAME_... (default Zap)\n"
 	      "  --json         stats as JSON\n\n",
@@ -301,6 +302,8 @@ main(int argc, char **argv)
 			a.ref.glow = 0;
 		else if (!strcmp(opt, "--no-channel") && !strcmp(a.cmd, "render"))
 			a.ref.channel = 0;
+		else if (!strcmp(opt, "--media") && !strcmp(a.cmd, "render"))
+			a.ref.media = 1;
 		else if (opt[0] == '-' && opt[1]) {
 			if (i + 1 >= argc)
 				return usage_error("option %s needs a value", opt);

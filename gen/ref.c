@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "media.h"
 #include "ref.h"
 #include "shade.h"
 
@@ -24,6 +25,7 @@ typedef struct {
 	int nnode;
 	int *order;
 	Vec *lo, *hi, *mid;
+	MediaProfile prof[3];    /* --media: the channel's radial densities */
 } Scene;
 
 void
@@ -210,20 +212,26 @@ hits_box(const Node *n, Vec o, Vec inv)
 	return 1;
 }
 
-/* Eq. (1) + eq. (3) for segment i at distance d from the ray. */
+/* Eq. (1) + eq. (3) for segment i at distance d from the ray; with
+ * --media, the line integrals of the densities that stand for them. */
 static void
-shade_segment(const Scene *sc, int i, double d, double *px)
+shade_segment(const Scene *sc, int i, double d, Vec o, Vec dir, double *px)
 {
 	const Segment *g = &sc->b->seg[i];
-	double W = sc->s->glow_width;
+	double W = sc->s->glow_width, glow = -1;
 	int c;
 
 	for (c = 0; c < 3; c++) {
 		double wi = comp(g->w, c);
 		if (sc->o->channel && d < sc->reach[c] * width_scale(sc, i))
-			px[c] += comp(sc->s->m, c) * exp(-pow(d / wi, sc->nc[c]));
-		if (sc->o->glow && d < sc->glow_reach)
-			px[c] += comp(sc->o->glow_colour, c) * g->life * exp(-(d / W) * (d / W));
+			px[c] += comp(sc->s->m, c) * (sc->o->media ? media_channel(&sc->prof[c], g->a, g->b, wi, o, dir)
+			                                           : exp(-pow(d / wi, sc->nc[c])));
+		if (sc->o->glow && d < sc->glow_reach) {
+			if (glow < 0)
+				glow = sc->o->media ? media_glow(g->a, g->b, W, sc->glow_reach, o, dir)
+				                    : exp(-(d / W) * (d / W));
+			px[c] += comp(sc->o->glow_colour, c) * g->life * glow;
+		}
 	}
 }
 
@@ -246,7 +254,7 @@ trace(const Scene *sc, Vec o, Vec dir, double *px)
 		for (k = n->first; k < n->first + n->count; k++) {
 			int i = sc->order[k];
 			double dist = seg_ray_dist(sc->b->seg[i].a, sc->b->seg[i].b, o, dir);
-			shade_segment(sc, i, dist, px);
+			shade_segment(sc, i, dist, o, dir, px);
 		}
 	}
 }
@@ -254,10 +262,13 @@ trace(const Scene *sc, Vec o, Vec dir, double *px)
 float *
 ref_render(const Bolt *b, const Spec *s, const Camera *cam, const RefOptions *o)
 {
-	Scene sc = {b, s, o, {0}, {0}, {0}, 0, NULL, 0, NULL, NULL, NULL, NULL};
+	Scene sc;
 	Vec dir, right, up;
 	float *img;
-	int i, x, y, c;
+	int i, x, y, c, fail = 0;
+
+	memset(&sc, 0, sizeof sc);
+	sc.b = b, sc.s = s, sc.o = o;
 
 	for (c = 0; c < 3; c++) {
 		/* the same extent as the media containers' */
@@ -272,7 +283,9 @@ ref_render(const Bolt *b, const Spec *s, const Camera *cam, const RefOptions *o)
 	sc.hi = malloc((size_t)b->nseg * sizeof(Vec));
 	sc.mid = malloc((size_t)b->nseg * sizeof(Vec));
 	img = malloc((size_t)cam->width * cam->height * 3 * sizeof *img);
-	if (!sc.node || !sc.order || !sc.lo || !sc.hi || !sc.mid || !img) {
+	for (c = 0; c < 3 && o->media; c++)
+		fail |= media_profile(&sc.prof[c], sc.nc[c], shade_extent(sc.nc[c])) < 0;
+	if (fail || !sc.node || !sc.order || !sc.lo || !sc.hi || !sc.mid || !img) {
 		free(img);
 		img = NULL;
 		goto done;
@@ -302,6 +315,8 @@ done:
 	free(sc.lo);
 	free(sc.hi);
 	free(sc.mid);
+	for (c = 0; c < 3; c++)
+		media_profile_free(&sc.prof[c]);
 	return img;
 }
 

@@ -22,6 +22,7 @@ typedef struct {
 typedef struct {
 	int channel, glow;       /* which terms to sum */
 	Vec glow_colour;         /* g */
+	int media;               /* the media's line integrals, not eq. (1)-(3) */
 } RefOptions;
 
 void ref_camera_default(Camera *c, int width, int height);

@@ -11,10 +11,12 @@
 #define NUM "%g"  /* zprintf's: as printf's %.10g */
 /* Neighbouring sections' containers meet at a shared joint; were their
  * spheres there the same, POV-Ray would see one surface and drop the
- * second container's media, and at 0.1% apart it still did. Every other
- * section is made 1% wider, which changes nothing inside: the densities
- * are zero at the old edge. */
-#define ALTERNATE(k) ((k) % 2 ? 1.01 : 1.0)
+ * second container's media, and at 0.1% apart it still did. Sections
+ * are made 0 to 7% wider in turn, which changes nothing inside (the
+ * densities are zero at the old edge): neighbours differ by 1%, and so
+ * do sections two apart, whose spheres a ray can cross at one point
+ * where they are alike (a row midway between them lost a segment). */
+#define ALTERNATE(k) (1 + 0.01 * ((k) % 8))
 
 /* x^e, by multiplying where e is a whole number up to 64 (n = 10 and 4
  * take q^(n/2) that way): pow was half of what every include costs
@@ -234,7 +236,7 @@ shade_groups(const Spec *s, int group[3])
 }
 
 int
-shade_sections(const Bolt *b, int *section, double *seclen)
+shade_sections(const Bolt *b, double min_len, int *section, double *seclen)
 {
 	const Channel *m = &b->chan[0];
 	double total = 0, arc = 0, len;
@@ -243,6 +245,8 @@ shade_sections(const Bolt *b, int *section, double *seclen)
 	for (i = m->first; i < m->first + m->count; i++)
 		total += vec_len(vec_sub(b->seg[i].b, b->seg[i].a));
 	nsec = m->count < SHADE_SECTIONS ? m->count : SHADE_SECTIONS;
+	if (min_len > 0 && total / nsec < min_len)
+		nsec = total < min_len ? 1 : (int)(total / min_len);
 	len = total / nsec;
 	*seclen = len;
 	root = malloc((size_t)b->nseg * sizeof *root);
@@ -795,101 +799,132 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 	return 0;
 }
 
-/* A walk along a run of segments idx[i..j] by arc length. */
-typedef struct {
-	const Bolt *b;
-	const int *idx;
-	int i, j;
-	double t0;           /* the arc length where segment idx[i] starts */
-} Walk;
-
 static double
-walk_len(const Walk *w, int i)
+seglen(const Bolt *b, int i)
 {
-	return vec_len(vec_sub(w->b->seg[w->idx[i]].b, w->b->seg[w->idx[i]].a));
+	return vec_len(vec_sub(b->seg[i].b, b->seg[i].a));
 }
 
-/* The point at arc length t, t no less than at the last call; leaves
- * w->i at the segment holding it. */
+/* The unit vector from a to b, or y where they meet. */
 static Vec
-walk_at(Walk *w, double t)
+chord(Vec a, Vec b)
 {
-	const Segment *g;
-	double l;
-
-	while (w->i < w->j && w->t0 + walk_len(w, w->i) < t) {
-		w->t0 += walk_len(w, w->i);
-		w->i++;
-	}
-	g = &w->b->seg[w->idx[w->i]];
-	l = walk_len(w, w->i);
-	return l > 0 ? vec_add(g->a, vec_scale(vec_sub(g->b, g->a), fmin(fmax((t - w->t0) / l, 0), 1))) : g->a;
+	return vec_len(vec_sub(b, a)) > 0 ? vec_unit(vec_sub(b, a)) : vec(0, 1, 0);
 }
 
-/* The paper's sum over the run's arc from ta to tb as a line integral:
- * segment by segment, l b (the overlap / L + the overlap / (W sqrt(pi))),
- * norm being 1 / (W sqrt(pi)); a segment of no length counts whole. Sets
- * *c to the stretch's centre of weight. The calls' stretches follow one
- * another. */
+/* The weight of the joint at the end of idx[c]: it is nearest for
+ * idx[c] on one side and for idx[c + 1] on the other. */
 static double
-walk_weight(Walk *w, double ta, double tb, double norm, Vec *c)
+joint_weight(const Bolt *b, const int *idx, int c)
 {
-	double sum = 0, v;
-	Vec m = vec(0, 0, 0);
+	return (b->seg[idx[c]].life * b->seg[idx[c]].bright + b->seg[idx[c + 1]].life * b->seg[idx[c + 1]].bright) / 2;
+}
 
-	for (;;) {
-		const Segment *g = &w->b->seg[w->idx[w->i]];
-		double l = walk_len(w, w->i), s0 = fmax(ta, w->t0), s1 = fmin(tb, w->t0 + l);
-		if (l > 0 && s1 > s0) {
-			v = g->life * g->bright * (s1 - s0) * (1 / l + norm);
-			sum += v;
-			m = vec_add(m, vec_scale(vec_add(g->a, vec_scale(vec_sub(g->b, g->a), ((s0 + s1) / 2 - w->t0) / l)), v));
-		} else if (l == 0 && w->t0 >= ta && (w->t0 < tb || w->i == w->j)) {
-			sum += g->life * g->bright;
-			m = vec_add(m, vec_scale(g->a, g->life * g->bright));
-		}
-		if (w->i == w->j || w->t0 + l > tb)
-			break;
-		w->t0 += l;
-		w->i++;
+/* The last segment of the glow run step that starts at idx[k]: whole
+ * segments, at most W of arc, ending by idx[j]. */
+static int
+step_end(const Bolt *b, const int *idx, int k, int j, double W)
+{
+	double arc = seglen(b, idx[k]);
+	int m;
+
+	for (m = k; m < j && arc + seglen(b, idx[m + 1]) <= W; m++)
+		arc += seglen(b, idx[m + 1]);
+	return m;
+}
+
+/* The normal of the plane where chord u meets chord v (zero: none), or
+ * u's own where there is none or the two fold back. */
+static Vec
+mitre(Vec u, Vec v)
+{
+	Vec s = vec_add(u, v);
+
+	return vec_len(v) > 0 && vec_len(s) > 1e-6 ? vec_unit(s) : u;
+}
+
+/* A glow run's step p0-p1 as #local P_E_k: its piece of the run's
+ * capsule, the Gaussian of the distance to its chord between two planes.
+ * Where a step meets its neighbour (chord prev before it, next after it;
+ * zero at the run's ends) the plane is their mitre, so that the pieces
+ * of a bent run neither overlap nor leave a wedge between them (cut
+ * square, both did: rows along a bend's plane were 7% off); at the run's
+ * ends it is square and the half ball beyond it is a copy of P_Cap_Glow
+ * or P_Cap0_Glow. R is the profile's reach. Sets e's box; returns the
+ * number of copies, as seg_copies does. */
+static int
+run_piece(FILE *f, const char *P, int k, Vec p0, Vec p1, Vec prev, Vec next, double R, Entry *e)
+{
+	Vec u = chord(p0, p1), e1, e2, m = vec_scale(vec_add(p0, p1), 0.5), ey, ns, ne;
+	double h = vec_len(vec_sub(p1, p0)) / 2;
+	int n = 1;
+
+	frame(u, &e1, &e2);
+	e1 = vec_scale(e1, R), e2 = vec_scale(e2, R);
+	ey = vec_scale(u, fmax(h, 1e-9));
+	/* the planes' normals, forward; a point is inside where
+	 * (p - p1).ne <= 0 and (p - p0).ns >= 0 */
+	ne = mitre(u, next);
+	ns = mitre(u, prev);
+	zprintf(f, "#local %s_E_%d = density{average density_map{[1 %s_Prof_Glow function{min(max(select(max(", P, k, P);
+	zprintf(f, NUM "*x+" NUM "*y+" NUM "*z+" NUM ",", vec_dot(e1, ne), vec_dot(ey, ne), vec_dot(e2, ne),
+	        vec_dot(vec_sub(m, p1), ne));
+	zprintf(f, NUM "*x+" NUM "*y+" NUM "*z+" NUM "),sqrt(x*x+z*z),1),0),0.99999)}", -vec_dot(e1, ns), -vec_dot(ey, ns),
+	        -vec_dot(e2, ns), -vec_dot(vec_sub(m, p0), ns));
+	matrix(f, e1, ey, e2, m);
+	zprintf(f, "]");
+	if (vec_len(prev) <= 0) {
+		zprintf(f, "[1 %s_Cap0_Glow ", P);
+		matrix(f, e1, vec_scale(u, R), e2, p0);
+		zprintf(f, "]");
+		n++;
 	}
-	if (sum > 0)
-		*c = vec_scale(m, 1 / sum);
-	return sum;
+	if (vec_len(next) <= 0) {
+		zprintf(f, "[1 %s_Cap_Glow ", P);
+		matrix(f, e1, vec_scale(u, R), e2, p1);
+		zprintf(f, "]");
+		n++;
+	}
+	zprintf(f, "}}\n");
+	e->lo = vec_sub(vec_min(p0, p1), vec(R, R, R));
+	e->hi = vec_add(vec_max(p0, p1), vec(R, R, R));
+	return n;
 }
 
 /* Eq. (3) for one glow section: sum_i g l_i exp(-(d_i/W)^2). Copies of
  * P_Glow_Body and P_Glow_Cap, whose Gaussian density exp(-(r/W)^2) /
  * (W sqrt(pi)) has exactly those line integrals, stand for a segment
- * longer than W or alone. A run of shorter segments in one channel is
- * the paper's sum as a line integral of the run's weight per unit length,
- * l (1 / L + 1 / (W sqrt(pi))) for segments L long (their Gaussians'
- * integral, plus one segment's more: the distance to a segment is flat
- * along it). Cut into steps h <= W of arc, each step is a Gaussian ball
- * (P_Glow_Point) at its middle, W wide across the run and sigma =
- * W sqrt(1 + h^2 / (6 W^2)) along it: the second moment of the step's
- * Gaussians, so that the run's ends are right to fourth order, while
- * along the run the balls sum to a tube whose ripple is below
+ * longer than W/2 or alone, at any bend. For a straight run of shorter
+ * segments (two or more to a step, so that the steps bend little) in one
+ * channel, the sum of their densities is, exactly and at every point,
+ * that of one capsule along the whole run (each point's own segment)
+ * plus a Gaussian ball exp(-(|p - J|/W)^2) / (W sqrt(pi)) at each joint
+ * J inside the run (every other segment is nearest at an end, and each
+ * inner joint is that end for exactly one of them). The run is cut into
+ * steps of whole segments, at most W of arc: each step is one piece of
+ * the capsule (run_piece: mitred where steps meet, the half balls only at
+ * the run's two ends) and one ball (P_Glow_Point) for its joints, at their
+ * centre of weight, W wide across the run and W sqrt(1 + 2 var / W^2)
+ * along it, var their spread along the step: the joints' own second
+ * moment. Along a run the balls sum to a tube whose ripple is below
  * 2 exp(-pi^2) = 1e-4 of it. The container is the merge of capsules
- * joining a run's consecutive balls and around the long segments, each
- * of radius the reach of what it holds. */
+ * around the steps and the long segments, each of radius the reach of
+ * what it holds. */
 static int
 write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, int sec,
            Entry *e, int *in, Joint *pt, int *ends)
 {
 	double W = s->glow_width, ext = sqrt(log(1 / SHADE_EPS)) * W, norm = 1 / (W * sqrt(PI));
-	int i = 0, j, k, ne = 0, start;
+	int i = 0, j, k, m, mn, ne = 0;
+	Vec prev;
 	Slabs sl;
 
 	while (i < n) {
 		const Segment *g = &b->seg[idx[i]];
-		double len = vec_len(vec_sub(g->b, g->a)), arc = 0, h, t, sw;
-		Walk lo, hi, wt;
-		int cnt;
+		double len = seglen(b, idx[i]), arc, sw;
 
-		for (j = i; j + 1 < n && len <= W && b->seg[idx[j + 1]].parent == idx[j] &&
-		            b->seg[idx[j + 1]].channel == g->channel &&
-		            vec_len(vec_sub(b->seg[idx[j + 1]].b, b->seg[idx[j + 1]].a)) <= W;
+		for (j = i; j + 1 < n && len <= W / 2 && b->seg[idx[j + 1]].parent == idx[j] &&
+		            b->seg[idx[j + 1]].channel == g->channel && seglen(b, idx[j + 1]) <= W / 2;
 		     j++)
 			;
 		if (j == i) {
@@ -909,41 +944,61 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 			i++;
 			continue;
 		}
-		for (k = i; k <= j; k++)
-			arc += vec_len(vec_sub(b->seg[idx[k]].b, b->seg[idx[k]].a));
-		cnt = (int)ceil(arc / W);
-		h = arc / cnt;
-		sw = sqrt(1 + h * h / (6 * W * W));
-		lo.b = hi.b = wt.b = b;
-		lo.idx = hi.idx = wt.idx = idx;
-		lo.i = hi.i = wt.i = i;
-		lo.j = hi.j = wt.j = j;
-		lo.t0 = hi.t0 = wt.t0 = 0;
-		start = 1;
-		for (k = 0, t = h / 2; k < cnt; k++, t += h) {
-			Vec a = walk_at(&lo, fmax(t - h / 2, 0)), c = walk_at(&hi, fmin(t + h / 2, arc)), q = a;
-			Vec u = vec_sub(c, a), e1, e2;
-			double w = walk_weight(&wt, t - h / 2, k == cnt - 1 ? arc : t + h / 2, norm, &q) * norm / sw;
-			double r = ext * sw;
-			if (w <= 0) {
-				start = 1;
-				continue;
+		/* the run idx[i..j], a step idx[k..m] at a time; prev and next
+		 * the neighbouring steps' chords (zero at the run's ends) */
+		prev = vec(0, 0, 0);
+		for (k = i, m = step_end(b, idx, i, j, W); k <= j; k = m + 1, m = mn) {
+			Vec p0 = b->seg[idx[k]].a, p1 = b->seg[idx[m]].b, u, q = vec(0, 0, 0), e1, e2, next = vec(0, 0, 0);
+			double life = 0, jw = 0, var = 0, r;
+			int c;
+			mn = m < j ? step_end(b, idx, m + 1, j, W) : j;
+			if (m < j)
+				next = chord(b->seg[idx[m + 1]].a, b->seg[idx[mn]].b);
+			u = chord(p0, p1);
+			arc = 0;
+			for (c = k; c <= m; c++)
+				arc += seglen(b, idx[c]);
+			/* the step's joints: the ends of its segments but the run's */
+			for (c = k; c <= m && c < j; c++) {
+				q = vec_add(q, vec_scale(b->seg[idx[c]].b, joint_weight(b, idx, c)));
+				jw += joint_weight(b, idx, c);
 			}
-			u = vec_len(u) > 0 ? vec_unit(u) : vec(0, 1, 0);
+			if (jw > 0)
+				q = vec_scale(q, 1 / jw);
+			for (c = k; c <= m && c < j; c++) {
+				double z = vec_dot(vec_sub(b->seg[idx[c]].b, q), u);
+				var += joint_weight(b, idx, c) * z * z / jw;
+			}
+			for (c = k; c <= m; c++)
+				life += b->seg[idx[c]].life * b->seg[idx[c]].bright * seglen(b, idx[c]) / fmax(arc, 1e-300);
+			sw = sqrt(1 + 2 * var / (W * W));
+			/* the capsule piece; its container 0.1% wider at least than
+			 * a lone segment's, so that no branch's start sphere can
+			 * coincide with its end */
+			r = ext * fmax(sw, 1.001);
+			e[ne].w = life * norm * run_piece(f, P, ne, p0, p1, prev, next, ext, &e[ne]);
+			e[ne].r = r;
+			pt[2 * ne].v = p0;
+			pt[2 * ne].ref = 2 * idx[k];
+			pt[2 * ne + 1].v = p1;
+			pt[2 * ne + 1].ref = 2 * idx[m] + 1;
+			in[ne] = k > i ? 0 : b->seg[idx[i]].parent < 0 || ends[b->seg[idx[i]].parent] != sec;
+			ne++;
+			prev = u;
+			if (jw <= 0)
+				continue;
+			/* the joints' ball, inside the step's capsule: a link of no
+			 * length at the step's end */
 			frame(u, &e1, &e2);
 			zprintf(f, "#local %s_E_%d = density{%s_Glow_Point ", P, ne, P);
-			matrix(f, vec_scale(e1, ext), vec_scale(u, r), vec_scale(e2, ext), q);
+			matrix(f, vec_scale(e1, ext), vec_scale(u, ext * sw), vec_scale(e2, ext), q);
 			zprintf(f, "}\n");
-			e[ne].lo = vec_sub(q, vec(r, r, r));
-			e[ne].hi = vec_add(q, vec(r, r, r));
-			e[ne].w = w;
+			e[ne].lo = vec_sub(q, vec(ext * sw, ext * sw, ext * sw));
+			e[ne].hi = vec_add(q, vec(ext * sw, ext * sw, ext * sw));
+			e[ne].w = jw * norm / sw;
 			e[ne].r = r;
-			/* a capsule from the run's previous ball, or the ball alone */
-			pt[2 * ne + 1].v = q;
-			pt[2 * ne + 1].ref = -1;
-			pt[2 * ne] = start ? pt[2 * ne + 1] : pt[2 * ne - 1];
-			in[ne++] = start;
-			start = 0;
+			pt[2 * ne] = pt[2 * ne + 1] = pt[2 * ne - 1];
+			in[ne++] = 0;
 		}
 		i = j + 1;
 	}
@@ -1029,6 +1084,18 @@ by_section(const int *section, int n, int per, int *idx, int at[SHADE_SECTIONS +
 	at[0] = 0;
 }
 
+/* The farthest any colour's channel reaches from its axis. */
+static double
+channel_reach(const Spec *s)
+{
+	double r = 0;
+	int c;
+
+	for (c = 0; c < 3; c++)
+		r = fmax(r, shade_extent(comp(s->n, c)) * comp(s->w, c));
+	return r;
+}
+
 int
 shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 {
@@ -1056,8 +1123,11 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	ends = malloc((size_t)b->nseg * sizeof *ends);
 	e = malloc(nent * sizeof *e);
 	pt = malloc(2 * nent * sizeof *pt);
+	/* sections at least twice the channel's reach: the 24 sections of a
+	 * short bolt all overlapped, and rays near the channel crossing
+	 * their many close sphere surfaces lost light (make verify) */
 	if (!section || !idx || !hg || !key || !cls || !in || !ends || !e || !pt ||
-	    (nsec = shade_sections(b, section, &seclen)) < 0 || classes(b, s, hg, key, &nkey, cls) < 0) {
+	    (nsec = shade_sections(b, 2 * channel_reach(s), section, &seclen)) < 0 || classes(b, s, hg, key, &nkey, cls) < 0) {
 		warnf("out of memory writing the shading");
 		free(section), free(idx), free(hg), free(key), free(cls), free(in), free(ends), free(e), free(pt);
 		return -1;

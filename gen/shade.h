@@ -47,9 +47,10 @@ int shade_groups(const Spec *s, int group[3]);
 
 /* Section of every segment: main-channel segments by arc length, branch
  * segments with the main segment their level-1 ancestor leaves from;
- * *seclen is a section's length. Returns the number of sections, every
+ * sections are at least min_len long (where the main channel allows one)
+ * and *seclen is a section's length. Returns the number of sections, every
  * one holding segments; -1 when out of memory. */
-int shade_sections(const Bolt *b, int *section, double *seclen);
+int shade_sections(const Bolt *b, double min_len, int *section, double *seclen);
 
 /* The channel, glow and bolt objects for a bolt include; -1 when out of
  * memory. */

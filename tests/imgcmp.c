@@ -4,6 +4,9 @@
 **   imgcmp match REF TEST REL ABS MINFRAC   pixels within max(REL |ref|, ABS)
 **   imgcmp profile REF TEST ROW TOL SUMTOL  one row: max |diff| / peak, sums
 **   imgcmp mean REF TEST TOL                 mean |diff| / mean |ref|
+**   imgcmp verify REF TEST REL PEAK MINFRAC SUMTOL
+**                         pixels within max(REL |ref|, PEAK x the channel's
+**                         peak), and the ratio of the summed light
 ** Prints what it measured; exits 0 when within the limits, 1 when not.
 */
 #include <math.h>
@@ -58,9 +61,11 @@ main(int argc, char **argv)
 	Image a, b;
 	int x, y, c;
 
-	if (argc < 2 || argc != (strcmp(argv[1], "mean") ? 7 : 5) ||
-	    (strcmp(argv[1], "match") && strcmp(argv[1], "profile") && strcmp(argv[1], "mean"))) {
+	if (argc < 2 || argc != (!strcmp(argv[1], "mean") ? 5 : !strcmp(argv[1], "verify") ? 8 : 7) ||
+	    (strcmp(argv[1], "match") && strcmp(argv[1], "profile") && strcmp(argv[1], "mean") &&
+	     strcmp(argv[1], "verify"))) {
 		fprintf(stderr, "usage: imgcmp match REF TEST REL ABS MINFRAC\n"
+		                "       imgcmp verify REF TEST REL PEAK MINFRAC SUMTOL\n"
 		                "       imgcmp profile REF TEST ROW TOL SUMTOL\n"
 		                "       imgcmp mean REF TEST TOL\n");
 		return 2;
@@ -86,6 +91,33 @@ main(int argc, char **argv)
 		printf("%ld of %ld pixels (%.2f%%) within max(%g |ref|, %g); worst %.2f x tolerance\n", good,
 		       total, 100.0 * good / total, rel, abs_, worst);
 		return (double)good / total >= minfrac ? 0 : 1;
+	}
+	if (!strcmp(argv[1], "verify")) {
+		double rel = atof(argv[4]), pf = atof(argv[5]), minfrac = atof(argv[6]), sumtol = atof(argv[7]);
+		double peak[3] = {0, 0, 0}, sa = 0, sb = 0, worst = 0, share;
+		long good = 0, total = (long)a.w * a.h;
+		int wx = 0, wy = 0;
+		for (y = 0; y < a.h; y++)
+			for (x = 0; x < a.w; x++)
+				for (c = 0; c < 3; c++)
+					peak[c] = fmax(peak[c], fabs(at(&a, x, y, c)));
+		for (y = 0; y < a.h; y++)
+			for (x = 0; x < a.w; x++) {
+				int ok = 1;
+				for (c = 0; c < 3; c++) {
+					double r = at(&a, x, y, c), t = at(&b, x, y, c), d = fabs(r - t);
+					double tol = fmax(fmax(rel * fabs(r), pf * peak[c]), 1e-30);
+					ok &= d <= tol;
+					if (d / tol > worst)
+						worst = d / tol, wx = x, wy = y;
+					sa += r, sb += t;
+				}
+				good += ok;
+			}
+		share = (double)good / total;
+		printf("%.2f%% of pixels within tolerance, light %.4f of the reference, worst %.2f x tolerance at (%d, %d)\n",
+		       100 * share, sa > 0 ? sb / sa : 0, worst, wx, wy);
+		return sa > 0 && share >= minfrac && fabs(sb / sa - 1) <= sumtol ? 0 : 1;
 	}
 	if (!strcmp(argv[1], "mean")) {
 		double tol = atof(argv[4]), sd = 0, sr = 0, worst = 0;

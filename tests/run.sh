@@ -546,6 +546,44 @@ for spec in scenes/light.zap tests/shade/tenfold.zap; do
 	fi
 done
 
+# The shading issue's measured cases at their sizes: a straight channel of
+# equal segments under Figure 4's w, m, n, g and W, side on, 160x160 over
+# 16 units; Figure 2's bolt in perspective; one segment at 45 degrees,
+# where the media are 1/sin 45 = 1.414 times the paper's formula.
+for L in 0.25 0.5 1 2 4; do
+	printf 'LIGHTNING(POINT{0, 16, 0}, 2, 0, VECTOR{0.4, 0.4, 0.64}, VECTOR{0.7, 1.0, 0.7}, VECTOR{10, 10, 4},
+  COLOUR{0.1, 0.05, 0.07}, 3.84, NORMAL{0, 0}, UNIFORM{%s, %s}, DISC_UNIFORM{10, 20},
+  UNIFORM{0.18, 0.75}, UNIFORM{0.45, 0.6}, 0)\n' $L $L >"$S/straight.zap"
+	for mode in "" --media; do
+		against "$S/straight.zap" 160 160 --orthographic --location 0,8,-20 --look-at 0,8,0 --right 16,0,0 --up 0,16,0 $mode
+		compare "a straight channel of $L-unit segments side on against zap render ${mode:-(the paper)}: 99% within max(3%, 1% of the peak), light within 1%" \
+			verify 0.03 0.01 0.99 0.01
+	done
+done
+sed 's/POINT{0, 100, 0}, 1, 0,/POINT{0, 100, 0}, 5, 0,/' scenes/figure2.zap >"$S/figure2-5.zap"
+against "$S/figure2-5.zap" 200 200 --location 30,60,-120 --look-at 0,50,0 --angle 50 --right 1,0,0 --up 0,1,0 --media
+compare "Figure 2's bolt (seed 5) in perspective against zap render --media" verify 0.03 0.01 0.99 0.01
+printf 'LIGHTNING(POINT{0, 10, 0}, 1, 0, VECTOR{0.4, 0.4, 0.64}, VECTOR{0.7, 1.0, 0.7}, VECTOR{10, 10, 4},
+  COLOUR{0.1, 0.05, 0.07}, 3.84, NORMAL{0, 0}, UNIFORM{10, 10}, DISC_UNIFORM{1, 1},
+  UNIFORM{0.2, 0.3}, UNIFORM{0.5, 0.5}, 0)\n' >"$S/oblique.zap"
+against "$S/oblique.zap" 80 80 --orthographic --location 0,20,-15 --look-at 0,5,0 --right 4,0,0 --up 0,4,0 --media
+compare "one segment at 45 degrees against zap render --media" verify 0.03 0.01 0.99 0.01
+cp "$S/pov.txt" "$S/pov45.txt"
+against "$S/oblique.zap" 80 80 --orthographic --location 0,20,-15 --look-at 0,5,0 --right 4,0,0 --up 0,4,0
+ratio=$(paste "$S/ref.txt" "$S/pov45.txt" | awk '/Pixel \([0-9]*, 40\)/ { r += $4 + $5 + $6; p += $10 + $11 + $12 } END { printf "%.4f", p / r }')
+awk -v r="$ratio" 'BEGIN { exit !(r > 1.40 && r < 1.43) }' &&
+	ok "one segment at 45 degrees: its middle row is $ratio times the paper's formula (1/sin 45 = 1.414)" ||
+	bad "one segment at 45 degrees: its middle row is 1/sin 45 times the paper's formula" "ratio $ratio"
+# The randomized comparison (tests/verify.sh): cases 1-20 and every case
+# that make verify once found failing, each seen side on, oblique
+# (orthographic and perspective), up the channel and from inside the glow.
+for range in "1 20" $(grep -v '^#' tests/verify/regressions | sed 's/$/:1/'); do
+	ZAP=$ZAP POVRAY=$POVRAY sh tests/verify.sh $(echo "$range" | tr ':' ' ') >"$S/verify.out" 2>&1
+	grep '^ok - \|^FAIL - ' "$S/verify.out" | sed 's/^ok - /ok - verify /; s/^FAIL - /FAIL - verify /'
+	pass=$((pass + $(grep -c '^ok - ' "$S/verify.out")))
+	fail=$((fail + $(grep -c '^FAIL - ' "$S/verify.out")))
+	grep '^# worst' "$S/verify.out"
+done
 echo "# lights: POV-Ray's line lights against the integral they stand for"
 L=$T/light
 mkdir -p "$L/line" "$L/each" "$L/k"

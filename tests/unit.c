@@ -473,17 +473,19 @@ test_abel_tables(void)
 }
 
 /* zap render of one straight segment seen side on: every pixel of a row is
- * m exp(-(d/w)^n) + g exp(-(d/W)^2) (eq. (1) + eq. (3), l = 1). */
+ * m exp(-(d/w)^n) + g exp(-(d/W)^2) (eq. (1) + eq. (3), l = 1), and so is
+ * zap render --media (the media's line integrals equal the paper's formula
+ * side on); seen at 45 degrees, --media is 1/sin 45 times that row. */
 static void
 test_reference_segment(void)
 {
 	Spec s;
 	Bolt b;
 	Camera cam;
-	RefOptions o = {1, 1, {0, 0, 0}};
+	RefOptions o = {1, 1, {0, 0, 0}, 0};
 	float *img;
-	double worst = 0;
-	int x, c;
+	double worst[2] = {0, 0}, ratio = 0;
+	int x, c, media;
 
 	must_parse(&s, "LIGHTNING(POINT{0,1,0},1,0,VECTOR{0.1,0.1,0.1},VECTOR{1,0.8,0.6},"
 	               "VECTOR{10,4,2},COLOUR{0.2,0.3,0.4},0.15,NORMAL{0,0},UNIFORM{2,2},"
@@ -499,23 +501,45 @@ test_reference_segment(void)
 	cam.look_at = vec(0, 0.5, 0);
 	cam.right = vec(1.01, 0, 0);
 	cam.up = vec(0, 0.03, 0);
-	img = ref_render(&b, &s, &cam, &o);
-	if (!img) {
-		check(0, "zap render of one segment", "out of memory");
-		bolt_free(&b);
-		return;
-	}
-	for (x = 0; x < 101; x++) {
-		double d = fabs((x + 0.5) / 101 - 0.5) * 1.01;
-		for (c = 0; c < 3; c++) {
-			double m = c == 0 ? 1 : c == 1 ? 0.8 : 0.6, n = c == 0 ? 10 : c == 1 ? 4 : 2;
-			double g = 0.2 + 0.1 * c;
-			double want = m * exp(-pow(d / 0.1, n)) + g * exp(-pow(d / 0.15, 2));
-			worst = fmax(worst, fabs(img[(1 * 101 + x) * 3 + c] - want));
+	for (media = 0; media < 2; media++) {
+		o.media = media;
+		img = ref_render(&b, &s, &cam, &o);
+		if (!img) {
+			check(0, "zap render of one segment", "out of memory");
+			bolt_free(&b);
+			return;
 		}
+		for (x = 0; x < 101; x++) {
+			double d = fabs((x + 0.5) / 101 - 0.5) * 1.01;
+			for (c = 0; c < 3; c++) {
+				double m = c == 0 ? 1 : c == 1 ? 0.8 : 0.6, n = c == 0 ? 10 : c == 1 ? 4 : 2;
+				double g = 0.2 + 0.1 * c;
+				double want = m * exp(-pow(d / 0.1, n)) + g * exp(-pow(d / 0.15, 2));
+				worst[media] = fmax(worst[media], fabs(img[(1 * 101 + x) * 3 + c] - want));
+			}
+		}
+		free(img);
 	}
-	check(worst < 2e-4, "zap render of one segment is eq. (1) + eq. (3) to 2e-4", "worst %g", worst);
-	free(img);
+	check(worst[0] < 2e-4, "zap render of one segment is eq. (1) + eq. (3) to 2e-4", "worst %g", worst[0]);
+	check(worst[1] < 2e-4, "zap render --media of one segment side on is eq. (1) + eq. (3) to 2e-4", "worst %g",
+	      worst[1]);
+	/* the middle of the row, at 45 degrees: the ray crosses the segment
+	 * at its middle, y = 0.5 */
+	cam.location = vec(0, 5.5, -5);
+	o.media = 1;
+	img = ref_render(&b, &s, &cam, &o);
+	if (img) {
+		double sum = 0, want = 0;
+		for (x = 0; x < 101; x++) {
+			double d = fabs((x + 0.5) / 101 - 0.5) * 1.01;
+			want += 1 * exp(-pow(d / 0.1, 10)) + 0.2 * exp(-pow(d / 0.15, 2));
+			sum += img[(1 * 101 + x) * 3];
+		}
+		ratio = sum / want;
+		free(img);
+	}
+	check(fabs(ratio - sqrt(2)) < 1e-3, "zap render --media at 45 degrees is 1/sin 45 times the paper's formula",
+	      "ratio %g", ratio);
 	bolt_free(&b);
 }
 
@@ -538,7 +562,7 @@ test_sections(void)
 	}
 	section = malloc((size_t)b.nseg * sizeof *section);
 	count = calloc(SHADE_SECTIONS, sizeof *count);
-	nsec = section && count ? shade_sections(&b, section, &seclen) : -1;
+	nsec = section && count ? shade_sections(&b, 0, section, &seclen) : -1;
 	for (i = 0; i < b.nseg && nsec > 0; i++) {
 		count[section[i]]++;
 		if (b.seg[i].level == 1 && b.seg[i].pos == 0 && section[i] != section[b.seg[i].parent])

@@ -480,9 +480,9 @@ density{function{floor(min(max((y-2.358066879)/0.5204056183,0),0.99999)*1)/128}d
 #local Zap_Slab_2 = density{average density_map{
 [1 Zap_E_0][4.499198781 rgb 0]}}
 merge{
-cylinder{Zap_Start[2],Zap_End[2],0.06243060913}sphere{Zap_Start[2],0.06243060913}sphere{Zap_End[2],0.06243060913}
-cylinder{Zap_Start[11],Zap_End[11],0.02848219117}sphere{Zap_Start[11],0.02848219117}sphere{Zap_End[11],0.02848219117}
-cylinder{Zap_Start[12],Zap_End[12],0.02705808161}sphere{Zap_End[12],0.02705808161}
+cylinder{Zap_Start[2],Zap_End[2],0.06367922131}sphere{Zap_Start[2],0.06367922131}sphere{Zap_End[2],0.06367922131}
+cylinder{Zap_Start[11],Zap_End[11],0.029051835}sphere{Zap_Start[11],0.029051835}sphere{Zap_End[11],0.029051835}
+cylinder{Zap_Start[12],Zap_End[12],0.02759924325}sphere{Zap_End[12],0.02759924325}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<75.8985071,75.8985071,0>
 density{function{floor(min(max((y-1.891855315)/0.668008838,0),0.99999)*3)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2]}}}}}
@@ -496,9 +496,9 @@ density{function{floor(min(max((y-1.891855315)/0.668008838,0),0.99999)*3)/128}de
 #local Zap_Slab_2 = density{average density_map{
 [1 Zap_E_0][4.499198781 rgb 0]}}
 merge{
-cylinder{Zap_Start[2],Zap_End[2],0.1393666648}sphere{Zap_Start[2],0.1393666648}sphere{Zap_End[2],0.1393666648}
-cylinder{Zap_Start[11],Zap_End[11],0.06358208009}sphere{Zap_Start[11],0.06358208009}sphere{Zap_End[11],0.06358208009}
-cylinder{Zap_Start[12],Zap_End[12],0.06040297608}sphere{Zap_End[12],0.06040297608}
+cylinder{Zap_Start[2],Zap_End[2],0.1421539981}sphere{Zap_Start[2],0.1421539981}sphere{Zap_End[2],0.1421539981}
+cylinder{Zap_Start[11],Zap_End[11],0.06485372169}sphere{Zap_Start[11],0.06485372169}sphere{Zap_End[11],0.06485372169}
+cylinder{Zap_Start[12],Zap_End[12],0.06161103561}sphere{Zap_End[12],0.06161103561}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,34.84602573>
 density{function{floor(min(max((y-1.858510421)/0.7782897882,0),0.99999)*3)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2]}}}}}
@@ -527,12 +527,12 @@ density{function{floor(min(max((y-1.858510421)/0.7782897882,0),0.99999)*3)/128}d
 #local Zap_Slab_5 = density{average density_map{
 [1 Zap_E_0][11.20596473 rgb 0]}}
 merge{
-cylinder{Zap_Start[3],Zap_End[3],0.06305491522}sphere{Zap_Start[3],0.06305491522}sphere{Zap_End[3],0.06305491522}
-cylinder{Zap_Start[13],Zap_End[13],0.02933473114}sphere{Zap_Start[13],0.02933473114}sphere{Zap_End[13],0.02933473114}
-cylinder{Zap_Start[14],Zap_End[14],0.02786799459}sphere{Zap_End[14],0.02786799459}
-cylinder{Zap_Start[15],Zap_End[15],0.02647459486}sphere{Zap_End[15],0.02647459486}
-cylinder{Zap_Start[21],Zap_End[21],0.02933473114}sphere{Zap_Start[21],0.02933473114}sphere{Zap_End[21],0.02933473114}
-cylinder{Zap_Start[22],Zap_End[22],0.02786799459}sphere{Zap_End[22],0.02786799459}
+cylinder{Zap_Start[3],Zap_End[3],0.06430352741}sphere{Zap_Start[3],0.06430352741}sphere{Zap_End[3],0.06430352741}
+cylinder{Zap_Start[13],Zap_End[13],0.02991561691}sphere{Zap_Start[13],0.02991561691}sphere{Zap_End[13],0.02991561691}
+cylinder{Zap_Start[14],Zap_End[14],0.02841983606}sphere{Zap_End[14],0.02841983606}
+cylinder{Zap_Start[15],Zap_End[15],0.02699884426}sphere{Zap_End[15],0.02699884426}
+cylinder{Zap_Start[21],Zap_End[21],0.02991561691}sphere{Zap_Start[21],0.02991561691}sphere{Zap_End[21],0.02991561691}
+cylinder{Zap_Start[22],Zap_End[22],0.02841983606}sphere{Zap_End[22],0.02841983606}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<168.4635412,168.4635412,0>
 density{function{floor(min(max((y-1.57464)/0.7788844954,0),0.99999)*6)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5]}}}}}
@@ -555,12 +555,12 @@ density{function{floor(min(max((y-1.57464)/0.7788844954,0),0.99999)*6)/128}densi
 #local Zap_Slab_5 = density{average density_map{
 [1 Zap_E_0][11.20596473 rgb 0]}}
 merge{
-cylinder{Zap_Start[3],Zap_End[3],0.1407603314}sphere{Zap_Start[3],0.1407603314}sphere{Zap_End[3],0.1407603314}
-cylinder{Zap_Start[13],Zap_End[13],0.06548524352}sphere{Zap_Start[13],0.06548524352}sphere{Zap_End[13],0.06548524352}
-cylinder{Zap_Start[14],Zap_End[14],0.06221098134}sphere{Zap_End[14],0.06221098134}
-cylinder{Zap_Start[15],Zap_End[15],0.05910043228}sphere{Zap_End[15],0.05910043228}
-cylinder{Zap_Start[21],Zap_End[21],0.06548524352}sphere{Zap_Start[21],0.06548524352}sphere{Zap_End[21],0.06548524352}
-cylinder{Zap_Start[22],Zap_End[22],0.06221098134}sphere{Zap_End[22],0.06221098134}
+cylinder{Zap_Start[3],Zap_End[3],0.1435476647}sphere{Zap_Start[3],0.1435476647}sphere{Zap_End[3],0.1435476647}
+cylinder{Zap_Start[13],Zap_End[13],0.06678198101}sphere{Zap_Start[13],0.06678198101}sphere{Zap_End[13],0.06678198101}
+cylinder{Zap_Start[14],Zap_End[14],0.06344288196}sphere{Zap_End[14],0.06344288196}
+cylinder{Zap_Start[15],Zap_End[15],0.06027073787}sphere{Zap_End[15],0.06027073787}
+cylinder{Zap_Start[21],Zap_End[21],0.06678198101}sphere{Zap_Start[21],0.06678198101}sphere{Zap_End[21],0.06678198101}
+cylinder{Zap_Start[22],Zap_End[22],0.06344288196}sphere{Zap_End[22],0.06344288196}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,77.34387824>
 density{function{floor(min(max((y-1.54233719)/0.8881233604,0),0.99999)*6)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5]}}}}}
@@ -569,7 +569,7 @@ density{function{floor(min(max((y-1.54233719)/0.8881233604,0),0.99999)*6)/128}de
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{Zap_Start[4],Zap_End[4],0.06243060913}sphere{Zap_Start[4],0.06243060913}sphere{Zap_End[4],0.06243060913}
+cylinder{Zap_Start[4],Zap_End[4],0.0649278335}sphere{Zap_Start[4],0.0649278335}sphere{Zap_End[4],0.0649278335}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<13.80173915,13.80173915,0>
 density{function{floor(min(max((y-1.591584944)/0.5011886918,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
@@ -577,7 +577,7 @@ density{function{floor(min(max((y-1.591584944)/0.5011886918,0),0.99999)*1)/128}d
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{Zap_Start[4],Zap_End[4],0.1393666648}sphere{Zap_Start[4],0.1393666648}sphere{Zap_End[4],0.1393666648}
+cylinder{Zap_Start[4],Zap_End[4],0.1449413314}sphere{Zap_Start[4],0.1449413314}sphere{Zap_End[4],0.1449413314}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,6.336564128>
 density{function{floor(min(max((y-1.514648889)/0.6550608031,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
@@ -618,15 +618,15 @@ density{function{floor(min(max((y-1.514648889)/0.6550608031,0),0.99999)*1)/128}d
 #local Zap_Slab_8 = density{average density_map{
 [1 Zap_E_0][14.82976764 rgb 0]}}
 merge{
-cylinder{Zap_Start[5],Zap_End[5],0.06305491522}sphere{Zap_Start[5],0.06305491522}sphere{Zap_End[5],0.06305491522}
-cylinder{Zap_Start[16],Zap_End[16],0.03725555543}sphere{Zap_Start[16],0.03725555543}sphere{Zap_End[16],0.03725555543}
-cylinder{Zap_Start[17],Zap_End[17],0.03539277766}sphere{Zap_End[17],0.03539277766}
-cylinder{Zap_Start[18],Zap_End[18],0.03362313878}sphere{Zap_End[18],0.03362313878}
-cylinder{Zap_Start[19],Zap_End[19],0.03194198184}sphere{Zap_End[19],0.03194198184}
-cylinder{Zap_Start[23],Zap_End[23],0.03539277766}sphere{Zap_Start[23],0.03539277766}sphere{Zap_End[23],0.03539277766}
-cylinder{Zap_Start[24],Zap_End[24],0.03362313878}sphere{Zap_End[24],0.03362313878}
-cylinder{Zap_Start[25],Zap_End[25],0.03362313878}sphere{Zap_Start[25],0.03362313878}sphere{Zap_End[25],0.03362313878}
-cylinder{Zap_Start[26],Zap_End[26],0.03194198184}sphere{Zap_End[26],0.03194198184}
+cylinder{Zap_Start[5],Zap_End[5],0.06555213959}sphere{Zap_Start[5],0.06555213959}sphere{Zap_End[5],0.06555213959}
+cylinder{Zap_Start[16],Zap_End[16],0.03873102297}sphere{Zap_Start[16],0.03873102297}sphere{Zap_End[16],0.03873102297}
+cylinder{Zap_Start[17],Zap_End[17],0.03679447182}sphere{Zap_End[17],0.03679447182}
+cylinder{Zap_Start[18],Zap_End[18],0.03495474823}sphere{Zap_End[18],0.03495474823}
+cylinder{Zap_Start[19],Zap_End[19],0.03320701082}sphere{Zap_End[19],0.03320701082}
+cylinder{Zap_Start[23],Zap_End[23],0.03679447182}sphere{Zap_Start[23],0.03679447182}sphere{Zap_End[23],0.03679447182}
+cylinder{Zap_Start[24],Zap_End[24],0.03495474823}sphere{Zap_End[24],0.03495474823}
+cylinder{Zap_Start[25],Zap_End[25],0.03495474823}sphere{Zap_Start[25],0.03495474823}sphere{Zap_End[25],0.03495474823}
+cylinder{Zap_Start[26],Zap_End[26],0.03320701082}sphere{Zap_End[26],0.03320701082}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<218.4783238,218.4783238,0>
 density{function{floor(min(max((y--0.03162572459)/1.748071887,0),0.99999)*9)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5][0.046875 Zap_Slab_6][0.0546875 Zap_Slab_7]
@@ -659,15 +659,15 @@ density{function{floor(min(max((y--0.03162572459)/1.748071887,0),0.99999)*9)/128
 #local Zap_Slab_8 = density{average density_map{
 [1 Zap_E_0][14.82976764 rgb 0]}}
 merge{
-cylinder{Zap_Start[5],Zap_End[5],0.1407603314}sphere{Zap_Start[5],0.1407603314}sphere{Zap_End[5],0.1407603314}
-cylinder{Zap_Start[16],Zap_End[16],0.08316725686}sphere{Zap_Start[16],0.08316725686}sphere{Zap_End[16],0.08316725686}
-cylinder{Zap_Start[17],Zap_End[17],0.07900889402}sphere{Zap_End[17],0.07900889402}
-cylinder{Zap_Start[18],Zap_End[18],0.07505844932}sphere{Zap_End[18],0.07505844932}
-cylinder{Zap_Start[19],Zap_End[19],0.07130552685}sphere{Zap_End[19],0.07130552685}
-cylinder{Zap_Start[23],Zap_End[23],0.07900889402}sphere{Zap_Start[23],0.07900889402}sphere{Zap_End[23],0.07900889402}
-cylinder{Zap_Start[24],Zap_End[24],0.07505844932}sphere{Zap_End[24],0.07505844932}
-cylinder{Zap_Start[25],Zap_End[25],0.07505844932}sphere{Zap_Start[25],0.07505844932}sphere{Zap_End[25],0.07505844932}
-cylinder{Zap_Start[26],Zap_End[26],0.07130552685}sphere{Zap_End[26],0.07130552685}
+cylinder{Zap_Start[5],Zap_End[5],0.146334998}sphere{Zap_Start[5],0.146334998}sphere{Zap_End[5],0.146334998}
+cylinder{Zap_Start[16],Zap_End[16],0.08646100961}sphere{Zap_Start[16],0.08646100961}sphere{Zap_End[16],0.08646100961}
+cylinder{Zap_Start[17],Zap_End[17],0.08213795913}sphere{Zap_End[17],0.08213795913}
+cylinder{Zap_Start[18],Zap_End[18],0.07803106117}sphere{Zap_End[18],0.07803106117}
+cylinder{Zap_Start[19],Zap_End[19],0.07412950811}sphere{Zap_End[19],0.07412950811}
+cylinder{Zap_Start[23],Zap_End[23],0.08213795913}sphere{Zap_Start[23],0.08213795913}sphere{Zap_End[23],0.08213795913}
+cylinder{Zap_Start[24],Zap_End[24],0.07803106117}sphere{Zap_End[24],0.07803106117}
+cylinder{Zap_Start[25],Zap_End[25],0.07803106117}sphere{Zap_Start[25],0.07803106117}sphere{Zap_End[25],0.07803106117}
+cylinder{Zap_Start[26],Zap_End[26],0.07412950811}sphere{Zap_End[26],0.07412950811}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,100.3063378>
 density{function{floor(min(max((y--0.07059953154)/1.86398175,0),0.99999)*9)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5][0.046875 Zap_Slab_6][0.0546875 Zap_Slab_7]
@@ -677,7 +677,7 @@ density{function{floor(min(max((y--0.07059953154)/1.86398175,0),0.99999)*9)/128}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{Zap_Start[6],Zap_End[6],0.06243060913}sphere{Zap_Start[6],0.06243060913}sphere{Zap_End[6],0.06243060913}
+cylinder{Zap_Start[6],Zap_End[6],0.06617644568}sphere{Zap_Start[6],0.06617644568}sphere{Zap_End[6],0.06617644568}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<13.80173915,13.80173915,0>
 density{function{floor(min(max((y-0.9672474335)/0.3992567619,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
@@ -685,7 +685,7 @@ density{function{floor(min(max((y-0.9672474335)/0.3992567619,0),0.99999)*1)/128}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{Zap_Start[6],Zap_End[6],0.1393666648}sphere{Zap_Start[6],0.1393666648}sphere{Zap_End[6],0.1393666648}
+cylinder{Zap_Start[6],Zap_End[6],0.1477286647}sphere{Zap_Start[6],0.1477286647}sphere{Zap_End[6],0.1477286647}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,6.336564128>
 density{function{floor(min(max((y-0.8903113778)/0.5531288732,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
@@ -694,7 +694,7 @@ density{function{floor(min(max((y-0.8903113778)/0.5531288732,0),0.99999)*1)/128}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{Zap_Start[7],Zap_End[7],0.06305491522}sphere{Zap_Start[7],0.06305491522}sphere{Zap_End[7],0.06305491522}
+cylinder{Zap_Start[7],Zap_End[7],0.06680075177}sphere{Zap_Start[7],0.06680075177}sphere{Zap_End[7],0.06680075177}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<13.80173915,13.80173915,0>
 density{function{floor(min(max((y-0.664348894)/0.4277597577,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
@@ -702,7 +702,7 @@ density{function{floor(min(max((y-0.664348894)/0.4277597577,0),0.99999)*1)/128}d
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{Zap_Start[7],Zap_End[7],0.1407603314}sphere{Zap_Start[7],0.1407603314}sphere{Zap_End[7],0.1407603314}
+cylinder{Zap_Start[7],Zap_End[7],0.1491223313}sphere{Zap_Start[7],0.1491223313}sphere{Zap_End[7],0.1491223313}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,6.336564128>
 density{function{floor(min(max((y-0.5874128384)/0.581631869,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
@@ -761,67 +761,107 @@ density{function{floor(min(max((y--0.1393666648)/0.6698465891,0),0.99999)*3)/128
 Zap_Container()
 }
 #declare Zap_Glow = object{
-#local Zap_E_0 = density{Zap_Glow_Point matrix<0,-0.1132566552,-1.513194641,0.3003725717,-1.590448602,0.1190388097,1.491211303,0.2800617008,-0.02096151455,0.01810861962,2.773669232,0.007176515859>}
-#local Zap_E_1 = density{Zap_Glow_Point matrix<0,-0.6338594114,-1.378697697,0.478795116,-1.408930213,0.6477588796,1.449889067,0.4067404982,-0.1869998719,0.1540839718,2.360301169,0.1112199985>}
-#local Zap_E_2 = density{Zap_Glow_Point matrix<0,-0.04302811016,-1.516816955,0.4425959042,-1.560791215,0.04427554432,1.459909654,0.4136558967,-0.01173433052,0.2783184366,1.95762919,0.2570441142>}
-#local Zap_E_3 = density{Zap_Glow_Point matrix<0,0.3649713639,-1.472881868,-0.1774591294,-1.565847671,-0.3880077368,1.508328503,-0.1610515529,-0.03990761662,0.326661759,1.509090836,0.1766739309>}
-#local Zap_E_4 = density{Zap_Glow_Point matrix<0,0.1654191548,-1.50838377,0.5844035207,-1.5050418,-0.1650526528,1.415634227,0.5431544334,0.05956584068,0.3725405679,1.090266906,0.06534491875>}
-#local Zap_E_5 = density{Zap_Glow_Point matrix<0,0.125123493,-1.512259635,0.03035885917,-1.617126017,-0.1338000772,1.517161617,0.02828853535,0.002340577156,0.4785426995,0.6693978786,0.09004311519>}
-#local Zap_E_6 = density{Zap_Glow_Point matrix<0,0.2477395873,-1.497067196,0.07430248969,-1.599481288,-0.264687407,1.515835985,0.06853987605,0.01134220338,0.4791214711,0.1728896554,-0.005277876974>}
-#local Zap_E_7 = density{Zap_Glow_Point matrix<0,-1.00341916,-1.138303598,0.7924203355,-1.012809358,0.8927954868,1.308674542,0.5761825342,-0.5079072009,0.2554486173,2.190580761,0.228772351>}
-#local Zap_E_8 = density{Zap_Glow_Point matrix<0.4100542318,0,-1.460972491,1.247484994,-0.878626067,0.3501342454,0.8199596678,1.255900834,0.2301398101,0.4516856231,2.000470911,0.3603652603>}
-#local Zap_E_9 = density{Zap_Glow_Point matrix<0,-0.7995248165,-1.289707393,0.8412533464,-1.135168899,0.7037221855,1.283958552,0.6873596206,-0.4261129907,0.3534833271,1.901271267,0.3553709944>}
-#local Zap_E_10 = density{Zap_Glow_Point matrix<0,-1.164005255,-0.9734869596,0.9383427414,-0.8142865598,0.9736482087,1.220193869,0.5787055647,-0.6919623437,0.5427370147,1.683336557,0.5535967665>}
-#local Zap_E_11 = density{Zap_Glow_Point matrix<0,-0.4529087613,-1.448260594,-0.2326245674,-1.51779591,0.4746542635,1.501448562,-0.2096188809,0.06555327688,0.2646134829,1.102745137,0.197463807>}
-#local Zap_E_12 = density{Zap_Glow_Point matrix<0,0.07116990777,-1.515757216,-0.661078259,-1.463342036,-0.06870883848,1.383120436,-0.6234629134,-0.02927368419,0.1323829419,0.7208996355,0.2406698376>}
-#local Zap_E_13 = density{Zap_Glow_Point matrix<0,-0.00491509138,-1.517419169,-0.4158609295,-1.552465678,0.005028610966,1.465751124,-0.3926284736,0.001271767792,-0.01272027595,0.3119455286,0.2272612195>}
-#local Zap_T_14 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<9.061411261,0,-135.1391156> translate<0.5409323831,0.04021657314,-0.00497454926>}
-#local Zap_E_14 = density{average density_map{[1 Zap_Body_Glow scale<1,0.0378629413,1>][1 Zap_Cap_Glow translate 0.0378629413*y][1 Zap_Cap0_Glow translate -0.0378629413*y]} transform Zap_T_14}
-#local Zap_E_15 = density{Zap_Glow_Point matrix<0.8300363077,0,-1.270285331,1.315365592,-0.3971392353,0.8594928814,0.3112750264,1.471163982,0.2033949124,0.5793384458,1.768084615,0.4734804159>}
-#local Zap_E_16 = density{Zap_Glow_Point matrix<0.9461019101,-1.18637105,0,-1.218083327,-0.9713916753,0.2748415519,0.2061028876,0.1643620144,1.494353312,-0.02119934416,0.5750510104,0.274182901>}
-#local Zap_E_17 = density{Zap_Glow_Point matrix<-0.05582025322,0,1.516400077,-1.520073729,-0.4348695186,-0.05595548416,-0.4168251442,1.458974455,-0.01534376413,-0.3383538586,0.4201356721,0.2954464456>}
-#local Zap_E_18 = density{Zap_Glow_Point matrix<0,-0.5550367642,-1.412274507,-0.4726065515,-1.43312647,0.5632317756,1.450639167,-0.4143784584,0.1628545141,-0.08705026621,0.160016776,0.3251833601>}
+#local Zap_T_0 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<0,0,-180> translate<0,2.869552916,0>}
+#local Zap_E_0 = density{average density_map{[1 Zap_Body_Glow scale<1,0.08596596246,1>][1 Zap_Cap_Glow translate 0.08596596246*y][1 Zap_Cap0_Glow translate -0.08596596246*y]} transform Zap_T_0}
+#local Zap_T_1 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<9.380252692,0,-155.3648289> translate<0.05541285519,2.618269688,0.02196032842>}
+#local Zap_E_1 = density{average density_map{[1 Zap_Body_Glow scale<1,0.08879344066,1>][1 Zap_Cap_Glow translate 0.08879344066*y][1 Zap_Cap0_Glow translate -0.08879344066*y]} transform Zap_T_1}
+#local Zap_T_2 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<23.95539381,0,-162.2671887> translate<0.1438165141,2.394263715,0.09204514385>}
+#local Zap_E_2 = density{average density_map{[1 Zap_Body_Glow scale<1,0.07810973615,1>][1 Zap_Cap_Glow translate 0.07810973615*y][1 Zap_Cap0_Glow translate -0.07810973615*y]} transform Zap_T_2}
+#local Zap_T_3 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<28.53353635,0,-162.3250653> translate<0.2183525888,2.160718457,0.214568601>}
+#local Zap_E_3 = density{average density_map{[1 Zap_Body_Glow scale<1,0.1026427607,1>][1 Zap_Cap_Glow translate 0.1026427607*y][1 Zap_Cap0_Glow translate -0.1026427607*y]} transform Zap_T_3}
+#local Zap_T_4 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<-10.8936888,0,-164.9523087> translate<0.3104840852,1.84217929,0.2514686039>}
+#local Zap_E_4 = density{average density_map{[1 Zap_Body_Glow scale<1,0.1307611985,1>][1 Zap_Cap_Glow translate 0.1307611985*y][1 Zap_Cap0_Glow translate -0.1307611985*y]} transform Zap_T_4}
+#local Zap_T_5 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<-13.97877638,0,167.7923301> translate<0.323215727,1.47904457,0.1694056068>}
+#local Zap_E_5 = density{average density_map{[1 Zap_Body_Glow scale<1,0.1215758092,1>][1 Zap_Cap_Glow translate 0.1215758092*y][1 Zap_Cap0_Glow translate -0.1215758092*y]} transform Zap_T_5}
+#local Zap_T_6 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<-18.44769632,0,-157.3469505> translate<0.3426201619,1.166875814,0.07524921563>}
+#local Zap_E_6 = density{average density_map{[1 Zap_Body_Glow scale<1,0.1032802254,1>][1 Zap_Cap_Glow translate 0.1032802254*y][1 Zap_Cap0_Glow translate -0.1032802254*y]} transform Zap_T_6}
+#local Zap_T_7 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<17.57623459,0,-161.3720081> translate<0.4509298749,0.8782287729,0.07628240939>}
+#local Zap_E_7 = density{average density_map{[1 Zap_Body_Glow scale<1,0.110482041,1>][1 Zap_Cap_Glow translate 0.110482041*y][1 Zap_Cap0_Glow translate -0.110482041*y]} transform Zap_T_7}
+#local Zap_T_8 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<-17.24596695,0,171.023584> translate<0.4754692261,0.5589463813,0.07416134097>}
+#local Zap_E_8 = density{average density_map{[1 Zap_Body_Glow scale<1,0.1172464476,1>][1 Zap_Cap_Glow translate 0.1172464476*y][1 Zap_Cap0_Glow translate -0.1172464476*y]} transform Zap_T_8}
+#local Zap_T_9 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<-6.418981612,0,-170.5066867> translate<0.4749342569,0.2357732029,0.003695762471>}
+#local Zap_E_9 = density{average density_map{[1 Zap_Body_Glow scale<1,0.1044469189,1>][1 Zap_Cap_Glow translate 0.1044469189*y][1 Zap_Cap0_Glow translate -0.1044469189*y]} transform Zap_T_9}
+#local Zap_T_10 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<-13.89332834,0,164.7838044> translate<0.489971822,0.04021657314,-0.02433222933>}
+#local Zap_E_10 = density{average density_map{[1 Zap_Body_Glow scale<1,0.02829377772,1>][1 Zap_Cap_Glow translate 0.02829377772*y][1 Zap_Cap0_Glow translate -0.02829377772*y]} transform Zap_T_10}
+#local Zap_T_11 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<34.7706888,0,-141.9604336> translate<0.2672504966,2.175496527,0.2420691635>}
+#local Zap_E_11 = density{average density_map{[1 Zap_Body_Glow scale<1,0.1177513766,1>][1 Zap_Cap_Glow translate 0.1177513766*y][1 Zap_Cap0_Glow translate -0.1177513766*y]} transform Zap_T_11}
+#local Zap_T_12 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<9.065479388,0,-122.7242833> translate<0.4673953308,1.989406282,0.3647745371>}
+#local Zap_E_12 = density{average density_map{[1 Zap_Body_Glow scale<1,0.08702075521,1>][1 Zap_Cap_Glow translate 0.08702075521*y][1 Zap_Cap0_Glow translate -0.08702075521*y]} transform Zap_T_12}
+#local Zap_E_13 = density{average density_map{[1 Zap_Prof_Glow function{min(max(select(max(-0.1709379785*x+0.237948283*y+0.1401295447*z+-0.237948283,-0*x+-0.240513563*y+1.387778781e-16*z+-0.240513563),sqrt(x*x+z*z),1),0),0.99999)}matrix<0,-0.8895522821,-1.229342032,0.1257190205,-0.1661131436,0.1201995232,1.293621972,0.6425902728,-0.4649785242,0.3856168802,1.864229884,0.4091670943>][1 Zap_Cap0_Glow matrix<0,-0.8895522821,-1.229342032,0.793175445,-1.048026513,0.7583523156,1.293621972,0.6425902728,-0.4649785242,0.2598978598,2.030343027,0.2889675711>]}}
+#local Zap_E_14 = density{Zap_Glow_Point matrix<0,-0.8895522821,-1.229342032,0.8379318067,-1.107163308,0.8011437191,1.293621972,0.6425902728,-0.4649785242,0.4503320234,1.773953085,0.4507298689>}
+#local Zap_E_15 = density{average density_map{[1 Zap_Prof_Glow function{min(max(select(max(0*x+0.1072833902*y+0*z+-0.1072833902,0.01094916352*x+-0.1061391223*y+0.2207627632*z+-0.1061391223),sqrt(x*x+z*z),1),0),0.99999)}matrix<1.026778811,0,-1.117278106,0.07041039494,-0.04863213507,0.0647071675,0.5064681466,1.352566702,0.4654443315,0.5817462957,1.649484605,0.594073785>][1 Zap_Cap_Glow matrix<1.026778811,0,-1.117278106,0.9958917528,-0.6878578409,0.9152247267,0.5064681466,1.352566702,0.4654443315,0.6521566906,1.60085247,0.6587809525>]}}
+#local Zap_T_16 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<20.1846979,0,174.6229437> translate<0.2692726614,1.133144686,0.1879570771>}
+#local Zap_E_16 = density{average density_map{[1 Zap_Body_Glow scale<1,0.1205450126,1>][1 Zap_Cap_Glow translate 0.1205450126*y][1 Zap_Cap0_Glow translate -0.1205450126*y]} transform Zap_T_16}
+#local Zap_T_17 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<-2.094895755,0,152.360215> translate<0.1816608859,0.8256354184,0.245433008>}
+#local Zap_E_17 = density{average density_map{[1 Zap_Body_Glow scale<1,0.101670528,1>][1 Zap_Cap_Glow translate 0.101670528*y][1 Zap_Cap0_Glow translate -0.101670528*y]} transform Zap_T_17}
+#local Zap_T_18 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<-2.922515362,0,160.2439396> translate<0.05468662184,0.5346626548,0.2314184815>}
+#local Zap_E_18 = density{average density_map{[1 Zap_Body_Glow scale<1,0.1082502522,1>][1 Zap_Cap_Glow translate 0.1082502522*y][1 Zap_Cap0_Glow translate -0.1082502522*y]} transform Zap_T_18}
+#local Zap_T_19 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<1.819536711,0,167.5190062> translate<-0.03095769913,0.2438627357,0.2274817474>}
+#local Zap_E_19 = density{average density_map{[1 Zap_Body_Glow scale<1,0.09211621498,1>][1 Zap_Cap_Glow translate 0.09211621498*y][1 Zap_Cap0_Glow translate -0.09211621498*y]} transform Zap_T_19}
+#local Zap_T_20 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<9.061411261,0,-135.1391156> translate<0.5409323831,0.04021657314,-0.00497454926>}
+#local Zap_E_20 = density{average density_map{[1 Zap_Body_Glow scale<1,0.0378629413,1>][1 Zap_Cap_Glow translate 0.0378629413*y][1 Zap_Cap0_Glow translate -0.0378629413*y]} transform Zap_T_20}
+#local Zap_E_21 = density{average density_map{[1 Zap_Prof_Glow function{min(max(select(max(0*x+0.2207391674*y+-2.775557562e-17*z+-0.2207391674,-0*x+-0.2207391674*y+2.775557562e-17*z+-0.2207391674),sqrt(x*x+z*z),1),0),0.99999)}matrix<0.8300363077,0,-1.270285331,0.179153822,-0.05409067435,0.1170636025,0.3112750264,1.471163982,0.2033949124,0.571532162,1.791906938,0.4930885602>][1 Zap_Cap0_Glow matrix<0.8300363077,0,-1.270285331,1.231557014,-0.3718354911,0.804730254,0.3112750264,1.471163982,0.2033949124,0.39237834,1.845997613,0.3760249578>][1 Zap_Cap_Glow matrix<0.8300363077,0,-1.270285331,1.231557014,-0.3718354911,0.804730254,0.3112750264,1.471163982,0.2033949124,0.750685984,1.737816264,0.6101521627>]}}
+#local Zap_E_22 = density{Zap_Glow_Point matrix<0.8300363077,0,-1.270285331,1.231557014,-0.3718354911,0.804730254,0.3112750264,1.471163982,0.2033949124,0.5934903389,1.742346406,0.458018652>}
+#local Zap_T_23 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<11.29776677,0,131.1893524> translate<-0.00922394075,0.5846011019,0.2714808376>}
+#local Zap_E_23 = density{average density_map{[1 Zap_Body_Glow scale<1,0.1065925244,1>][1 Zap_Cap_Glow translate 0.1065925244*y][1 Zap_Cap0_Glow translate -0.1065925244*y]} transform Zap_T_23}
+#local Zap_T_24 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<-2.026921941,0,105.9650043> translate<-0.3202345674,0.4253193203,0.2961134354>}
+#local Zap_E_24 = density{average density_map{[1 Zap_Body_Glow scale<1,0.1314477414,1>][1 Zap_Cap_Glow translate 0.1314477414*y][1 Zap_Cap0_Glow translate -0.1314477414*y]} transform Zap_T_24}
+#local Zap_T_25 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<24.96159632,0,156.7662937> translate<-0.05965335791,0.2430948339,0.2925329255>}
+#local Zap_E_25 = density{average density_map{[1 Zap_Body_Glow scale<1,0.1085143734,1>][1 Zap_Cap_Glow translate 0.1085143734*y][1 Zap_Cap0_Glow translate -0.1085143734*y]} transform Zap_T_25}
+#local Zap_T_26 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<5.631268754,0,175.8825182> translate<-0.1223548081,0.05295970418,0.3672577659>}
+#local Zap_E_26 = density{average density_map{[1 Zap_Body_Glow scale<1,0.03516098913,1>][1 Zap_Cap_Glow translate 0.03516098913*y][1 Zap_Cap0_Glow translate -0.03516098913*y]} transform Zap_T_26}
 #local Zap_Glow_Container = merge{
-cylinder{<0.01810861962,2.773669232,0.007176515859>,<0.2783184366,1.95762919,0.2570441142>,1.645271929}sphere{<0.01810861962,2.773669232,0.007176515859>,1.645271929}sphere{<0.2783184366,1.95762919,0.2570441142>,1.645271929}
-cylinder{<0.2783184366,1.95762919,0.2570441142>,<0.3725405679,1.090266906,0.06534491875>,1.641256819}sphere{<0.3725405679,1.090266906,0.06534491875>,1.641256819}
-cylinder{<0.3725405679,1.090266906,0.06534491875>,<0.4791214711,0.1728896554,-0.005277876974>,1.703659562}sphere{<0.4791214711,0.1728896554,-0.005277876974>,1.703659562}
-cylinder{<0.2554486173,2.190580761,0.228772351>,<0.4516856231,2.000470911,0.3603652603>,1.565502017}sphere{<0.2554486173,2.190580761,0.228772351>,1.565502017}sphere{<0.4516856231,2.000470911,0.3603652603>,1.565502017}
-cylinder{<0.3534833271,1.901271267,0.3553709944>,<0.5427370147,1.683336557,0.5535967665>,1.578461446}sphere{<0.3534833271,1.901271267,0.3553709944>,1.578461446}sphere{<0.5427370147,1.683336557,0.5535967665>,1.578461446}
-cylinder{<0.2646134829,1.102745137,0.197463807>,<-0.01272027595,0.3119455286,0.2272612195>,1.636070653}sphere{<0.2646134829,1.102745137,0.197463807>,1.636070653}sphere{<-0.01272027595,0.3119455286,0.2272612195>,1.636070653}
-cylinder{Zap_Start[20],Zap_End[20],1.517427129}sphere{Zap_Start[20],1.517427129}sphere{Zap_End[20],1.517427129}
-sphere{<0.5793384458,1.768084615,0.4734804159>,1.620689429}
-cylinder{<-0.02119934416,0.5750510104,0.274182901>,<-0.3383538586,0.4201356721,0.2954464456>,1.582045087}sphere{<-0.02119934416,0.5750510104,0.274182901>,1.582045087}sphere{<-0.3383538586,0.4201356721,0.2954464456>,1.582045087}
-sphere{<-0.08705026621,0.160016776,0.3251833601>,1.610726067}
+cylinder{Zap_Start[0],Zap_End[1],1.577641757}sphere{Zap_Start[0],1.577641757}sphere{Zap_End[1],1.577641757}
+cylinder{Zap_Start[2],Zap_End[3],1.528180872}sphere{Zap_End[3],1.528180872}
+cylinder{Zap_Start[4],Zap_End[4],1.517427129}sphere{Zap_End[4],1.517427129}
+cylinder{Zap_Start[5],Zap_End[5],1.517427129}sphere{Zap_End[5],1.517427129}
+cylinder{Zap_Start[6],Zap_End[6],1.517427129}sphere{Zap_End[6],1.517427129}
+cylinder{Zap_Start[7],Zap_End[7],1.517427129}sphere{Zap_End[7],1.517427129}
+cylinder{Zap_Start[8],Zap_End[10],1.569286399}sphere{Zap_End[10],1.569286399}
+cylinder{Zap_Start[11],Zap_End[11],1.517427129}sphere{Zap_End[11],1.517427129}
+cylinder{Zap_Start[12],Zap_End[12],1.517427129}sphere{Zap_End[12],1.517427129}
+cylinder{Zap_Start[13],Zap_End[15],1.646209379}sphere{Zap_End[15],1.646209379}
+cylinder{Zap_Start[16],Zap_End[16],1.517427129}sphere{Zap_End[16],1.517427129}
+cylinder{Zap_Start[17],Zap_End[19],1.557695335}sphere{Zap_End[19],1.557695335}
+cylinder{Zap_Start[20],Zap_End[20],1.517427129}sphere{Zap_End[20],1.517427129}
+cylinder{Zap_Start[21],Zap_End[22],1.518944557}sphere{Zap_Start[21],1.518944557}sphere{Zap_End[22],1.518944557}
+cylinder{Zap_Start[23],Zap_End[23],1.517427129}sphere{Zap_End[23],1.517427129}
+cylinder{Zap_Start[24],Zap_End[24],1.517427129}sphere{Zap_End[24],1.517427129}
+cylinder{Zap_Start[25],Zap_End[26],1.554289256}sphere{Zap_End[26],1.554289256}
 }
 #local Zap_Slab_0 = density{average density_map{
-[1.96154766 Zap_E_5][2.846193824 Zap_E_6][0.6340493322 Zap_E_12][0.6266169607 Zap_E_13][0.8947529842 Zap_E_14][0.1378475524 Zap_E_16][0.1149952636 Zap_E_17][0.2177096579 Zap_E_18]
-[12.93167047 rgb 0]}}
+[3.385137501 Zap_E_7][3.385137501 Zap_E_8][3.385137501 Zap_E_9][3.385137501 Zap_E_10][1.122649306 Zap_E_17][1.066516841 Zap_E_18][1.013190999 Zap_E_19][0.8947529842 Zap_E_20]
+[0.2883446314 Zap_E_23][0.2739273998 Zap_E_24][0.2846014464 Zap_E_25][0.270371374 Zap_E_26][27.9392216 rgb 0]}}
 #local Zap_Slab_1 = density{average density_map{
-[1.871978199 Zap_E_3][2.080714374 Zap_E_4][1.96154766 Zap_E_5][2.846193824 Zap_E_6][0.620610502 Zap_E_11][0.6340493322 Zap_E_12][0.6266169607 Zap_E_13][0.8947529842 Zap_E_14]
-[0.1378475524 Zap_E_16][0.1149952636 Zap_E_17][0.2177096579 Zap_E_18][8.358367392 rgb 0]}}
+[3.385137501 Zap_E_5][3.385137501 Zap_E_6][3.385137501 Zap_E_7][3.385137501 Zap_E_8][3.385137501 Zap_E_9][3.385137501 Zap_E_10][1.181736111 Zap_E_16][1.122649306 Zap_E_17]
+[1.066516841 Zap_E_18][1.013190999 Zap_E_19][0.8947529842 Zap_E_20][0.2883446314 Zap_E_23][0.2739273998 Zap_E_24][0.2846014464 Zap_E_25][0.270371374 Zap_E_26][19.98721049 rgb 0]}}
 #local Zap_Slab_2 = density{average density_map{
-[1.897278811 Zap_E_2][1.871978199 Zap_E_3][2.080714374 Zap_E_4][1.96154766 Zap_E_5][2.846193824 Zap_E_6][0.2777578782 Zap_E_7][0.3223945454 Zap_E_8][0.424758442 Zap_E_9]
-[0.4220592024 Zap_E_10][0.620610502 Zap_E_11][0.6340493322 Zap_E_12][0.6266169607 Zap_E_13][0.8947529842 Zap_E_14][0.1950239175 Zap_E_15][0.1378475524 Zap_E_16][0.1149952636 Zap_E_17]
-[0.2177096579 Zap_E_18][4.819094595 rgb 0]}}
+[3.385137501 Zap_E_3][3.385137501 Zap_E_4][3.385137501 Zap_E_5][3.385137501 Zap_E_6][3.385137501 Zap_E_7][3.385137501 Zap_E_8][3.385137501 Zap_E_9][3.385137501 Zap_E_10]
+[0.7045761912 Zap_E_11][0.6693473816 Zap_E_12][0.4762075663 Zap_E_13][0.4395225923 Zap_E_14][0.440817267 Zap_E_15][1.181736111 Zap_E_16][1.122649306 Zap_E_17][1.066516841 Zap_E_18]
+[1.013190999 Zap_E_19][0.8947529842 Zap_E_20][0.2483645941 Zap_E_21][0.08268739094 Zap_E_22][0.2883446314 Zap_E_23][0.2739273998 Zap_E_24][0.2846014464 Zap_E_25][0.270371374 Zap_E_26]
+[10.1554125 rgb 0]}}
 #local Zap_Slab_3 = density{average density_map{
-[2.405600462 Zap_E_0][2.413494134 Zap_E_1][1.897278811 Zap_E_2][1.871978199 Zap_E_3][2.080714374 Zap_E_4][1.96154766 Zap_E_5][2.846193824 Zap_E_6][0.2777578782 Zap_E_7]
-[0.3223945454 Zap_E_8][0.424758442 Zap_E_9][0.4220592024 Zap_E_10][0.620610502 Zap_E_11][0.6340493322 Zap_E_12][0.6266169607 Zap_E_13][0.8947529842 Zap_E_14][0.1950239175 Zap_E_15]
-[0.1378475524 Zap_E_16][0.1149952636 Zap_E_17][0.2177096579 Zap_E_18][0 rgb 0]}}
+[3.385137501 Zap_E_0][3.385137501 Zap_E_1][3.385137501 Zap_E_2][3.385137501 Zap_E_3][3.385137501 Zap_E_4][3.385137501 Zap_E_5][3.385137501 Zap_E_6][3.385137501 Zap_E_7]
+[3.385137501 Zap_E_8][3.385137501 Zap_E_9][3.385137501 Zap_E_10][0.7045761912 Zap_E_11][0.6693473816 Zap_E_12][0.4762075663 Zap_E_13][0.4395225923 Zap_E_14][0.440817267 Zap_E_15]
+[1.181736111 Zap_E_16][1.122649306 Zap_E_17][1.066516841 Zap_E_18][1.013190999 Zap_E_19][0.8947529842 Zap_E_20][0.2483645941 Zap_E_21][0.08268739094 Zap_E_22][0.2883446314 Zap_E_23]
+[0.2739273998 Zap_E_24][0.2846014464 Zap_E_25][0.270371374 Zap_E_26][0 rgb 0]}}
 #local Zap_Slab_4 = density{average density_map{
-[2.405600462 Zap_E_0][2.413494134 Zap_E_1][1.897278811 Zap_E_2][1.871978199 Zap_E_3][2.080714374 Zap_E_4][1.96154766 Zap_E_5][2.846193824 Zap_E_6][0.2777578782 Zap_E_7]
-[0.3223945454 Zap_E_8][0.424758442 Zap_E_9][0.4220592024 Zap_E_10][0.620610502 Zap_E_11][0.6340493322 Zap_E_12][0.6266169607 Zap_E_13][0.8947529842 Zap_E_14][0.1950239175 Zap_E_15]
-[0.1378475524 Zap_E_16][0.1149952636 Zap_E_17][0.2177096579 Zap_E_18][0 rgb 0]}}
+[3.385137501 Zap_E_0][3.385137501 Zap_E_1][3.385137501 Zap_E_2][3.385137501 Zap_E_3][3.385137501 Zap_E_4][3.385137501 Zap_E_5][3.385137501 Zap_E_6][3.385137501 Zap_E_7]
+[3.385137501 Zap_E_8][3.385137501 Zap_E_9][3.385137501 Zap_E_10][0.7045761912 Zap_E_11][0.6693473816 Zap_E_12][0.4762075663 Zap_E_13][0.4395225923 Zap_E_14][0.440817267 Zap_E_15]
+[1.181736111 Zap_E_16][1.122649306 Zap_E_17][1.066516841 Zap_E_18][1.013190999 Zap_E_19][0.8947529842 Zap_E_20][0.2483645941 Zap_E_21][0.08268739094 Zap_E_22][0.2883446314 Zap_E_23]
+[0.2739273998 Zap_E_24][0.2846014464 Zap_E_25][0.270371374 Zap_E_26][0 rgb 0]}}
 #local Zap_Slab_5 = density{average density_map{
-[2.405600462 Zap_E_0][2.413494134 Zap_E_1][1.897278811 Zap_E_2][1.871978199 Zap_E_3][2.080714374 Zap_E_4][1.96154766 Zap_E_5][0.2777578782 Zap_E_7][0.3223945454 Zap_E_8]
-[0.424758442 Zap_E_9][0.4220592024 Zap_E_10][0.620610502 Zap_E_11][0.6340493322 Zap_E_12][0.1950239175 Zap_E_15][4.838116243 rgb 0]}}
+[3.385137501 Zap_E_0][3.385137501 Zap_E_1][3.385137501 Zap_E_2][3.385137501 Zap_E_3][3.385137501 Zap_E_4][3.385137501 Zap_E_5][3.385137501 Zap_E_6][3.385137501 Zap_E_7]
+[0.7045761912 Zap_E_11][0.6693473816 Zap_E_12][0.4762075663 Zap_E_13][0.4395225923 Zap_E_14][0.440817267 Zap_E_15][1.181736111 Zap_E_16][1.122649306 Zap_E_17][0.2483645941 Zap_E_21]
+[0.08268739094 Zap_E_22][14.24711818 rgb 0]}}
 #local Zap_Slab_6 = density{average density_map{
-[2.405600462 Zap_E_0][2.413494134 Zap_E_1][1.897278811 Zap_E_2][1.871978199 Zap_E_3][0.2777578782 Zap_E_7][0.3223945454 Zap_E_8][0.424758442 Zap_E_9][0.4220592024 Zap_E_10]
-[0.1950239175 Zap_E_15][10.13503811 rgb 0]}}
+[3.385137501 Zap_E_0][3.385137501 Zap_E_1][3.385137501 Zap_E_2][3.385137501 Zap_E_3][3.385137501 Zap_E_4][3.385137501 Zap_E_5][0.7045761912 Zap_E_11][0.6693473816 Zap_E_12]
+[0.4762075663 Zap_E_13][0.4395225923 Zap_E_14][0.440817267 Zap_E_15][0.2483645941 Zap_E_21][0.08268739094 Zap_E_22][23.3217786 rgb 0]}}
 #local Zap_Slab_7 = density{average density_map{
-[2.405600462 Zap_E_0][2.413494134 Zap_E_1][0.2777578782 Zap_E_7][15.26853123 rgb 0]}}
+[3.385137501 Zap_E_0][3.385137501 Zap_E_1][3.385137501 Zap_E_2][3.385137501 Zap_E_3][0.7045761912 Zap_E_11][32.44900039 rgb 0]}}
 object{Zap_Glow_Container
-interior{media{Zap_Glow_Sampling emission Zap_Glow_Color*20.3653837
-density{function{floor(min(max((y--1.517427129)/5.914032181,0),0.99999)*8)/128}density_map{
+interior{media{Zap_Glow_Sampling emission Zap_Glow_Color*46.69412659
+density{function{floor(min(max((y--1.517427129)/6.034854259,0),0.99999)*8)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5][0.046875 Zap_Slab_6][0.0546875 Zap_Slab_7]
 }}}}}
 Zap_Container()

@@ -1,0 +1,61 @@
+#!/bin/sh
+# The randomized shading comparison: POV-Ray's media against zap render,
+# case by case (tests/verify/draw.awk draws each spec and its cameras).
+#   sh tests/verify.sh FIRST COUNT     cases FIRST .. FIRST+COUNT-1
+# Every camera's image is compared with zap render --media (the line
+# integrals of the include's densities); side on, a flat bolt's also with
+# the paper's eq. (1)-(3). A pixel passes within max(3% of the reference,
+# 1% of its peak); an image passes with 99% of its pixels and its summed
+# light within 1%. Prints "ok - ..." or "FAIL - ..." per image, the worst
+# image's spec and camera (build/verify/worst.*), then "N passed, N failed".
+set -u
+cd "$(dirname "$0")/.." || exit 3
+ZAP=${ZAP:-build/zap}
+POVRAY=${POVRAY:-povray}
+V=build/verify
+first=${1:-1} count=${2:-20}
+pass=0 fail=0 worst=101 worst_what=""
+mkdir -p "$V"
+cp tests/media.pov "$V/media.pov"
+# compare CASE KIND MODE: the last pair of images; keeps the worst
+compare() {
+	what="case $1 $2 against $3"
+	oiiotool --dumpdata "$V/ref.pfm" >"$V/ref.txt" && oiiotool --dumpdata "$V/pov.exr" >"$V/pov.txt" &&
+		build/imgcmp verify "$V/ref.txt" "$V/pov.txt" 0.03 0.01 0.99 0.01 >"$V/cmp.out" 2>&1
+	status=$?
+	if [ $status -eq 0 ]; then
+		pass=$((pass + 1))
+		echo "ok - $what: $(cat "$V/cmp.out")"
+	else
+		fail=$((fail + 1))
+		echo "FAIL - $what: $(if [ -s "$V/cmp.out" ]; then cat "$V/cmp.out"; else tail -3 "$V/pov.log"; fi)"
+	fi
+	share=$(sed -n 's/^\([0-9.]*\)% of pixels.*/\1/p' "$V/cmp.out")
+	if [ -n "$share" ] && awk -v s="$share" -v w="$worst" 'BEGIN { exit !(s < w) }'; then
+		worst=$share worst_what=$what
+		cp "$V/case.zap" "$V/worst.zap" && printf '%s\n' "$args" >"$V/worst.camera"
+		cp "$V/ref.pfm" "$V/worst-ref.pfm" && cp "$V/pov.exr" "$V/worst-pov.exr"
+	fi
+}
+k=$first
+while [ "$k" -lt $((first + count)) ]; do
+	awk -v case=$k -v what=spec -f tests/verify/draw.awk >"$V/case.zap" &&
+		$ZAP bolt "$V/case.zap" -o "$V/bolt.inc" || { fail=$((fail + 1)); echo "FAIL - case $k: zap bolt"; k=$((k + 1)); continue; }
+	for kind in side oblique perspective up inside; do
+		args=$(awk -v case=$k -v what=$kind -f tests/verify/draw.awk "$V/bolt.inc")
+		modes="--media"
+		[ $kind = side ] && grep -q 'flat = 1' "$V/case.zap" && modes="--media paper"
+		for mode in $modes; do
+			# shellcheck disable=SC2086
+			$ZAP render "$V/case.zap" -o "$V/ref.pfm" --width 64 --height 64 $args \
+				$([ $mode = --media ] && echo --media) --pov-camera "$V/camera.inc" &&
+				$POVRAY +I"$V/media.pov" +O"$V/pov.exr" +FE +W64 +H64 +Q9 -A -J -D +WT2 +L"$V" +Ltemplates \
+					>"$V/pov.log" 2>&1
+			compare $k $kind ${mode#--}
+		done
+	done
+	k=$((k + 1))
+done
+[ -n "$worst_what" ] && echo "# worst: $worst_what, $worst% of pixels; spec $V/worst.zap, camera $(cat "$V/worst.camera")"
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]
