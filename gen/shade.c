@@ -17,6 +17,13 @@
  * do sections two apart, whose spheres a ray can cross at one point
  * where they are alike (a row midway between them lost a segment). */
 #define ALTERNATE(k) (1 + 0.01 * ((k) % 8))
+/* A glow run whose segments are all at most W/12 long (Figure 4's are
+ * W/15 at most) carries its own capsule in its joints' balls: that
+ * capsule is under 4.5% of its glow, so the balls' softer ends err by
+ * under 2.5% there. Its own pieces are
+ * function patterns, which POV-Ray evaluates in its VM at five times a
+ * ball's cost: with them the default still's glow took 6.7 times as long. */
+#define SHADE_FOLD (1.0 / 12)
 
 /* x^e, by multiplying where e is a whole number up to 64 (n = 10 and 4
  * take q^(n/2) that way): pow was half of what every include costs
@@ -820,6 +827,34 @@ joint_weight(const Bolt *b, const int *idx, int c)
 	return (b->seg[idx[c]].life * b->seg[idx[c]].bright + b->seg[idx[c + 1]].life * b->seg[idx[c + 1]].bright) / 2;
 }
 
+/* A mass of a glow run's step: weight w at a point, or spread uniformly
+ * over a length (its extent along the step) about it. */
+typedef struct {
+	double w;
+	Vec at;
+	double spread;
+} Mass;
+
+/* The masses that segment idx[c] of the run idx[i..j] gives its step's
+ * ball, in joints (a joint's ball weighs its life): the joint at its end
+ * unless that is the run's, and, where the run is folded, the run's own
+ * capsule: l / (W sqrt(pi)) a unit of length along it, and half a ball
+ * beyond each of the run's ends, at that half's centre, W / sqrt(pi) out
+ * (without them a branch of 10 to 20 segments lost a joint in 10 to 20
+ * of its glow). u is the step's chord. */
+static void
+run_masses(const Bolt *b, const int *idx, int i, int j, int c, Vec u, int fold, double W, Mass ms[4])
+{
+	const Segment *g = &b->seg[idx[c]];
+	double l = g->life * g->bright;
+
+	ms[0] = (Mass){c < j ? joint_weight(b, idx, c) : 0, g->b, 0};
+	ms[1] = (Mass){fold ? l * seglen(b, idx[c]) / (W * sqrt(PI)) : 0, vec_scale(vec_add(g->a, g->b), 0.5),
+	               vec_dot(vec_sub(g->b, g->a), u)};
+	ms[2] = (Mass){fold && c == i ? l / 2 : 0, vec_sub(g->a, vec_scale(u, W / sqrt(PI))), 0};
+	ms[3] = (Mass){fold && c == j ? l / 2 : 0, vec_add(g->b, vec_scale(u, W / sqrt(PI))), 0};
+}
+
 /* The last segment of the glow run step that starts at idx[k]: whole
  * segments, at most W of arc, ending by idx[j]. */
 static int
@@ -915,8 +950,9 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
            Entry *e, int *in, Joint *pt, int *ends)
 {
 	double W = s->glow_width, ext = sqrt(log(1 / SHADE_EPS)) * W, norm = 1 / (W * sqrt(PI));
-	int i = 0, j, k, m, mn, ne = 0;
-	Vec prev;
+	int i = 0, j, k, m, mn, x, ne = 0, fold, restart;
+	Mass ms[4];
+	Vec prev, prev_u;
 	Slabs sl;
 
 	while (i < n) {
@@ -946,10 +982,13 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 		}
 		/* the run idx[i..j], a step idx[k..m] at a time; prev and next
 		 * the neighbouring steps' chords (zero at the run's ends) */
+		for (k = i, fold = 1; k <= j; k++)
+			fold &= seglen(b, idx[k]) <= W * SHADE_FOLD;
 		prev = vec(0, 0, 0);
+		restart = 0;
 		for (k = i, m = step_end(b, idx, i, j, W); k <= j; k = m + 1, m = mn) {
 			Vec p0 = b->seg[idx[k]].a, p1 = b->seg[idx[m]].b, u, q = vec(0, 0, 0), e1, e2, next = vec(0, 0, 0);
-			double life = 0, jw = 0, var = 0, r;
+			double life = 0, mass = 0, var = 0, r;
 			int c;
 			mn = m < j ? step_end(b, idx, m + 1, j, W) : j;
 			if (m < j)
@@ -958,47 +997,68 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 			arc = 0;
 			for (c = k; c <= m; c++)
 				arc += seglen(b, idx[c]);
-			/* the step's joints: the ends of its segments but the run's */
-			for (c = k; c <= m && c < j; c++) {
-				q = vec_add(q, vec_scale(b->seg[idx[c]].b, joint_weight(b, idx, c)));
-				jw += joint_weight(b, idx, c);
-			}
-			if (jw > 0)
-				q = vec_scale(q, 1 / jw);
-			for (c = k; c <= m && c < j; c++) {
-				double z = vec_dot(vec_sub(b->seg[idx[c]].b, q), u);
-				var += joint_weight(b, idx, c) * z * z / jw;
-			}
 			for (c = k; c <= m; c++)
 				life += b->seg[idx[c]].life * b->seg[idx[c]].bright * seglen(b, idx[c]) / fmax(arc, 1e-300);
+			/* the ball's masses (run_masses), their centre and spread */
+			for (c = k; c <= m; c++) {
+				run_masses(b, idx, i, j, c, u, fold, W, ms);
+				for (x = 0; x < 4; x++)
+					q = vec_add(q, vec_scale(ms[x].at, ms[x].w)), mass += ms[x].w;
+			}
+			if (mass > 0)
+				q = vec_scale(q, 1 / mass);
+			for (c = k; c <= m && mass > 0; c++) {
+				run_masses(b, idx, i, j, c, u, fold, W, ms);
+				for (x = 0; x < 4; x++) {
+					double z = vec_dot(vec_sub(ms[x].at, q), u);
+					var += ms[x].w * (z * z + ms[x].spread * ms[x].spread / 12) / mass;
+				}
+			}
 			sw = sqrt(1 + 2 * var / (W * W));
-			/* the capsule piece; its container 0.1% wider at least than
+			/* the step's link of the container, 0.1% wider at least than
 			 * a lone segment's, so that no branch's start sphere can
-			 * coincide with its end */
+			 * coincide with its end: along the step's chord, or folded
+			 * from the last ball's centre to this one's, which wander
+			 * less, so that more links join into one capsule (along the
+			 * chords the default still's glow took 1.7 times as long) */
 			r = ext * fmax(sw, 1.001);
-			e[ne].w = life * norm * run_piece(f, P, ne, p0, p1, prev, next, ext, &e[ne]);
-			e[ne].r = r;
-			pt[2 * ne].v = p0;
-			pt[2 * ne].ref = 2 * idx[k];
-			pt[2 * ne + 1].v = p1;
-			pt[2 * ne + 1].ref = 2 * idx[m] + 1;
-			in[ne] = k > i ? 0 : b->seg[idx[i]].parent < 0 || ends[b->seg[idx[i]].parent] != sec;
-			ne++;
+			if (fold) {
+				pt[2 * ne + 1].v = q;
+				pt[2 * ne + 1].ref = -1;
+				in[ne] = k == i || restart;
+				pt[2 * ne] = in[ne] ? pt[2 * ne + 1] : pt[2 * ne - 1];
+			} else {
+				pt[2 * ne].v = p0;
+				pt[2 * ne].ref = 2 * idx[k];
+				pt[2 * ne + 1].v = p1;
+				pt[2 * ne + 1].ref = 2 * idx[m] + 1;
+				in[ne] = k > i ? 0 : b->seg[idx[i]].parent < 0 || ends[b->seg[idx[i]].parent] != sec;
+			}
+			restart = 0;
+			prev_u = prev;
 			prev = u;
-			if (jw <= 0)
+			if (!fold) {
+				e[ne].w = life * norm * run_piece(f, P, ne, p0, p1, prev_u, next, ext, &e[ne]);
+				e[ne].r = r;
+				ne++;
+				/* the ball's link: of no length at the step's end */
+				pt[2 * ne] = pt[2 * ne + 1] = pt[2 * ne - 1];
+				in[ne] = 0;
+			}
+			if (mass <= 0) {
+				/* a dark folded step leaves a gap in the container */
+				restart = fold;
 				continue;
-			/* the joints' ball, inside the step's capsule: a link of no
-			 * length at the step's end */
+			}
 			frame(u, &e1, &e2);
 			zprintf(f, "#local %s_E_%d = density{%s_Glow_Point ", P, ne, P);
 			matrix(f, vec_scale(e1, ext), vec_scale(u, ext * sw), vec_scale(e2, ext), q);
 			zprintf(f, "}\n");
 			e[ne].lo = vec_sub(q, vec(ext * sw, ext * sw, ext * sw));
 			e[ne].hi = vec_add(q, vec(ext * sw, ext * sw, ext * sw));
-			e[ne].w = jw * norm / sw;
+			e[ne].w = mass * norm / sw;
 			e[ne].r = r;
-			pt[2 * ne] = pt[2 * ne + 1] = pt[2 * ne - 1];
-			in[ne++] = 0;
+			ne++;
 		}
 		i = j + 1;
 	}

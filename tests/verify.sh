@@ -12,7 +12,7 @@ set -u
 cd "$(dirname "$0")/.." || exit 3
 ZAP=${ZAP:-build/zap}
 POVRAY=${POVRAY:-povray}
-V=build/verify
+V=${VERIFY_DIR:-build/verify}
 first=${1:-1} count=${2:-20}
 pass=0 fail=0 worst=101 worst_what=""
 mkdir -p "$V"
