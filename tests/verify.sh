@@ -33,7 +33,7 @@ compare() {
 	share=$(sed -n 's/^\([0-9.]*\)% of pixels.*/\1/p' "$V/cmp.out")
 	if [ -n "$share" ] && awk -v s="$share" -v w="$worst" 'BEGIN { exit !(s < w) }'; then
 		worst=$share worst_what=$what
-		cp "$V/case.zap" "$V/worst.zap" && printf '%s\n' "$args" >"$V/worst.camera"
+		cp "$V/case.zap" "$V/worst.zap" && printf '%s%s\n' "$args" "$([ "$3" = media ] && echo ' --media')" >"$V/worst.camera"
 		cp "$V/ref.pfm" "$V/worst-ref.pfm" && cp "$V/pov.exr" "$V/worst-pov.exr"
 	fi
 }
@@ -46,6 +46,7 @@ while [ "$k" -lt $((first + count)) ]; do
 		modes="--media"
 		[ $kind = side ] && grep -q 'flat = 1' "$V/case.zap" && modes="--media paper"
 		for mode in $modes; do
+			rm -f "$V/ref.pfm" "$V/pov.exr" "$V/cmp.out"
 			# shellcheck disable=SC2086
 			$ZAP render "$V/case.zap" -o "$V/ref.pfm" --width 64 --height 64 $args \
 				$([ $mode = --media ] && echo --media) --pov-camera "$V/camera.inc" &&
