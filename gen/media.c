@@ -10,7 +10,9 @@
 
 /* rho(x) = (n / pi) int_0^inf y^(n-2) exp(-y^n) ds, y = sqrt(x^2 + s^2):
  * the inverse Abel transform of exp(-x^n), with s = u^2 so that the
- * integrand stays finite at x = 0 for n > 1. */
+ * integrand, 2 u^(2n-3) at x = 0, stays finite there for n >= 1.5 (the
+ * comparisons' range; below it rho(0) comes out low, by 3e-3 of the
+ * peak side on at n = 1). */
 static double
 abel_rho(double n, double x)
 {

@@ -1,10 +1,17 @@
 /*
-** The directives of a POV-Ray file, one a line ("#declare"), as POV-Ray's
-** tokenizer sees them: outside comments (a line comment ends at '\n' or
-** '\r', block comments nest) and outside strings (a backslash escapes the
-** next byte). The injection tests compare this list for hostile inputs.
+** The directives of a POV-Ray file in order, one a line with the word
+** after each ("#declare Zap_Count"), as POV-Ray's tokenizer sees them:
+** outside comments (a line comment ends at '\n' or '\r', block comments
+** nest) and outside strings (a backslash escapes the next byte). The
+** injection tests compare this list for hostile inputs.
 */
 #include <stdio.h>
+
+static int
+word(int c)
+{
+	return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+}
 
 int
 main(int argc, char **argv)
@@ -43,8 +50,15 @@ main(int argc, char **argv)
 			while ((c = getc(f)) == ' ' || c == '\t')
 				;
 			putchar('#');
-			while ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_')
+			while (word(c))
 				putchar(c), c = getc(f);
+			while (c == ' ' || c == '\t' || c == '(')
+				c = getc(f);
+			if (word(c)) {
+				putchar(' ');
+				while (word(c) || (c >= '0' && c <= '9'))
+					putchar(c), c = getc(f);
+			}
 			putchar('\n');
 			if (c != EOF)
 				ungetc(c, f);

@@ -240,8 +240,8 @@ J=$TOP/$T/inject
 mkdir -p "$J/in" "$J/lib"
 printf 'MODEL(match_bolt = 1, SPHERE(centre = POINT{0, 0, 0}, radius = 1))\n' >"$J/model.soft"
 # the directives zap writes from inputs with plain names
-$ZAP bolt tests/golden/small.zap -o "$J/plain.inc" && build/directives "$J/plain.inc" | sort -u >"$J/bolt.want"
-$ZAP model "$J/model.soft" -o "$J/plain.inc" && build/directives "$J/plain.inc" | sort -u >"$J/model.want"
+$ZAP bolt tests/golden/small.zap -o "$J/plain.inc" && build/directives "$J/plain.inc" >"$J/bolt.want"
+$ZAP model "$J/model.soft" -o "$J/plain.inc" && build/directives "$J/plain.inc" >"$J/model.want"
 # the issue's 4 KB name of control characters: 20 directories of 200
 LC_ALL=C awk 'BEGIN { for (d = 0; d < 20; d++) { if (d) printf "/"; for (i = 0; i < 200; i++) {
 	c = (d * 200 + i) % 32; printf "\\%03o", c ? c : 127 } } print "" }' >"$J/long"
@@ -261,7 +261,7 @@ while IFS= read -r fmt; do
 		case $path in */*) mkdir -p "$J/in/${path%/*}" ;; esac
 		(cd "$J/in" && cp "$src" "./$path" && "$TOP/$ZAP" $kind "./$path" -o "$J/lib/hostile.inc") 2>"$J/err" ||
 			{ bad "$label writes an include" "$(cat "$J/err")"; continue; }
-		build/directives "$J/lib/hostile.inc" | sort -u | diff -u "$J/$kind.want" - >"$J/diff" &&
+		build/directives "$J/lib/hostile.inc" | diff -u "$J/$kind.want" - >"$J/diff" &&
 			ok "$label: the include's directives are zap's own" ||
 			bad "$label: the include's directives are zap's own" "$(cat "$J/diff")"
 		pov_parse "$J/lib"
@@ -313,8 +313,9 @@ for f in "$J/in/bolt"/*; do
 	i=$((i + 1))
 	$ZAP bolt "$f" --prefix B$i -o "$J/rand/b$i.inc" &&
 		$ZAP model "$J/in/model/${f##*/}" --prefix M$i --bolt B$i -o "$J/rand/m$i.inc" &&
-		build/directives "$J/rand/b$i.inc" | sort -u | cmp -s "$J/bolt.want" - &&
-		build/directives "$J/rand/m$i.inc" | sort -u | cmp -s "$J/model.want" - && same=$((same + 1))
+		build/directives "$J/rand/b$i.inc" | sed "s/ B${i}_/ Zap_/" | cmp -s "$J/bolt.want" - &&
+		build/directives "$J/rand/m$i.inc" | sed "s/ M${i}_/ Model_/; s/ B${i}_/ Zap_/" | cmp -s "$J/model.want" - &&
+		same=$((same + 1))
 	printf '#include "b%d.inc"\n#include "m%d.inc"\n' $i $i >>"$J/rand/scene.pov"
 done
 printf '#debug "parsed to the end\\n"\n' >>"$J/rand/scene.pov"
@@ -579,6 +580,7 @@ awk -v r="$ratio" 'BEGIN { exit !(r > 1.40 && r < 1.43) }' &&
 # (orthographic and perspective), up the channel and from inside the glow.
 for range in "1 20" $(grep -v '^#' tests/verify/regressions | sed 's/$/:1/'); do
 	ZAP=$ZAP POVRAY=$POVRAY sh tests/verify.sh $(echo "$range" | tr ':' ' ') >"$S/verify.out" 2>&1
+	grep -q '^[0-9]* passed, [0-9]* failed$' "$S/verify.out" || bad "tests/verify.sh $range runs to its end" "$(tail -5 "$S/verify.out")"
 	grep '^ok - \|^FAIL - ' "$S/verify.out" | sed 's/^ok - /ok - verify /; s/^FAIL - /FAIL - verify /'
 	pass=$((pass + $(grep -c '^ok - ' "$S/verify.out")))
 	fail=$((fail + $(grep -c '^FAIL - ' "$S/verify.out")))

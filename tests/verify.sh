@@ -12,6 +12,8 @@ set -u
 cd "$(dirname "$0")/.." || exit 3
 ZAP=${ZAP:-build/zap}
 POVRAY=${POVRAY:-povray}
+# the cases are mawk's (Debian's awk) srand(K): another awk draws others
+AWK=${AWK:-$(command -v mawk || echo awk)}
 V=${VERIFY_DIR:-build/verify}
 first=${1:-1} count=${2:-20}
 pass=0 fail=0 worst=101 worst_what=""
@@ -39,14 +41,14 @@ compare() {
 }
 k=$first
 while [ "$k" -lt $((first + count)) ]; do
-	awk -v case=$k -v what=spec -f tests/verify/draw.awk >"$V/case.zap" &&
+	$AWK -v cs=$k -v what=spec -f tests/verify/draw.awk >"$V/case.zap" &&
 		$ZAP bolt "$V/case.zap" -o "$V/bolt.inc" || { fail=$((fail + 1)); echo "FAIL - case $k: zap bolt"; k=$((k + 1)); continue; }
 	for kind in side oblique perspective up inside; do
-		args=$(awk -v case=$k -v what=$kind -f tests/verify/draw.awk "$V/bolt.inc")
+		args=$($AWK -v cs=$k -v what=$kind -f tests/verify/draw.awk "$V/bolt.inc")
 		modes="--media"
 		[ $kind = side ] && grep -q 'flat = 1' "$V/case.zap" && modes="--media paper"
 		for mode in $modes; do
-			rm -f "$V/ref.pfm" "$V/pov.exr" "$V/cmp.out"
+			rm -f "$V/ref.pfm" "$V/pov.exr" "$V/cmp.out" "$V/pov.log"
 			# shellcheck disable=SC2086
 			$ZAP render "$V/case.zap" -o "$V/ref.pfm" --width 64 --height 64 $args \
 				$([ $mode = --media ] && echo --media) --pov-camera "$V/camera.inc" &&

@@ -1,8 +1,9 @@
 # The randomized shading comparison's cases (tests/verify.sh). Case K is
-# drawn from srand(K) alone, so it is the same on every machine:
-#   awk -v case=K -v what=spec -f draw.awk             a spec
-#   awk -v case=K -v what=KIND -f draw.awk BOLT.inc    zap render's camera
-#                                                      options of KIND
+# drawn from mawk's srand(K) alone (Debian's awk; another awk's rand()
+# draws other cases):
+#   mawk -v cs=K -v what=spec -f draw.awk             a spec
+#   mawk -v cs=K -v what=KIND -f draw.awk BOLT.inc    zap render's camera
+#                                                     options of KIND
 # The spec: w 0.1 to 0.5 (blue 1 to 2 times red and green's), segments
 # 0.05 w to 20 w long (log-uniform), n 1.5 to 20 (red and green share
 # theirs), W 2 w to 15 w, twist mean 0 to 0.3 and sd 0 to 0.15, branching
@@ -16,7 +17,7 @@ function logu(lo, hi) { return lo * exp(rand() * log(hi / lo)) }
 function num(x) { return sprintf("%.6g", x) }
 function vec3(x, y, z) { return num(x) "," num(y) "," num(z) }
 BEGIN {
-	srand(case)
+	srand(cs)
 	w = 0.1 * exp(rand() * log(5)); wb = w * (1 + rand())
 	L = w * logu(0.05, 20); Lhi = L * (1 + 0.5 * rand())
 	n = logu(1.5, 20); nb = logu(1.5, 20)
@@ -29,11 +30,11 @@ BEGIN {
 	m1 = 0.3 + 0.7 * rand(); m2 = 0.3 + 0.7 * rand(); m3 = 0.3 + 0.7 * rand()
 	g1 = 0.02 + 0.2 * rand(); g2 = 0.02 + 0.2 * rand(); g3 = 0.02 + 0.2 * rand()
 	# the camera's own draws, after the spec's
-	srand(case * 1000 + length(what))
+	srand(cs * 1000 + length(what))
 	p = 2 * w / 3 * (0.5 + 0.5 * rand())
 	if (what == "spec") {
-		printf "-- verify case %d: L/w %.3g, n %.3g and %.3g, W/w %.3g, %s, branch %.3g\n", case, L / w, n, nb, W / w, flat ? "flat" : "3-D", branch
-		printf "LIGHTNING(\n  POINT{0, %s, 0}, %d, 0,\n", num(H), case
+		printf "-- verify case %d: L/w %.3g, n %.3g and %.3g, W/w %.3g, %s, branch %.3g\n", cs, L / w, n, nb, W / w, flat ? "flat" : "3-D", branch
+		printf "LIGHTNING(\n  POINT{0, %s, 0}, %d, 0,\n", num(H), cs
 		printf "  VECTOR{%s}, VECTOR{%s}, VECTOR{%s},\n", vec3(w, w, wb), vec3(m1, m2, m3), vec3(n, n, nb)
 		printf "  COLOUR{%s}, %s,\n", vec3(g1, g2, g3), num(W)
 		printf "  NORMAL{%s, %s}, UNIFORM{%s, %s}, DISC_UNIFORM{3, 10},\n", num(twist), num(sd), num(L), num(Lhi)
