@@ -13,9 +13,9 @@
  * spheres there the same, POV-Ray would see one surface and drop the
  * second container's media, and at 0.1% apart it still did. Sections
  * are made 0 to 7% wider in turn, which changes nothing inside (the
- * densities are zero at the old edge): neighbours differ by 1%, and so
- * do sections two apart, whose spheres a ray can cross at one point
- * where they are alike (a row midway between them lost a segment). */
+ * densities are zero at the old edge): neighbours differ by 1%, and
+ * sections two apart by 2%, for where two such spheres were alike a ray
+ * midway between them crossed both at one point and lost a segment. */
 #define ALTERNATE(k) (1 + 0.01 * ((k) % 8))
 /* A glow run whose segments are all at most W/12 long (Figure 4's are
  * W/15 at most) carries its own capsule in its joints' balls: that
