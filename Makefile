@@ -35,9 +35,9 @@ check_names = $(foreach v,$(1),$(if $(or $(call unsafe,$(call given,$(v)),$(SAFE
 	$(error zap: expected $(v) as one word of letters, digits and . _ - / +, found '$(call given,$(v))')))
 $(call check_names,WIDTH HEIGHT FORMAT)
 
-SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/ref.c gen/media.c gen/stats.c
-HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/media.h gen/stats.h gen/vec.h
-LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/ref.c gen/media.c
+SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/ref.c gen/media.c gen/stats.c gen/pixel.c
+HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/media.h gen/stats.h gen/pixel.h gen/vec.h
+LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/ref.c gen/media.c gen/pixel.c
 TEMPLATES = templates/zap.inc
 PACKAGES  = povray openimageio-tools ffmpeg
 SEEDS = 1 2 3 4 5 6 7 8

@@ -120,6 +120,9 @@ typedef struct {
 	Camera cam;
 	int right_given;
 	RefOptions ref;
+	Pixel px;
+	Vec frame_view;          /* --frame-view W,H,MARGIN; x 0: none */
+	int cam_given;
 } Args;
 
 /* Options that take a value; each command accepts its own. */
@@ -162,8 +165,18 @@ parse_option(Args *a, const char *opt, const char *val)
 			                   "letters, digits and '_', found '%s'", val);
 		return 0;
 	}
-	if (!render)
+	if (!strcmp(opt, "--frame-view") && bolt) {
+		Vec *f = &a->frame_view;
+		if (parse_vec(val, f) < 0 || f->x < 1 || f->x > 16384 || f->x != floor(f->x) || f->y < 1 ||
+		    f->y > 16384 || f->y != floor(f->y) || !(f->z >= 0 && f->z <= 10))
+			return usage_error("expected --frame-view WIDTH,HEIGHT,MARGIN (sizes 1 to 16384, a margin 0 to 10), "
+			                   "found '%s'", val);
+		return 0;
+	}
+	if (!render && !bolt)
 		return usage_error("unknown option '%s'", opt);
+	if (strcmp(opt, "--pov-camera") && strcmp(opt, "--glow-colour"))
+		a->cam_given = 1;
 	if (!strcmp(opt, "--width") || !strcmp(opt, "--height")) {
 		if (parse_size(val, opt[2] == 'w' ? &a->cam.width : &a->cam.height) < 0)
 			return usage_error("expected a size from 1 to 16384, found '%s'", val);
@@ -176,7 +189,7 @@ parse_option(Args *a, const char *opt, const char *val)
 			return usage_error("expected --angle between 0 and 180 degrees, found '%s'", val);
 		return 0;
 	}
-	if (!strcmp(opt, "--pov-camera")) {
+	if (!strcmp(opt, "--pov-camera") && render) {
 		a->pov_camera = val;
 		return 0;
 	}
@@ -185,7 +198,7 @@ parse_option(Args *a, const char *opt, const char *val)
 	else if (!strcmp(opt, "--right")) v = &a->cam.right, a->right_given = 1;
 	else if (!strcmp(opt, "--up")) v = &a->cam.up;
 	else if (!strcmp(opt, "--sky")) v = &a->cam.sky;
-	else if (!strcmp(opt, "--glow-colour")) v = &a->ref.glow_colour;
+	else if (!strcmp(opt, "--glow-colour") && render) v = &a->ref.glow_colour;
 	else
 		return usage_error("unknown option '%s'", opt);
 	if (parse_vec(val, v) < 0)
@@ -296,8 +309,8 @@ main(int argc, char **argv)
 
 		if (!strcmp(opt, "--json") && !strcmp(a.cmd, "stats"))
 			a.json = 1;
-		else if (!strcmp(opt, "--orthographic") && !strcmp(a.cmd, "render"))
-			a.cam.orthographic = 1;
+		else if (!strcmp(opt, "--orthographic") && (!strcmp(a.cmd, "render") || !strcmp(a.cmd, "bolt")))
+			a.cam.orthographic = a.cam_given = 1;
 		else if (!strcmp(opt, "--no-glow") && !strcmp(a.cmd, "render"))
 			a.ref.glow = 0;
 		else if (!strcmp(opt, "--no-channel") && !strcmp(a.cmd, "render"))
@@ -316,7 +329,9 @@ main(int argc, char **argv)
 	}
 	if (!a.spec)
 		return usage_error("%s", "missing SPEC file");
-	if (!strcmp(a.cmd, "render") && !a.right_given)
+	if (a.frame_view.x > 0 && a.cam_given)
+		return usage_error("%s", "expected --frame-view or camera options, not both");
+	if (!a.right_given)
 		a.cam.right = vec((double)a.cam.width / a.cam.height, 0, 0);
 	if (!a.prefix)
 		a.prefix = strcmp(a.cmd, "model") ? "Zap" : "Model";
@@ -386,9 +401,13 @@ main(int argc, char **argv)
 		bolt_free(&bolt);
 		return rc;
 	}
+	if (a.frame_view.x > 0)
+		pixel_frame(&a.px, &bolt, (int)a.frame_view.x, (int)a.frame_view.y, a.frame_view.z);
+	else if (a.cam_given)
+		a.px.on = 1, a.px.cam = a.cam;
 	rc = out_open(&out, a.out);
 	if (rc == ZAP_OK) {
-		if (pov_write_bolt(out.f, &bolt, &spec, a.prefix, (int)a.frame) < 0) {
+		if (pov_write_bolt(out.f, &bolt, &spec, a.prefix, (int)a.frame, &a.px) < 0) {
 			out_abandon(&out);
 			rc = ZAP_EIO;
 		} else {

@@ -4,6 +4,7 @@
 #include "pov.h"
 #include "anim.h"
 #include "light.h"
+#include "ref.h"
 #include "shade.h"
 #include "util.h"
 
@@ -150,7 +151,7 @@ write_skeleton(FILE *f, const Bolt *b, const char *P)
 }
 
 int
-pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P, int frame)
+pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P, int frame, const Pixel *px)
 {
 	char buf[128];
 
@@ -187,7 +188,16 @@ pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P, int frame)
 	zprintf(f, "#declare %s_Main_Intensity = " NUM ";\n", P, frame ? anim_main(s, frame) : 1.0);
 	zprintf(f, "#declare %s_Branch_Intensity = " NUM ";\n", P, frame ? anim_branch(s, frame) : 1.0);
 	fmt_vec(buf, s->w);
-	zprintf(f, "#declare %s_Seed_W = %s;\n\n", P, buf);
+	zprintf(f, "#declare %s_Seed_W = %s;\n", P, buf);
+	/* drawn for any view (render it with anti-aliasing), or prefiltered
+	 * for one camera's pixels (render that camera without) */
+	zprintf(f, "#declare %s_Prefiltered = %s;\n", P, px->on ? "true" : "false");
+	if (px->on) {
+		zprintf(f, "#declare %s_Prefilter_Width = %d;\n#declare %s_Prefilter_Height = %d;\n#declare %s_Camera =\n", P,
+		        px->cam.width, P, px->cam.height, P);
+		ref_write_pov_camera(f, &px->cam);
+	}
+	fputc('\n', f);
 	write_array(f, b, s, P, "End", A_END);
 	write_array(f, b, s, P, "Start", A_START);
 	write_array(f, b, s, P, "W", A_W);
@@ -199,7 +209,7 @@ pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P, int frame)
 	fputc('\n', f);
 	write_skeleton(f, b, P);
 	fputc('\n', f);
-	if (shade_write(f, b, s, P) < 0)
+	if (shade_write(f, b, s, P, px) < 0)
 		return -1;
 	fputc('\n', f);
 	if (light_write(f, b, s, P) < 0)

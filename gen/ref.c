@@ -49,8 +49,8 @@ comp(Vec v, int c)
 
 /* POV-Ray's look_at: direction toward the point, right perpendicular to
  * sky and direction, up perpendicular to both; lengths are kept. */
-static void
-camera_vectors(const Camera *c, Vec *dir, Vec *right, Vec *up)
+void
+ref_camera_vectors(const Camera *c, Vec *dir, Vec *right, Vec *up)
 {
 	double rl = vec_len(c->right), ul = vec_len(c->up), dl = 1;
 
@@ -66,7 +66,7 @@ ref_write_pov_camera(FILE *f, const Camera *c)
 {
 	Vec d, r, u;
 
-	camera_vectors(c, &d, &r, &u);
+	ref_camera_vectors(c, &d, &r, &u);
 	fprintf(f, "camera { %s\n  location <%.17g, %.17g, %.17g>\n", c->orthographic ? "orthographic" : "perspective",
 	        c->location.x, c->location.y, c->location.z);
 	fprintf(f, "  direction <%.17g, %.17g, %.17g>\n  right <%.17g, %.17g, %.17g>\n  up <%.17g, %.17g, %.17g>\n}\n",
@@ -299,7 +299,7 @@ ref_render(const Bolt *b, const Spec *s, const Camera *cam, const RefOptions *o)
 		sc.mid[i] = vec_scale(vec_add(a, e), 0.5);
 	}
 	build(&sc, 0, b->nseg);
-	camera_vectors(cam, &dir, &right, &up);
+	ref_camera_vectors(cam, &dir, &right, &up);
 	for (y = 0; y < cam->height; y++)
 		for (x = 0; x < cam->width; x++) {
 			double px[3] = {0, 0, 0};
@@ -331,7 +331,7 @@ ref_render_model(const Model *m, const Camera *cam)
 
 	if (!img)
 		return NULL;
-	camera_vectors(cam, &dir, &right, &up);
+	ref_camera_vectors(cam, &dir, &right, &up);
 	for (y = 0; y < cam->height; y++)
 		for (x = 0; x < cam->width; x++) {
 			double v = -HUGE_VAL;

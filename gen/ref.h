@@ -26,6 +26,8 @@ typedef struct {
 } RefOptions;
 
 void ref_camera_default(Camera *c, int width, int height);
+/* The camera's direction, right and up as POV-Ray's look_at makes them. */
+void ref_camera_vectors(const Camera *c, Vec *dir, Vec *right, Vec *up);
 /* The image as width x height RGB floats, top row first; NULL on failure. */
 float *ref_render(const Bolt *b, const Spec *s, const Camera *c, const RefOptions *o);
 /* The glow of an implicit model, eq. (5)-(6) with the model's m. */

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "pixel.h"
 #include "shade.h"
 #include "util.h"
 
@@ -734,9 +735,11 @@ classes(const Bolt *b, const Spec *s, double *h, long *key, int *nkey, int *cls)
  * units of a segment's frame, so that a frame places it from the
  * segment's start) as that map's function, 1 beyond the reach. A copy
  * with a new pattern keeps the map; the template's transform and the
- * frame's compose into one, so the shift costs the trace nothing. */
+ * frame's compose into one, so the shift costs the trace nothing. Only
+ * the classes used[] marks (NULL: all). */
 static void
-class_templates(FILE *f, const char *P, const char *t, const ShadeTable *tab, double a, const long *key, int nkey)
+class_templates(FILE *f, const char *P, const char *t, const ShadeTable *tab, double a, const long *key, int nkey,
+                const char *used)
 {
 	int j;
 
@@ -745,6 +748,8 @@ class_templates(FILE *f, const char *P, const char *t, const ShadeTable *tab, do
 	zprintf(f, "}\n");
 	for (j = 0; j < nkey; j++) {
 		double h = class_half(key[j]) / a;
+		if (used && !used[j])
+			continue;
 		if (h > 0)
 			zprintf(f, "#declare %s_C%s_%d = density{%s_Prof%s function{min(sqrt(x*x+z*z+pow(max(abs(y)-" NUM
 			           ",0),2)),0.99999)}translate<0," NUM ",0>scale " NUM "}\n", P, t, j, P, t, h, h, a);
@@ -752,6 +757,29 @@ class_templates(FILE *f, const char *P, const char *t, const ShadeTable *tab, do
 			zprintf(f, "#declare %s_C%s_%d = density{%s_Prof%s function{min(sqrt(x*x+y*y+z*z),0.99999)}scale " NUM
 			           "}\n", P, t, j, P, t, a);
 	}
+}
+
+static double
+seglen(const Bolt *b, int i)
+{
+	return vec_len(vec_sub(b->seg[i].b, b->seg[i].a));
+}
+
+/* The prefilter's tents (pixel.h): bk[3 i + g] segment i's bucket in
+ * group g (-1: none), and per group and bucket the table's peak and the
+ * half balls' light over the cylinder's (cap0: unconvolved). */
+typedef struct {
+	short *bk;
+	double peak[3][PIXEL_BUCKETS], cap[3][PIXEL_BUCKETS], cap0[3];
+} Tents;
+
+/* Segment i's tent in group g, in half-widths: 0 where none. */
+static double
+tent_of(const Tents *tn, int i, int g)
+{
+	int k = tn ? tn->bk[3 * i + g] : -1;
+
+	return k < 0 ? 0 : pixel_reach(k);
 }
 
 /* Eq. (1) for one section and one channel group g: the density is
@@ -762,10 +790,13 @@ class_templates(FILE *f, const char *P, const char *t, const ShadeTable *tab, do
  * The container is the merge of the segments' capsules, just wide enough
  * for group g's profile: POV-Ray samples each interval between container
  * walls evenly, and a profile that fills its interval is sampled finely
- * enough. */
+ * enough. A segment prefiltered (tn) takes its bucket's templates, and
+ * its weight keeps its light: the tent leaves the cylinder's as it was,
+ * and its half balls' grow from cap0 to cap. */
 static int
 write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, const int *cls, int g,
-              const int group[3], double extent, double peak, double grow, Entry *e, int *in, Joint *pt)
+              const int group[3], double extent, double peak, const Tents *tn, double grow, Entry *e, int *in,
+              Joint *pt)
 {
 	double wc = 0;
 	int c, i;
@@ -776,11 +807,19 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 			wc = comp(s->w, c);
 	for (i = 0; i < n; i++) {
 		const Segment *sg = &b->seg[idx[i]];
-		double sc = width_scale(sg, s), r = sc * wc * extent;
-		zprintf(f, "#local %s_E_%d = density{%s_C_%d_%d transform %s_T_%d}\n", P, i, P, g, cls[idx[i]], P, i);
+		int k = tn ? tn->bk[3 * idx[i] + g] : -1;
+		double sc = width_scale(sg, s), r = sc * wc * (extent + tent_of(tn, idx[i], g));
+		e[i].w = sg->bright / sc;
+		if (k < 0)
+			zprintf(f, "#local %s_E_%d = density{%s_C_%d_%d transform %s_T_%d}\n", P, i, P, g, cls[idx[i]], P, i);
+		else {
+			double len = seglen(b, idx[i]), hw = sc * wc;
+			zprintf(f, "#local %s_E_%d = density{%s_C_%db%d_%d transform %s_T_%d}\n", P, i, P, g, k, cls[idx[i]],
+			        P, i);
+			e[i].w *= tn->peak[g][k] / peak * (len + hw * tn->cap0[g]) / (len + hw * tn->cap[g][k]);
+		}
 		e[i].lo = vec_sub(vec_min(sg->a, sg->b), vec(r, r, r));
 		e[i].hi = vec_add(vec_max(sg->a, sg->b), vec(r, r, r));
-		e[i].w = sg->bright / sc;
 	}
 	if (write_slabs(f, P, e, n, 0, &sl) < 0)
 		return -1;
@@ -792,7 +831,7 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 		pt[2 * i].ref = 2 * idx[i];
 		pt[2 * i + 1].v = sg->b;
 		pt[2 * i + 1].ref = 2 * idx[i] + 1;
-		e[i].r = width_scale(sg, s) * wc * extent;
+		e[i].r = width_scale(sg, s) * wc * (extent + tent_of(tn, idx[i], g));
 		in[i] = needs_start(b, idx, i);
 	}
 	zprintf(f, "merge{\n");
@@ -806,11 +845,6 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 	return 0;
 }
 
-static double
-seglen(const Bolt *b, int i)
-{
-	return vec_len(vec_sub(b->seg[i].b, b->seg[i].a));
-}
 
 /* The unit vector from a to b, or y where they meet. */
 static Vec
@@ -1156,12 +1190,79 @@ channel_reach(const Spec *s)
 	return r;
 }
 
-int
-shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
+/* Each channel group's profile and class templates (class_templates):
+ * its own for the segments not prefiltered, and with px, each bucket's
+ * that segments are in, its tent convolved in (pixel.h), with only the
+ * classes of its segments; tn gets the buckets, peaks and caps. Returns
+ * -1 out of memory. */
+static int
+channel_templates(FILE *f, const Bolt *b, const Spec *s, const char *P, const int group[3], int ngroups,
+                  const long *key, int nkey, const int *cls, double extent[3], double peak[3], const Pixel *px,
+                  Tents *tn)
 {
 	ShadeTable tab;
+	PixelProfile pp;
+	char name[32], *used = calloc((size_t)nkey + 1, 1);
+	int c, g, i, k, any, own;
+
+	if (!used)
+		return -1;
+	for (g = 0; g < ngroups; g++) {
+		double n, w;
+		for (c = 0; group[c] != g; c++)
+			;
+		n = comp(s->n, c), w = comp(s->w, c);
+		shade_abel_table(n, &tab, &extent[g], &peak[g]);
+		for (i = 0, own = !tn; i < b->nseg; i++) {
+			int bk = tn ? pixel_bucket(px, b->seg[i].a, b->seg[i].b, width_scale(&b->seg[i], s) * w) : -1;
+			if (tn)
+				tn->bk[3 * i + g] = (short)bk;
+			if (bk < 0)
+				used[cls[i]] = 1, own = 1;
+		}
+		if (own) {
+			zprintf(f, "// inverse Abel transform of exp(-x^" NUM "), x from 0 to " NUM "\n", n, extent[g]);
+			snprintf(name, sizeof name, "_%d", g);
+			class_templates(f, P, name, &tab, w * extent[g], key, nkey, tn ? used : NULL);
+		}
+		if (!tn)
+			continue;
+		if (pixel_profile(&pp, n, -1, extent[g]) < 0)
+			break;
+		tn->cap0[g] = pp.cap;
+		pixel_profile_free(&pp);
+		for (k = 0; k < PIXEL_BUCKETS; k++) {
+			memset(used, 0, (size_t)nkey + 1);
+			for (i = 0, any = 0; i < b->nseg; i++)
+				if (tn->bk[3 * i + g] == k)
+					used[cls[i]] = 1, any = 1;
+			if (!any)
+				continue;
+			if (pixel_profile(&pp, n, k, extent[g]) < 0)
+				break;
+			tn->peak[g][k] = profile_table(pixel_density, &pp, &tab);
+			tn->cap[g][k] = pp.cap;
+			zprintf(f, "// the same convolved with boxes " NUM " and " NUM " wide, x from 0 to " NUM "\n", pp.a,
+			        pp.b, extent[g] + pixel_reach(k));
+			pixel_profile_free(&pp);
+			snprintf(name, sizeof name, "_%db%d", g, k);
+			class_templates(f, P, name, &tab, w * (extent[g] + pixel_reach(k)), key, nkey, used);
+		}
+		if (k < PIXEL_BUCKETS)
+			break;
+		memset(used, 0, (size_t)nkey + 1);
+	}
+	free(used);
+	return g < ngroups ? -1 : 0;
+}
+
+int
+shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P, const Pixel *px)
+{
+	Tents tents, *tn = px->on ? &tents : NULL;
+	ShadeTable tab;
 	double extent[3], peak[3];
-	int group[3], ngroups = shade_groups(s, group), c, g, k, sec;
+	int group[3], ngroups = shade_groups(s, group), g, k, sec;
 	int *section = malloc((size_t)b->nseg * sizeof *section);
 	int *idx = malloc((size_t)b->nseg * sizeof *idx);
 	int *in, *ends, nsec, nglow, per;
@@ -1173,7 +1274,7 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	Entry *e;
 	Joint *pt;
 	double seclen, reach;
-	char buf[96], name[32];
+	char buf[96];
 
 	/* entries: the glow has at most one ball per segment and one per W
 	 * of arc */
@@ -1183,13 +1284,15 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	ends = malloc((size_t)b->nseg * sizeof *ends);
 	e = malloc(nent * sizeof *e);
 	pt = malloc(2 * nent * sizeof *pt);
+	tents.bk = tn ? malloc((3 * (size_t)b->nseg + 1) * sizeof *tents.bk) : NULL;
 	/* sections at least twice the channel's reach: the 24 sections of a
 	 * short bolt all overlapped, and rays near the channel crossing
 	 * their many close sphere surfaces lost light (make verify) */
-	if (!section || !idx || !hg || !key || !cls || !in || !ends || !e || !pt ||
+	if (!section || !idx || !hg || !key || !cls || !in || !ends || !e || !pt || (tn && !tents.bk) ||
 	    (nsec = shade_sections(b, 2 * channel_reach(s), section, &seclen)) < 0 || classes(b, s, hg, key, &nkey, cls) < 0) {
 		warnf("out of memory writing the shading");
 		free(section), free(idx), free(hg), free(key), free(cls), free(in), free(ends), free(e), free(pt);
+		free(tn ? tents.bk : NULL);
 		return -1;
 	}
 	for (k = 0; k < b->nseg; k++)
@@ -1198,14 +1301,9 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	zprintf(f, "#ifndef (%s_Channel_Color) #declare %s_Channel_Color = rgb %s; #end\n", P, P, buf);
 	fmt_vec(buf, s->glow_colour);
 	zprintf(f, "#ifndef (%s_Glow_Color) #declare %s_Glow_Color = rgb %s; #end\n", P, P, buf);
-	for (g = 0; g < ngroups; g++) {
-		for (c = 0; group[c] != g; c++)
-			;
-		shade_abel_table(comp(s->n, c), &tab, &extent[g], &peak[g]);
-		zprintf(f, "// inverse Abel transform of exp(-x^" NUM "), x from 0 to " NUM "\n",
-		        comp(s->n, c), extent[g]);
-		snprintf(name, sizeof name, "_%d", g);
-		class_templates(f, P, name, &tab, comp(s->w, c) * extent[g], key, nkey);
+	if (channel_templates(f, b, s, P, group, ngroups, key, nkey, cls, extent, peak, px, tn) < 0) {
+		warnf("out of memory writing the shading");
+		rc = -1;
 	}
 	zprintf(f, "// the glow's Gaussian exp(-(r/W)^2), r from 0 to " NUM "\n", sqrt(log(1 / SHADE_EPS)));
 	reach = sqrt(log(1 / SHADE_EPS));
@@ -1229,8 +1327,8 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 		int n = at[sec + 1] - at[sec];
 		write_frames(f, b, s, P, idx + at[sec], n, hg, key, cls);
 		for (g = 0; g < ngroups && rc == 0; g++)
-			rc = write_channel(f, b, s, P, idx + at[sec], n, cls, g, group, extent[g], peak[g], ALTERNATE(sec),
-			                   e, in, pt);
+			rc = write_channel(f, b, s, P, idx + at[sec], n, cls, g, group, extent[g], peak[g], tn,
+			                   ALTERNATE(sec), e, in, pt);
 	}
 	/* glow sections span several channel sections: the glow is wide and
 	 * smooth, and fewer, longer containers cut the rays into fewer
@@ -1252,5 +1350,6 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	free(ends);
 	free(e);
 	free(pt);
+	free(tn ? tents.bk : NULL);
 	return rc;
 }

@@ -9,6 +9,7 @@
 #include <stdio.h>
 
 #include "bolt.h"
+#include "pixel.h"
 #include "spec.h"
 
 #define SHADE_TABLE 256      /* entries in a density map: POV-Ray's most */
@@ -52,8 +53,8 @@ int shade_groups(const Spec *s, int group[3]);
  * one holding segments; -1 when out of memory. */
 int shade_sections(const Bolt *b, double min_len, int *section, double *seclen);
 
-/* The channel, glow and bolt objects for a bolt include; -1 when out of
- * memory. */
-int shade_write(FILE *f, const Bolt *b, const Spec *s, const char *prefix);
+/* The channel, glow and bolt objects for a bolt include, the channels
+ * prefiltered to px (px->size 0: not); -1 when out of memory. */
+int shade_write(FILE *f, const Bolt *b, const Spec *s, const char *prefix, const Pixel *px);
 
 #endif

@@ -25,6 +25,7 @@
 #define PI_2 1.57079632679489661923
 
 static int failures;
+static const Pixel no_pixel;  /* no prefilter */
 
 static void
 check(int ok, const char *name, const char *fmt, ...)
@@ -595,7 +596,7 @@ test_classes(void)
 	must_parse(&s, "LIGHTNING(POINT{0, 30, 0}, 5, 0, segment_length = UNIFORM{0.05, 2},"
 	               " branch_probability = 0.2)");
 	must_grow(&b, &s);
-	if (!f || shade_write(f, &b, &s, "Zap") != 0) {
+	if (!f || shade_write(f, &b, &s, "Zap", &no_pixel) != 0) {
 		check(0, "capsule classes", "shade_write failed");
 		return;
 	}
@@ -668,7 +669,7 @@ test_containers(void)
 	must_grow(&b, &s);
 	hits = calloc((size_t)b.nseg * 3, sizeof *hits);
 	last = malloc((size_t)b.nseg * 3);
-	if (!f || !hits || !last || pov_write_bolt(f, &b, &s, "Zap", 0) != 0) {
+	if (!f || !hits || !last || pov_write_bolt(f, &b, &s, "Zap", 0, &no_pixel) != 0) {
 		check(0, "containers hold their segments", "pov_write_bolt failed");
 		return;
 	}
@@ -740,7 +741,7 @@ test_skeleton_runs(void)
 	must_grow(&b, &s);
 	k = b.nseg / 2;
 	b.seg[k].b = b.seg[k].a;
-	if (!f || pov_write_bolt(f, &b, &s, "Zap", 0) != 0) {
+	if (!f || pov_write_bolt(f, &b, &s, "Zap", 0, &no_pixel) != 0) {
 		check(0, "skeleton runs", "pov_write_bolt failed");
 		return;
 	}

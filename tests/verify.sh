@@ -2,12 +2,16 @@
 # The randomized shading comparison: POV-Ray's media against zap render,
 # case by case (tests/verify/draw.awk draws each spec and its cameras).
 #   sh tests/verify.sh FIRST COUNT     cases FIRST .. FIRST+COUNT-1
+# (KINDS="coarse distant" sees them through those cameras only)
 # Every camera's image is compared with zap render --media (the line
 # integrals of the include's densities); side on, a flat bolt's also with
 # the paper's eq. (1)-(3). A pixel passes within max(3% of the reference,
 # 1% of its peak); an image passes with 99% of its pixels and its summed
-# light within 1%. Prints "ok - ..." or "FAIL - ..." per image, the worst
-# image's spec and camera (build/verify/worst.*), then "N passed, N failed".
+# light within 1%. The coarse and distant cameras see the bolt prefiltered
+# to their pixels (zap bolt with their options), without anti-aliasing,
+# against zap render --media averaged over 4 x 4 rays a pixel. Prints
+# "ok - ..." or "FAIL - ..." per image, the worst image's spec and camera
+# (build/verify/worst.*), then "N passed, N failed".
 set -u
 cd "$(dirname "$0")/.." || exit 3
 ZAP=${ZAP:-build/zap}
@@ -17,12 +21,14 @@ AWK=${AWK:-$(command -v mawk || echo awk)}
 V=${VERIFY_DIR:-build/verify}
 first=${1:-1} count=${2:-20}
 pass=0 fail=0 worst=101 worst_what=""
-mkdir -p "$V"
+mkdir -p "$V/px"
 cp tests/media.pov "$V/media.pov"
-# compare CASE KIND MODE: the last pair of images; keeps the worst
+cp tests/media.pov "$V/px/media.pov"
+# compare CASE KIND MODE: the last pair of images ($V/$ref and
+# $V/pov.exr); keeps the worst
 compare() {
 	what="case $1 $2 against $3"
-	oiiotool --dumpdata "$V/ref.pfm" >"$V/ref.txt" && oiiotool --dumpdata "$V/pov.exr" >"$V/pov.txt" &&
+	oiiotool --dumpdata "$V/$ref" >"$V/ref.txt" && oiiotool --dumpdata "$V/pov.exr" >"$V/pov.txt" &&
 		build/imgcmp verify "$V/ref.txt" "$V/pov.txt" 0.03 0.01 0.99 0.01 >"$V/cmp.out" 2>&1
 	status=$?
 	if [ $status -eq 0 ]; then
@@ -36,17 +42,31 @@ compare() {
 	if [ -n "$share" ] && awk -v s="$share" -v w="$worst" 'BEGIN { exit !(s < w) }'; then
 		worst=$share worst_what=$what
 		cp "$V/case.zap" "$V/worst.zap" && printf '%s%s\n' "$args" "$([ "$3" = media ] && echo ' --media')" >"$V/worst.camera"
-		cp "$V/ref.pfm" "$V/worst-ref.pfm" && cp "$V/pov.exr" "$V/worst-pov.exr"
+		cp "$V/$ref" "$V/worst-$ref" && cp "$V/pov.exr" "$V/worst-pov.exr"
 	fi
 }
 k=$first
 while [ "$k" -lt $((first + count)) ]; do
 	$AWK -v cs=$k -v what=spec -f tests/verify/draw.awk >"$V/case.zap" &&
 		$ZAP bolt "$V/case.zap" -o "$V/bolt.inc" || { fail=$((fail + 1)); echo "FAIL - case $k: zap bolt"; k=$((k + 1)); continue; }
-	for kind in side oblique perspective up inside; do
+	for kind in ${KINDS:-side oblique perspective up inside coarse distant}; do
 		args=$($AWK -v cs=$k -v what=$kind -f tests/verify/draw.awk "$V/bolt.inc")
 		modes="--media"
 		[ $kind = side ] && grep -q 'flat = 1' "$V/case.zap" && modes="--media paper"
+		if [ $kind = coarse ] || [ $kind = distant ]; then
+			ref=ref.exr
+			rm -f "$V/ref.exr" "$V/pov.exr" "$V/cmp.out" "$V/pov.log" "$V/px/bolt.inc"
+			# shellcheck disable=SC2086
+			$ZAP bolt "$V/case.zap" -o "$V/px/bolt.inc" --width 64 --height 64 $args &&
+				$ZAP render "$V/case.zap" -o "$V/fine.pfm" --width 256 --height 256 $args --media \
+					--pov-camera "$V/px/camera.inc" &&
+				oiiotool "$V/fine.pfm" --resize:filter=box 64x64 -o "$V/ref.exr" &&
+				$POVRAY +I"$V/px/media.pov" +O"$V/pov.exr" +FE +W64 +H64 +Q9 -A -J -D +WT2 +L"$V/px" \
+					+Ltemplates >"$V/pov.log" 2>&1
+			compare $k $kind "media, prefiltered"
+			continue
+		fi
+		ref=ref.pfm
 		for mode in $modes; do
 			rm -f "$V/ref.pfm" "$V/pov.exr" "$V/cmp.out" "$V/pov.log"
 			# shellcheck disable=SC2086

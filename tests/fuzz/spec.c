@@ -15,6 +15,7 @@ int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
 	char *text = fuzz_text(data, size);
+	static const Pixel no_pixel;
 	Spec s;
 	Bolt b, fr;
 
@@ -24,10 +25,10 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		if (s.max_segments > 3000)
 			s.max_segments = 3000;
 		if (bolt_grow(&b, &s) == 0) {
-			FUZZ_WRITE(pov_write_bolt(f, &b, &s, "Zap", 0));
+			FUZZ_WRITE(pov_write_bolt(f, &b, &s, "Zap", 0, &no_pixel));
 			FUZZ_WRITE(anim_timeline(f, &b, &s));
 			if (anim_frame(&b, &s, (int)(s.frames + 1) / 2, &fr) == 0) {
-				FUZZ_WRITE(pov_write_bolt(f, &fr, &s, "Zap", (int)(s.frames + 1) / 2));
+				FUZZ_WRITE(pov_write_bolt(f, &fr, &s, "Zap", (int)(s.frames + 1) / 2, &no_pixel));
 				bolt_free(&fr);
 			}
 			bolt_free(&b);

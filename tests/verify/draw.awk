@@ -12,7 +12,11 @@
 # channel is 3 pixels wide or more where it is looked at: side (side on,
 # orthographic), oblique (orthographic, 20 to 70 degrees of elevation),
 # perspective (oblique), up (from ground zero up the main channel) and
-# inside (perspective, from within the glow, across the channel).
+# inside (perspective, from within the glow, across the channel). Two
+# more see the bolt through pixels w/4 to 2w wide at the point looked
+# at, its channel prefiltered to them (zap bolt with the camera's
+# options): coarse (orthographic, oblique) and distant (perspective,
+# oblique).
 function logu(lo, hi) { return lo * exp(rand() * log(hi / lo)) }
 function num(x) { return sprintf("%.6g", x) }
 function vec3(x, y, z) { return num(x) "," num(y) "," num(z) }
@@ -61,7 +65,16 @@ END {
 	dx = cos(e) * sin(a); dy = sin(e); dz = cos(e) * cos(a)
 	D = H + 10 * W
 	s = 64 * p
-	if (what == "side")
+	if (what == "coarse" || what == "distant") {
+		p = w * logu(0.25, 2)
+		s = 64 * p
+		D = what == "coarse" ? H + 10 * W : (20 + 80 * rand()) * W
+		loc = vec3(px - D * dx, py - D * dy, pz - D * dz)
+		if (what == "coarse")
+			printf "--orthographic --location %s --look-at %s --right %s,0,0 --up 0,%s,0\n", loc, vec3(px, py, pz), num(s), num(s)
+		else
+			printf "--location %s --look-at %s --angle %s --right 1,0,0 --up 0,1,0\n", loc, vec3(px, py, pz), num(2 * atan2(s / 2, D) * 180 / 3.14159265)
+	} else if (what == "side")
 		printf "--orthographic --location %s --look-at %s --right %s,0,0 --up 0,%s,0\n", vec3(px, py, pz - D), vec3(px, py, pz), num(s), num(s)
 	else if (what == "oblique")
 		printf "--orthographic --location %s --look-at %s --right %s,0,0 --up 0,%s,0\n", vec3(px - D * dx, py - D * dy, pz - D * dz), vec3(px, py, pz), num(s), num(s)
