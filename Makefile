@@ -17,6 +17,9 @@ POVENV  = GLIBC_TUNABLES=glibc.malloc.hugetlb=1:glibc.malloc.arena_max=1
 # +A0.0: every pixel supersampled, so sub-pixel channels keep their light;
 # -J: no jitter, so renders repeat exactly (goldens depend on it).
 POVFLAGS = +Q9 +A0.0 +AM1 +R3 -J -D +WT2
+# A bolt prefiltered to the camera's pixels (README, "Fast renders") needs
+# no anti-aliasing: one ray a pixel, a sixth of the time for the default.
+FASTFLAGS = +Q9 -A -J -D +WT2
 WIDTH   = 640
 HEIGHT  = 480
 # FORMAT=exr writes build/default.exr (linear half float with alpha) instead.
@@ -35,6 +38,8 @@ check_names = $(foreach v,$(1),$(if $(or $(call unsafe,$(call given,$(v)),$(SAFE
 	$(error zap: expected $(v) as one word of letters, digits and . _ - / +, found '$(call given,$(v))')))
 $(call check_names,WIDTH HEIGHT FORMAT)
 
+comma := ,
+
 SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/ref.c gen/media.c gen/stats.c gen/pixel.c
 HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/media.h gen/stats.h gen/pixel.h gen/vec.h
 LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/ref.c gen/media.c gen/pixel.c
@@ -44,7 +49,7 @@ SEEDS = 1 2 3 4 5 6 7 8
 
 .DELETE_ON_ERROR:
 .SECONDARY:
-.PHONY: all deps deps-test deps-fuzz fuzz fuzz-spec fuzz-model test verify goldens figure2 figure5 figure6 figure7 figure8 strike negative pictures install bench clean \
+.PHONY: all deps deps-test deps-fuzz fuzz fuzz-spec fuzz-model test verify goldens figure2 figure5 figure6 figure7 figure8 strike negative pictures install bench clean preview \
 	anim anim-includes
 
 all: build/default.$(FORMAT)
@@ -119,8 +124,26 @@ render = $(POVENV) $(POVRAY) +I$(1) +O$(2).tmp$(suffix $(2)) +W$(3) +H$(4) $(POV
 	echo "zap: povray failed rendering $(1) to $(2)$(if $(7), (frame $(7)))"; exit 1; }; \
 	mv $(2).tmp$(suffix $(2)) $(2)
 
-build/default.$(FORMAT): scenes/default.pov build/light.inc $(TEMPLATES)
-	$(call render,scenes/default.pov,$@,$(WIDTH),$(HEIGHT),build)
+# The default still's bolt is prefiltered for the frame it is rendered at
+# (scenes/default.pov's camera, Zap_Frame_Camera with a margin of 0.06),
+# one include per size.
+build/default/%/light.inc: scenes/light.zap build/zap
+	@mkdir -p $(dir $@)
+	build/zap bolt scenes/light.zap --frame-view $(subst x,$(comma),$*),0.06 -o $@
+
+build/default.$(FORMAT): POVFLAGS = $(FASTFLAGS)
+build/default.$(FORMAT): scenes/default.pov build/default/$(WIDTH)x$(HEIGHT)/light.inc $(TEMPLATES)
+	$(call render,scenes/default.pov,$@,$(WIDTH),$(HEIGHT),build/default/$(WIDTH)x$(HEIGHT))
+
+# A preview to iterate with: the default still at 320x240 with half the
+# media samples, in about a second.
+PREVIEW_SAMPLES = Declare=Zap_Channel_Samples=5 Declare=Zap_Glow_Samples=3
+build/preview.png: POVFLAGS = $(FASTFLAGS)
+build/preview.png: scenes/default.pov build/default/320x240/light.inc $(TEMPLATES)
+	$(call render,scenes/default.pov,$@,320,240,build/default/320x240,$(PREVIEW_SAMPLES))
+	@echo "zap: wrote $@"
+
+preview: build/preview.png
 
 # Figure 2: the same spec under several seeds, side by side.
 build/figure2/%/light.inc: scenes/figure2.zap build/zap

@@ -17,10 +17,11 @@
 
 static const char usage[] =
 	"usage: zap bolt SPEC [-o FILE.inc] [--seed N] [--prefix NAME] [--frame N] [--split N]\n"
+	"                [camera options | --frame-view W,H,MARGIN]\n"
 	"       zap stats SPEC [--seed N] [--json]\n"
 	"       zap timeline SPEC [--seed N]\n"
 	"       zap model MODEL.soft [-o FILE.inc] [--prefix NAME] [--bolt NAME]\n"
-	"       zap render SPEC -o FILE.pfm [--seed N] [--split N] [camera options]\n"
+	"       zap render SPEC -o FILE.pfm [--seed N] [--split N] [camera options | --frame-view W,H,MARGIN]\n"
 	"                  [--media] [--no-glow] [--no-channel] [--glow-colour R,G,B] [--pov-camera FILE]\n"
 	"       zap --help | --version\n";
 
@@ -33,6 +34,9 @@ help(void)
 	      "          (-o - or no -o: standard output; the file appears whole or not at all)\n"
 	      "          --frame N: frame N of the animation (1 .. the spec's frames)\n"
 	      "          --split N: cut every segment into N (the same bolt, N times the segments)\n"
+	      "          camera options (as render's): prefilter the channels to that camera's\n"
+	      "          pixels, to render without anti-aliasing; --frame-view W,H,MARGIN: to\n"
+	      "          those of Zap_Frame_Camera(Zap_Min, Zap_Max, W/H, MARGIN) at W x H\n"
 	      "  stats   print segment counts, angles and branch heights of the bolt\n"
 	      "  timeline  per frame: main and branch intensity, segments reached, light\n"
 	      "  model   read an implicit model (.soft) and write its blob and glow include\n"
@@ -43,8 +47,9 @@ help(void)
 	      "          --width N --height N (320x240), --orthographic, --location X,Y,Z,\n"
 	      "          --look-at X,Y,Z, --right X,Y,Z (default width/height,0,0), --up X,Y,Z,\n"
 	      "          --sky X,Y,Z, --angle DEGREES; --pov-camera FILE writes the same\n"
-	      "          camera for POV-Ray; --media: instead, the line integrals of the\n"
-	      "          include's media densities (brighter than eq. 1-3 on oblique rays)\n"
+	      "          camera for POV-Ray; --frame-view W,H,MARGIN: Zap_Frame_Camera's;\n"
+	      "          --media: instead, the line integrals of the include's media\n"
+	      "          densities (brighter than eq. 1-3 on oblique rays)\n"
 	      "  --seed N       use seed N instead of the spec's (0 .. 2^53-1)\n"
 	      "  --prefix NAME  name everything the include declares NAME_... (default Zap)\n"
 	      "  --json         stats as JSON\n\n",
@@ -165,7 +170,7 @@ parse_option(Args *a, const char *opt, const char *val)
 			                   "letters, digits and '_', found '%s'", val);
 		return 0;
 	}
-	if (!strcmp(opt, "--frame-view") && bolt) {
+	if (!strcmp(opt, "--frame-view") && (bolt || render)) {
 		Vec *f = &a->frame_view;
 		if (parse_vec(val, f) < 0 || f->x < 1 || f->x > 16384 || f->x != floor(f->x) || f->y < 1 ||
 		    f->y > 16384 || f->y != floor(f->y) || !(f->z >= 0 && f->z <= 10))
@@ -396,14 +401,16 @@ main(int argc, char **argv)
 		}
 		return ZAP_OK;
 	}
+	if (a.frame_view.x > 0) {
+		pixel_frame(&a.px, &bolt, (int)a.frame_view.x, (int)a.frame_view.y, a.frame_view.z);
+		a.cam = a.px.cam;
+	}
 	if (!strcmp(a.cmd, "render")) {
 		rc = write_render(&a, &bolt, &spec);
 		bolt_free(&bolt);
 		return rc;
 	}
-	if (a.frame_view.x > 0)
-		pixel_frame(&a.px, &bolt, (int)a.frame_view.x, (int)a.frame_view.y, a.frame_view.z);
-	else if (a.cam_given)
+	if (a.cam_given)
 		a.px.on = 1, a.px.cam = a.cam;
 	rc = out_open(&out, a.out);
 	if (rc == ZAP_OK) {

@@ -196,6 +196,9 @@ pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P, int frame, 
 		zprintf(f, "#declare %s_Prefilter_Width = %d;\n#declare %s_Prefilter_Height = %d;\n#declare %s_Camera =\n", P,
 		        px->cam.width, P, px->cam.height, P);
 		ref_write_pov_camera(f, &px->cam);
+		zprintf(f, "#if (image_width != %d | image_height != %d)\n#warning \"zap: this bolt is prefiltered for "
+		           "%dx%d pixels: render it at that size, or with anti-aliasing\"\n#end\n",
+		        px->cam.width, px->cam.height, px->cam.width, px->cam.height);
 	}
 	fputc('\n', f);
 	write_array(f, b, s, P, "End", A_END);

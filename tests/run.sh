@@ -586,6 +586,61 @@ for range in "1 20" $(grep -v '^#' tests/verify/regressions | sed 's/$/:1/'); do
 	fail=$((fail + $(grep -c '^FAIL - ' "$S/verify.out")))
 	grep '^# worst' "$S/verify.out"
 done
+echo "# prefilter: a bolt drawn for one camera's pixels, rendered without anti-aliasing"
+P=$T/prefilter
+mkdir -p "$P/px" "$P/aa"
+expect "--frame-view with camera options is a usage error" 2 $ZAP bolt scenes/light.zap --frame-view 64,48,0.06 --width 64
+expect "a --frame-view of no width is a usage error" 2 $ZAP bolt scenes/light.zap --frame-view 0,48,0.06
+expect "--pov-camera is render's, not bolt's" 2 $ZAP bolt scenes/light.zap --pov-camera "$P/c.inc"
+$ZAP bolt scenes/light.zap -o "$P/aa/light.inc"
+$ZAP bolt scenes/light.zap --frame-view 320,240,0.06 -o "$P/px/light.inc"
+grep -q '^#declare Zap_Prefiltered = false;$' "$P/aa/light.inc" && grep -q '^#declare Zap_Prefiltered = true;$' "$P/px/light.inc" &&
+	grep -q '^#declare Zap_Prefilter_Width = 320;$' "$P/px/light.inc" && grep -q '^camera { perspective$' "$P/px/light.inc" &&
+	ok "the include says whether it is prefiltered, and for which camera" ||
+	bad "the include says whether it is prefiltered, and for which camera"
+$POVRAY +Iscenes/default.pov +O"$P/other.png" +W80 +H60 +Q9 -A -J -D +WT2 +L"$P/px" +Ltemplates >"$P/other.log" 2>&1
+tr '\n' ' ' <"$P/other.log" | sed 's/  */ /g' | grep -q 'Parse Warning: zap: this bolt is prefiltered for 320x240 pixels' &&
+	ok "rendered at another size, the include warns" || bad "rendered at another size, the include warns" "$(tail -3 "$P/other.log")"
+# The default still at 320x240 (its main channel 1.8 pixels wide, its
+# branches under one) and the channel alone: prefiltered and without
+# anti-aliasing, and as make renders a bolt for any view (3 x 3 rays a
+# pixel), each against zap render --media averaged over 4 x 4 rays.
+$ZAP render scenes/light.zap --frame-view 1280,960,0.06 --media -o "$P/fine.pfm" &&
+	oiiotool "$P/fine.pfm" --resize:filter=box 320x240 -o "$P/ref.exr" && oiiotool --dumpdata "$P/ref.exr" >"$P/ref.txt"
+$ZAP render scenes/light.zap --frame-view 1280,960,0.06 --media --no-glow -o "$P/fine-c.pfm" &&
+	oiiotool "$P/fine-c.pfm" --resize:filter=box 320x240 -o "$P/ref-c.exr" && oiiotool --dumpdata "$P/ref-c.exr" >"$P/ref-c.txt"
+for run in "px:-A" "aa:+A0.0 +AM1 +R3"; do
+	dir=${run%%:*}
+	for part in 0 1; do
+		# shellcheck disable=SC2086
+		$POVRAY +Itests/prefilter.pov +O"$P/$dir-$part.exr" +FE +W320 +H240 +Q9 ${run#*:} -J -D +WT2 +L"$P/$dir" +Ltemplates \
+			Declare=Part=$part >"$P/pov.log" 2>&1 && oiiotool --dumpdata "$P/$dir-$part.exr" >"$P/$dir-$part.txt"
+		what="the default still at 320x240$([ $part = 1 ] && echo ', its channel alone,') $([ $dir = px ] && echo 'prefiltered, one ray a pixel' || echo 'for any view, 3 x 3 rays a pixel')"
+		if build/imgcmp verify "$P/ref$([ $part = 1 ] && echo -c).txt" "$P/$dir-$part.txt" 0.03 0.01 0.99 0.01 >"$P/cmp.out" 2>&1; then
+			ok "$what, against zap render --media over 4 x 4 rays: $(cat "$P/cmp.out")"
+		else
+			bad "$what, against zap render --media over 4 x 4 rays" "$(cat "$P/cmp.out"; tail -3 "$P/pov.log")"
+		fi
+	done
+done
+# make preview's settings: half the media samples, its light within 10%
+$POVRAY +Itests/prefilter.pov +O"$P/preview.exr" +FE +W320 +H240 +Q9 -A -J -D +WT2 +L"$P/px" +Ltemplates \
+	Declare=Zap_Channel_Samples=5 Declare=Zap_Glow_Samples=3 >"$P/pov.log" 2>&1 && oiiotool --dumpdata "$P/preview.exr" >"$P/preview.txt"
+if build/imgcmp verify "$P/ref.txt" "$P/preview.txt" 0.03 0.01 0 0.1 >"$P/cmp.out" 2>&1; then
+	ok "make preview's samples keep the default still's light within 10%: $(cat "$P/cmp.out")"
+else
+	bad "make preview's samples keep the default still's light within 10%" "$(cat "$P/cmp.out")"
+fi
+same=1
+for z in build/O0/zap build/asan/zap; do
+	$z bolt scenes/light.zap --frame-view 320,240,0.06 -o "$P/again.inc" && cmp -s "$P/again.inc" "$P/px/light.inc" || same=0
+done
+$ZAP bolt scenes/figure2.zap --seed 3 --location 20,60,-150 --look-at 0,50,0 --angle 40 --width 200 --height 150 -o "$P/a.inc"
+build/O0/zap bolt scenes/figure2.zap --seed 3 --location 20,60,-150 --look-at 0,50,0 --angle 40 --width 200 --height 150 -o "$P/b.inc"
+cmp -s "$P/a.inc" "$P/b.inc" || same=0
+[ $same = 1 ] && ok "prefiltered includes agree byte for byte across -O0, -O2 and sanitizer builds" ||
+	bad "prefiltered includes agree byte for byte across -O0, -O2 and sanitizer builds"
+
 echo "# lights: POV-Ray's line lights against the integral they stand for"
 L=$T/light
 mkdir -p "$L/line" "$L/each" "$L/k"

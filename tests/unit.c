@@ -15,6 +15,7 @@
 #include "../gen/bolt.h"
 #include "../gen/light.h"
 #include "../gen/model.h"
+#include "../gen/pixel.h"
 #include "../gen/pov.h"
 #include "../gen/ref.h"
 #include "../gen/rng.h"
@@ -1015,6 +1016,87 @@ test_write_text(void)
 	      "a long name in a string: \"...\" and its last 100 characters", "%zu: %s", strlen(got), got);
 }
 
+/* The prefilter's profiles against brute force: exp(-|x|^n) convolved
+ * with the footprint's two boxes by a midpoint sum over both, and the
+ * density's line integrals by a midpoint sum along the line; its half
+ * balls' light (cap) over the cross-section integrated on a disc. And a
+ * pixel's bucket: a camera 100 units away, 0.5 units a pixel there. */
+static double
+boxed(double n, double a, double b, double d)
+{
+	double s = 0;
+	int i, j, m = 60;
+
+	for (i = 0; i < m; i++)
+		for (j = 0; j < m; j++)
+			s += exp(-pow(fabs(d + a * ((i + 0.5) / m - 0.5) + b * ((j + 0.5) / m - 0.5)), n));
+	return s / m / m;
+}
+
+static void
+test_prefilter(void)
+{
+	double ns[3] = {10, 4, 1.5};
+	int ks[3] = {0, 100, 200}, i, j, t;
+
+	for (i = 0; i < 3; i++)
+		for (j = 0; j < 3; j++) {
+			PixelProfile pp;
+			double xn = shade_extent(ns[i]), x, err = 0, line = 0, disc = 0, h;
+			char name[96];
+			if (pixel_profile(&pp, ns[i], ks[j], xn) < 0) {
+				check(0, "prefilter profile", "out of memory");
+				return;
+			}
+			x = xn + (pp.a + pp.b) / 2;
+			for (t = 0; t <= 10; t++) {
+				double d = t * x / 10, p = 0, want = boxed(ns[i], pp.a, pp.b, d);
+				int k, m = 4000;
+				for (k = 0; k < m; k++) {
+					double z = (k + 0.5) * x / m, r = sqrt(d * d + z * z);
+					p += r < x ? 2 * pixel_density(r / x, &pp) * x / m : 0;
+				}
+				err = fmax(err, fabs(p - want));
+			}
+			h = x / 400;
+			for (t = 0; t < 400; t++) {
+				double d = (t + 0.5) * h, v = boxed(ns[i], pp.a, pp.b, d);
+				line += 2 * v * h;
+				disc += 2 * 3.14159265358979323846 * d * v * h;
+			}
+			snprintf(name, sizeof name, "prefilter n = %g, boxes %.3g and %.3g: projection and caps", ns[i], pp.a,
+			         pp.b);
+			check(err < 1e-3 && fabs(pp.cap - disc / line) < 1e-3 * pp.cap, name, "projection off by %g, cap %g against %g",
+			      err, pp.cap, disc / line);
+			pixel_profile_free(&pp);
+		}
+	{
+		Pixel px = {0};
+		double a, b;
+		int k;
+		ref_camera_default(&px.cam, 200, 100);
+		px.on = 1;
+		px.cam.location = vec(0, 0, -100);
+		px.cam.look_at = vec(0, 0, 0);
+		px.cam.angle = 2 * atan(0.5 * 200 / 2 / 100) * 180 / 3.14159265358979323846;
+		/* a vertical segment of half-width 0.25: the pixel is 2 half-widths */
+		k = pixel_bucket(&px, vec(0, -1, 0), vec(0, 1, 0), 0.25);
+		a = 2 * pixel_reach(k);
+		check(k >= 0 && k % 3 == 0 && fabs(a / (2 * (cos(7.5 * 3.14159265358979323846 / 180) +
+		                                             sin(7.5 * 3.14159265358979323846 / 180))) - 1) < 0.045,
+		      "prefilter bucket of a vertical channel 2 half-widths a pixel", "bucket %d, reach %g", k, a);
+		/* twice as far, the pixel is 4 half-widths; its square across a
+		 * diagonal reaches 4 (cos t + sin t) / 2, t taken at 37.5 degrees */
+		k = pixel_bucket(&px, vec(-1, -1, 100), vec(1, 1, 100), 0.25);
+		b = 2 * (cos(37.5 * 3.14159265358979323846 / 180) + sin(37.5 * 3.14159265358979323846 / 180));
+		check(k % 3 == 2 && fabs(pixel_reach(k) / b - 1) < 0.045, "prefilter bucket of a diagonal channel twice as far",
+		      "bucket %d, reach %g against %g", k, pixel_reach(k), b);
+		check(pixel_bucket(&px, vec(0, -1, 0), vec(0, 1, 0), 100) == -1 &&
+		      pixel_bucket(&px, vec(0, -1, -200), vec(0, 1, -200), 0.25) == -1,
+		      "no prefilter for a channel 400 pixels wide, nor behind the camera", "");
+	}
+}
+
 int
 main(void)
 {
@@ -1041,5 +1123,6 @@ main(void)
 	test_classes();
 	test_containers();
 	test_skeleton_runs();
+	test_prefilter();
 	return failures ? 1 : 0;
 }

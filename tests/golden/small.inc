@@ -24,6 +24,7 @@
 #declare Zap_Main_Intensity = 1;
 #declare Zap_Branch_Intensity = 1;
 #declare Zap_Seed_W = <0.05,0.05,0.08>;
+#declare Zap_Prefiltered = false;
 
 #declare Zap_End = array[27] {
 <0,2.739105833,0>,
