@@ -2,11 +2,11 @@
 ** Channels prefiltered to the pixels of a camera (zap bolt with camera
 ** options; README, "Fast renders"). A channel's cross-section, eq. (1),
 ** is convolved with its pixel's footprint across it, the pixel square
-** projected on the channel's normal in the image: a ray through each
-** pixel's centre then sees what supersampling would, whatever the
-** channel's width and however it falls between pixel centres, and
-** POV-Ray renders it without anti-aliasing, where 3 x 3 supersampling
-** costs nine rays a pixel.
+** projected on the channel's normal in the image, its light kept: a ray
+** through each pixel's centre then sees about what supersampling would
+** (the README gives how closely, and for which pixels), and POV-Ray
+** renders it without anti-aliasing, where 3 x 3 supersampling costs nine
+** rays a pixel.
 */
 #ifndef ZAP_PIXEL_H
 #define ZAP_PIXEL_H

@@ -211,6 +211,44 @@ goal "with the glow off, within 3x of (b)" "${rb}x the time of (b)" "$(med $t_za
 row "reference renderer, zap render (the same still)" "${W}x$H, pixel centres" "$(stats $tref) s" \
 	"$(ratio "$(med $t_zap)" "$(med $tref)")x faster than POV-Ray's still"
 
+# The same still prefiltered for its frame (README, "Fast renders") with one
+# ray a pixel, against the still above, alternating; each against zap
+# render --media over 4 x 4 rays a pixel. Then make's whole default step at
+# its own 640x480, from a fresh include.
+F=$S/prefiltered
+mkdir -p "$F"
+build/zap bolt scenes/light.zap --frame-view $W,$H,0.06 -o "$F/bolt.inc"
+cp "$S/camera.inc" "$F/"
+build/zap render scenes/light.zap --frame-view $((4 * W)),$((4 * H)),0.06 --media -o "$F/fine.pfm"
+oiiotool "$F/fine.pfm" --resize:filter=box ${W}x$H -o "$F/truth.exr" && dump "$F/truth.exr"
+t_aa="" t_pf=""
+for i in $(seq "$RUNS"); do
+	pov tests/bench/still.pov "$F/aa.png" $W $H "$S"
+	t_aa="$t_aa $secs"
+	pov tests/bench/still.pov "$F/pf.png" $W $H "$F" -A
+	t_pf="$t_pf $secs"
+done
+for k in aa pf; do
+	if [ $k = aa ]; then dir=$S aa="+A0.0 +AM1 +R3"; else dir=$F aa=-A; fi
+	# shellcheck disable=SC2086
+	env $POVENV povray +Itests/bench/still.pov +O"$F/$k.exr" +FE +W$W +H$H +Q9 $aa -J -D +WT2 +L"$dir" +Ltemplates \
+		>/dev/null 2>&1
+	dump "$F/$k.exr"
+done
+close() { build/imgcmp verify "$F/truth.exr.txt" "$F/$1.exr.txt" 0.03 0.01 0.99 0.01 | sed 's/ of the reference.*//; s/ within tolerance//'; }
+rp=$(ratio "$(med $t_aa)" "$(med $t_pf)")
+row "default still prefiltered, one ray a pixel" "${W}x$H, -A" "$(stats $t_pf) s" \
+	"${rp}x faster than 3 x 3 rays a pixel ($(stats $t_aa) s); against zap render --media over 4 x 4 rays: $(close pf), 3 x 3 rays $(close aa)"
+goal "the prefiltered still at least 4x faster than 3 x 3 rays a pixel" "${rp}x" "$rp >= 4"
+t=""
+for i in $(seq "$RUNS"); do
+	rm -rf build/default/640x480 build/default.png
+	timed make --no-print-directory build/default.png
+	t="$t $secs"
+done
+row "make's default still, the whole step" "640x480, prefiltered, -A" "$(stats $t) s" "zap bolt and POV-Ray"
+goal "make's default still within 5 s" "$(med $t) s" "$(med $t) <= 5"
+
 # Scaling: the same bolt with every segment cut into 10 and 100 (zap bolt
 # --split; 100, 8 s and more a run), the same view; then the
 # default still at three sizes (-A).

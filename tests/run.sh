@@ -127,6 +127,9 @@ expect "an unknown command is a usage error" 2 $ZAP fly scenes/light.zap
 expect "an unknown option is a usage error" 2 $ZAP bolt scenes/light.zap --fast
 expect "a bad --seed is a usage error" 2 $ZAP bolt scenes/light.zap --seed -4
 expect "a bad --prefix is a usage error" 2 $ZAP bolt scenes/light.zap --prefix lower
+expect "--frame-view with camera options is a usage error" 2 $ZAP bolt scenes/light.zap --frame-view 64,48,0.06 --width 64
+expect "a --frame-view of no width is a usage error" 2 $ZAP bolt scenes/light.zap --frame-view 0,48,0.06
+expect "--pov-camera is render's, not bolt's" 2 $ZAP bolt scenes/light.zap --pov-camera "$T/c.inc"
 expect "a missing spec is an I/O error" 3 $ZAP bolt tests/no-such.zap
 grep -q "^zap: cannot open tests/no-such.zap: No such file or directory$" "$T/err" &&
 	ok "a missing spec says why" || bad "a missing spec says why" "$(cat "$T/err")"
@@ -589,9 +592,6 @@ done
 echo "# prefilter: a bolt drawn for one camera's pixels, rendered without anti-aliasing"
 P=$T/prefilter
 mkdir -p "$P/px" "$P/aa"
-expect "--frame-view with camera options is a usage error" 2 $ZAP bolt scenes/light.zap --frame-view 64,48,0.06 --width 64
-expect "a --frame-view of no width is a usage error" 2 $ZAP bolt scenes/light.zap --frame-view 0,48,0.06
-expect "--pov-camera is render's, not bolt's" 2 $ZAP bolt scenes/light.zap --pov-camera "$P/c.inc"
 $ZAP bolt scenes/light.zap -o "$P/aa/light.inc"
 $ZAP bolt scenes/light.zap --frame-view 320,240,0.06 -o "$P/px/light.inc"
 grep -q '^#declare Zap_Prefiltered = false;$' "$P/aa/light.inc" && grep -q '^#declare Zap_Prefiltered = true;$' "$P/px/light.inc" &&
