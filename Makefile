@@ -296,7 +296,7 @@ test: build/zap build/O0/zap build/asan/zap build/unit build/asan/unit build/img
 
 # The randomized shading comparison (README, "Shading"): N cases from
 # FIRST (by default a new start every run, printed), each spec seen by
-# five cameras, POV-Ray against zap render; make test runs cases 1-20
+# seven cameras, POV-Ray against zap render; make test runs cases 1-20
 # and tests/verify/regressions.
 N     = 200
 FIRST := $(shell date +%s)
