@@ -21,7 +21,8 @@ int pov_prefix_ok(const char *prefix);
  * and a long name is cut to "..." and its last 100 characters. */
 void pov_write_text(FILE *f, const char *text, int in_string);
 /* frame: 0 for a still, else the animation frame b shows (anim_frame);
- * px: the pixel its channels are prefiltered to (size 0: none). */
+ * px: the camera whose pixels its channels are prefiltered to (px->on
+ * 0: none). */
 int pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *prefix, int frame, const Pixel *px);
 
 #endif

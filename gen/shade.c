@@ -765,17 +765,18 @@ seglen(const Bolt *b, int i)
 	return vec_len(vec_sub(b->seg[i].b, b->seg[i].a));
 }
 
-/* The prefilter's tents (pixel.h): bk[3 i + g] segment i's bucket in
- * group g (-1: none), and per group and bucket the table's peak and the
- * half balls' light over the cylinder's (cap0: unconvolved). */
+/* The prefilter's footprints (pixel.h): bk[3 i + g] segment i's bucket
+ * in group g (-1: none), and per group and bucket the table's peak and
+ * the half balls' light over the cylinder's (cap0: unconvolved). */
 typedef struct {
 	short *bk;
 	double peak[3][PIXEL_BUCKETS], cap[3][PIXEL_BUCKETS], cap0[3];
-} Tents;
+} Footprints;
 
-/* Segment i's tent in group g, in half-widths: 0 where none. */
+/* How far segment i's footprint in group g reaches, in half-widths: 0
+ * where it has none. */
 static double
-tent_of(const Tents *tn, int i, int g)
+reach_of(const Footprints *tn, int i, int g)
 {
 	int k = tn ? tn->bk[3 * i + g] : -1;
 
@@ -791,11 +792,11 @@ tent_of(const Tents *tn, int i, int g)
  * for group g's profile: POV-Ray samples each interval between container
  * walls evenly, and a profile that fills its interval is sampled finely
  * enough. A segment prefiltered (tn) takes its bucket's templates, and
- * its weight keeps its light: the tent leaves the cylinder's as it was,
- * and its half balls' grow from cap0 to cap. */
+ * its weight keeps its light: the footprint leaves the cylinder's as it
+ * was, and its half balls' grow from cap0 to cap. */
 static int
 write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, const int *cls, int g,
-              const int group[3], double extent, double peak, const Tents *tn, double grow, Entry *e, int *in,
+              const int group[3], double extent, double peak, const Footprints *tn, double grow, Entry *e, int *in,
               Joint *pt)
 {
 	double wc = 0;
@@ -808,7 +809,7 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 	for (i = 0; i < n; i++) {
 		const Segment *sg = &b->seg[idx[i]];
 		int k = tn ? tn->bk[3 * idx[i] + g] : -1;
-		double sc = width_scale(sg, s), r = sc * wc * (extent + tent_of(tn, idx[i], g));
+		double sc = width_scale(sg, s), r = sc * wc * (extent + reach_of(tn, idx[i], g));
 		e[i].w = sg->bright / sc;
 		if (k < 0)
 			zprintf(f, "#local %s_E_%d = density{%s_C_%d_%d transform %s_T_%d}\n", P, i, P, g, cls[idx[i]], P, i);
@@ -831,7 +832,7 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 		pt[2 * i].ref = 2 * idx[i];
 		pt[2 * i + 1].v = sg->b;
 		pt[2 * i + 1].ref = 2 * idx[i] + 1;
-		e[i].r = width_scale(sg, s) * wc * (extent + tent_of(tn, idx[i], g));
+		e[i].r = width_scale(sg, s) * wc * (extent + reach_of(tn, idx[i], g));
 		in[i] = needs_start(b, idx, i);
 	}
 	zprintf(f, "merge{\n");
@@ -844,7 +845,6 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 	zprintf(f, "}}}\n");
 	return 0;
 }
-
 
 /* The unit vector from a to b, or y where they meet. */
 static Vec
@@ -1192,13 +1192,13 @@ channel_reach(const Spec *s)
 
 /* Each channel group's profile and class templates (class_templates):
  * its own for the segments not prefiltered, and with px, each bucket's
- * that segments are in, its tent convolved in (pixel.h), with only the
- * classes of its segments; tn gets the buckets, peaks and caps. Returns
- * -1 out of memory. */
+ * that segments are in, its footprint convolved in (pixel.h), with only
+ * the classes of its segments; tn gets the buckets, peaks and caps.
+ * Returns -1 out of memory. */
 static int
 channel_templates(FILE *f, const Bolt *b, const Spec *s, const char *P, const int group[3], int ngroups,
                   const long *key, int nkey, const int *cls, double extent[3], double peak[3], const Pixel *px,
-                  Tents *tn)
+                  Footprints *tn)
 {
 	ShadeTable tab;
 	PixelProfile pp;
@@ -1259,7 +1259,7 @@ channel_templates(FILE *f, const Bolt *b, const Spec *s, const char *P, const in
 int
 shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P, const Pixel *px)
 {
-	Tents tents, *tn = px->on ? &tents : NULL;
+	Footprints tents, *tn = px->on ? &tents : NULL;
 	ShadeTable tab;
 	double extent[3], peak[3];
 	int group[3], ngroups = shade_groups(s, group), g, k, sec;
