@@ -1202,8 +1202,8 @@ channel_templates(FILE *f, const Bolt *b, const Spec *s, const char *P, const in
 {
 	ShadeTable tab;
 	PixelProfile pp;
-	char name[32], *used = calloc((size_t)nkey + 1, 1);
-	int c, g, i, k, any, own;
+	char name[32], in_use[PIXEL_BUCKETS], *used = calloc((size_t)nkey + 1, 1);
+	int c, g, i, k, own;
 
 	if (!used)
 		return -1;
@@ -1231,13 +1231,18 @@ channel_templates(FILE *f, const Bolt *b, const Spec *s, const char *P, const in
 			break;
 		tn->cap0[g] = pp.cap;
 		pixel_profile_free(&pp);
+		/* the buckets in use, so that only those scan the segments */
+		memset(in_use, 0, sizeof in_use);
+		for (i = 0; i < b->nseg; i++)
+			if (tn->bk[3 * i + g] >= 0)
+				in_use[tn->bk[3 * i + g]] = 1;
 		for (k = 0; k < PIXEL_BUCKETS; k++) {
-			memset(used, 0, (size_t)nkey + 1);
-			for (i = 0, any = 0; i < b->nseg; i++)
-				if (tn->bk[3 * i + g] == k)
-					used[cls[i]] = 1, any = 1;
-			if (!any)
+			if (!in_use[k])
 				continue;
+			memset(used, 0, (size_t)nkey + 1);
+			for (i = 0; i < b->nseg; i++)
+				if (tn->bk[3 * i + g] == k)
+					used[cls[i]] = 1;
 			if (pixel_profile(&pp, n, k, extent[g]) < 0)
 				break;
 			tn->peak[g][k] = profile_table(pixel_density, &pp, &tab);
