@@ -40,9 +40,9 @@ $(call check_names,WIDTH HEIGHT FORMAT)
 
 comma := ,
 
-SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/ref.c gen/media.c gen/stats.c gen/pixel.c
+SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/stats.c gen/pixel.c
 HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/media.h gen/stats.h gen/pixel.h gen/vec.h
-LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/ref.c gen/media.c gen/pixel.c
+LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/pixel.c
 TEMPLATES = templates/zap.inc
 PACKAGES  = povray openimageio-tools ffmpeg
 SEEDS = 1 2 3 4 5 6 7 8
@@ -297,13 +297,15 @@ test: build/zap build/O0/zap build/asan/zap build/unit build/asan/unit build/img
 # The randomized shading comparison (README, "Shading"): N cases from
 # FIRST (by default a new start every run, printed), each spec seen by
 # seven cameras, POV-Ray against zap render; make test runs cases 1-20
-# and tests/verify/regressions.
+# and tests/verify/regressions. Then as many random glowing objects
+# (tests/glow/verify.sh), each drawn for three cameras.
 N     = 200
 FIRST := $(shell date +%s)
 $(call check_names,N FIRST)
 verify: build/zap build/imgcmp | deps
 	@echo "zap: verify cases $(FIRST) to $$(($(FIRST) + $(N) - 1))"
 	sh tests/verify.sh $(FIRST) $(N)
+	sh tests/glow/verify.sh $(FIRST) $(N)
 
 # Rewrite the golden files from the current build; review them (git diff,
 # and open the images) before committing.

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "lex.h"
+#include "glow.h"
 #include "model.h"
 #include "pov.h"
 #include "spec.h"
@@ -374,7 +375,9 @@ model_write(FILE *f, const Model *m, const char *P, const char *B)
 	fprintf(f, "#include \"zap.inc\"\n\n");
 	fprintf(f, "#declare %s_Threshold = " NUM ";\n", P, m->threshold);
 	fprintf(f, "#declare %s_Shells = %.0f;\n", P, m->shells);
+	/* each crossing a trace level: the shells, or the camera's shells */
 	fprintf(f, "#declare %s_Trace_Level = %.0f;\n", P, 2 * m->shells + 10);
+	fprintf(f, "#ifdef (Zap_Glow_Camera) #declare %s_Trace_Level = %d; #end\n", P, glow_trace_level(m));
 	if (m->match_bolt) {
 		fprintf(f, "#ifndef (%s_Glow_M)\n  #ifndef (%s_G) #error \"", P, B);
 		pov_write_text(f, m->file, 1);
@@ -405,6 +408,13 @@ model_write(FILE *f, const Model *m, const char *P, const char *B)
 	}
 	fprintf(f, "#end\n");
 	fprintf(f, "#declare %s_Surface = blob { threshold %s_Threshold %s_Components() }\n", P, P, P);
+	fprintf(f, "#ifdef (Zap_Glow_Camera)\n");
+	if (glow_trace_level(m) > 10)
+		glow_write_camera(f, m, P);
+	else
+		fprintf(f, "// no primitive is positive: no glow\n#declare %s_Glow = sphere { 0, 0 }\n"
+		           "#declare %s_Surface_Glow = texture { pigment { rgbt 1 } }\n", P, P);
+	fprintf(f, "#else\n");
 	fprintf(f, "// shell I at F = k (I - 1/2) / shells adds m k / (2 shells) per crossing\n");
 	fprintf(f, "#declare %s_Glow = union {\n  #local %s_I = 1;\n  #while (%s_I <= %s_Shells)\n"
 	           "    blob { threshold %s_Threshold * (%s_I - 0.5) / %s_Shells %s_Components()\n"
@@ -414,6 +424,7 @@ model_write(FILE *f, const Model *m, const char *P, const char *B)
 	fprintf(f, "// a ray that hits the surface crosses each shell once: the surface adds the rest\n");
 	fprintf(f, "#declare %s_Surface_Glow = Zap_Shell_Texture(%s_Glow_M * %s_Intensity * %s_Threshold / 2)\n",
 	        P, P, P, P);
+	fprintf(f, "#end\n");
 	fprintf(f, "#macro %s_Struck(Zap_Texture)\n  #if (%s_Intensity > 0)\n"
 	           "    union { object { %s_Surface texture { Zap_Texture } texture { %s_Surface_Glow } } object { %s_Glow } }\n"
 	           "  #else\n    object { %s_Surface texture { Zap_Texture } }\n  #end\n#end\n",

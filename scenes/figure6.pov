@@ -12,12 +12,14 @@
 Zap_Include("figure6")  // figure6.inc, or frame Zap_Frame's figure6-NNN.inc
 // the coach glows in g scaled to the glow's visible brightness
 #declare Coach_Glow_M = Zap_Glow_Color * 20;
+#declare Eye = <818, 1057.8, 3774>;
+#declare Zap_Glow_Camera = Eye;  // the coach's glow is drawn for this camera
 #include "coach.inc"
 #include "loco.inc"
 global_settings { assumed_gamma 1.0 max_trace_level Coach_Trace_Level }
 camera {
   perspective
-  location <818, 1057.8, 3774>
+  location Eye
   look_at <829, 1060.5, 3800>
   right x * image_width / image_height
   angle 56

@@ -123,6 +123,90 @@
 #end
 #macro Zap_Shell(Colour) hollow no_shadow Zap_Shell_Texture(Colour) #end
 
+// A glow drawn for one camera: declare Zap_Glow_Camera (its location)
+// before a model's include, and Zap_Glow_Direction too for an orthographic
+// camera. Each positive primitive then has a shell about its reach (the
+// ellipsoid itself, or a sphere), whose pigment computes eq. (5)-(6) for the camera's ray through
+// the point shaded: only the primitive with the ray's largest v lights
+// its shell, half at each of its two crossings, and the surface adds
+// what its crossings have not.
+// c F at a point (Zap_Field_*), and at the point of the ray o + t d
+// (t >= 0, d a unit vector) closest to the primitive, as zap render
+// takes it (Zap_Ray_*).
+// Input:  the point (x, y, z), or the ray o (ox, oy, oz), d (a, b, c);
+//         then a sphere's centre, 1/R^2 and strength; an ellipsoid's point
+//         (or o and d) in its own unit-ball space and strength; a
+//         cylinder's start, end - start, 1/R^2 and strength
+#declare Zap_Norm2 = function(qx, qy, qz) { qx * qx + qy * qy + qz * qz }
+#declare Zap_Falloff = function(r2, s) { s * pow(max(0, 1 - r2), 2) }
+#declare Zap_Field_Sphere = function(x, y, z, cx, cy, cz, iR2, s) {
+  Zap_Falloff(Zap_Norm2(x - cx, y - cy, z - cz) * iR2, s)
+}
+#declare Zap_Field_Ellipsoid = function(qx, qy, qz, s) { Zap_Falloff(Zap_Norm2(qx, qy, qz), s) }
+#declare Zap_Ray_Sphere = function(ox, oy, oz, a, b, c, cx, cy, cz, iR2, s) {
+  Zap_Falloff((Zap_Norm2(cx - ox, cy - oy, cz - oz)
+               - pow(max(0, (cx - ox) * a + (cy - oy) * b + (cz - oz) * c), 2)) * iR2, s)
+}
+#declare Zap_Ray_Ellipsoid = function(lx, ly, lz, ex, ey, ez, s) {
+  Zap_Falloff(Zap_Norm2(lx, ly, lz) - pow(max(0, -(lx * ex + ly * ey + lz * ez)), 2) / Zap_Norm2(ex, ey, ez), s)
+}
+// the cylinder: the distance^2 from q to the segment from 0 to e; the
+// ray's t closest to the segment (B = d.e, C = d.r, E = e.e, F = e.r,
+// r = o - start, as zap render's model.c takes it)
+#declare Zap_Seg_D2u = function(qx, qy, qz, ex, ey, ez, U) {
+  Zap_Norm2(qx - U * ex, qy - U * ey, qz - U * ez)
+}
+#declare Zap_Seg_D2 = function(qx, qy, qz, ex, ey, ez) {
+  Zap_Seg_D2u(qx, qy, qz, ex, ey, ez, min(1, max(0, (qx * ex + qy * ey + qz * ez) / Zap_Norm2(ex, ey, ez))))
+}
+#declare Zap_Field_Cylinder = function(x, y, z, sx, sy, sz, ex, ey, ez, iR2, s) {
+  Zap_Falloff(Zap_Seg_D2(x - sx, y - sy, z - sz, ex, ey, ez) * iR2, s)
+}
+#declare Zap_Ray_Cyl_T1 = function(B, C, E, F, T) {
+  select(B * T + F, max(0, -C), select(B * T + F - E, T, T, max(0, B - C)))
+}
+#declare Zap_Ray_Cyl_T = function(B, C, E, F) {
+  Zap_Ray_Cyl_T1(B, C, E, F, max(0, select(E - B * B - 1e-12 * E, 0, 0, (B * F - C * E) / (E - B * B))))
+}
+#declare Zap_Ray_Cyl_V = function(rx, ry, rz, a, b, c, ex, ey, ez, iR2, s, T) {
+  Zap_Falloff(Zap_Seg_D2(rx + T * a, ry + T * b, rz + T * c, ex, ey, ez) * iR2, s)
+}
+#declare Zap_Ray_Cylinder = function(ox, oy, oz, a, b, c, sx, sy, sz, ex, ey, ez, iR2, s) {
+  Zap_Ray_Cyl_V(ox - sx, oy - sy, oz - sz, a, b, c, ex, ey, ez, iR2, s,
+    Zap_Ray_Cyl_T(a * ex + b * ey + c * ez, a * (ox - sx) + b * (oy - sy) + c * (oz - sz),
+                  Zap_Norm2(ex, ey, ez), ex * (ox - sx) + ey * (oy - sy) + ez * (oz - sz)))
+}
+// The largest v and its primitive I in one number, to take the max of:
+// v to 1e-7, then 16383 - I, so that a tie goes to the first primitive.
+#declare Zap_Key = function(v, I) { floor(v * 1e7) * 16384 + 16383 - I }
+#declare Zap_Key_V = function(K) { max(0, floor(K / 16384) / 1e7) }
+#declare Zap_Key_I = function(K) { 16383 - (K - floor(K / 16384) * 16384) }
+// primitive I's shell: v' / k times its share of a crossing, if I has
+// the largest v
+#declare Zap_Key_Shell = function(K, I, Share, k) {
+  min(0.999999, min(Zap_Key_V(K), k) / k * Share * select(abs(Zap_Key_I(K) - I) - 0.5, 1, 0))
+}
+// A shell's chord along the ray: the t of its middle and its half-length
+// (sphere C, radius^2 R2); a crossing at t is before the surface's tP and
+// there (Fv, F at the crossing, under Clip, where shells are clipped off)
+#declare Zap_Chord_T = function(ox, oy, oz, a, b, c, cx, cy, cz) { (cx - ox) * a + (cy - oy) * b + (cz - oz) * c }
+#declare Zap_Chord_H = function(ox, oy, oz, a, b, c, cx, cy, cz, R2) {
+  sqrt(max(0, R2 - Zap_Norm2(cx - ox, cy - oy, cz - oz) + pow(Zap_Chord_T(ox, oy, oz, a, b, c, cx, cy, cz), 2)))
+}
+// the same in an ellipsoid's unit-ball space: o and d there, l and e
+#declare Zap_Chord_T_Local = function(lx, ly, lz, ex, ey, ez) { -(lx * ex + ly * ey + lz * ez) / Zap_Norm2(ex, ey, ez) }
+#declare Zap_Chord_H_Local = function(lx, ly, lz, ex, ey, ez, R2) {
+  sqrt(max(0, R2 - Zap_Norm2(lx, ly, lz) + pow(lx * ex + ly * ey + lz * ez, 2) / Zap_Norm2(ex, ey, ez)) / Zap_Norm2(ex, ey, ez))
+}
+#declare Zap_Crossed = function(T, tP, Fv, Clip) { select(T, 0, select(T - tP, select(Fv - Clip, 1, 0), 0)) }
+#macro Zap_Camera_Glow_Texture(Value, Colour)
+  texture {
+    pigment { function { Value(x, y, z) }
+      color_map { [0 rgbt <0, 0, 0, Zap_Shell_Transmit>] [1 rgbt <1, 1, 1, Zap_Shell_Transmit>] } }
+    finish { emission Colour / (1 - Zap_Shell_Transmit) ambient 0 diffuse 0 specular 0 phong 0 }
+  }
+#end
+
 // Camera that frames a bolt's bounding box from the front (looking along +z),
 // with a margin.
 // Input:  Lo, Hi     the box, e.g. Zap_Min, Zap_Max

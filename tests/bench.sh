@@ -251,6 +251,39 @@ done
 row "make's default still, the whole step" "640x480, prefiltered, -A" "$(stats $t) s" "zap bolt and POV-Ray"
 goal "make's default still within 5 s" "$(med $t) s" "$(med $t) <= 5"
 
+# Glowing objects: Figure 7 (two spheres) and Figure 6's still at its
+# contact frame (the coach struck), the glow drawn for the camera
+# (Zap_Glow_Camera) against the same scene with the model's shells (the
+# line declaring it taken out), alternating; then make figure7 at 640x480.
+O=$B/glow
+mkdir -p "$O"
+build/zap model scenes/figure7.soft --prefix Figure7 -o "$O/figure7.inc"
+build/zap model scenes/coach.soft --prefix Coach -o "$O/coach.inc"
+build/zap model scenes/loco.soft --prefix Loco -o "$O/loco.inc"
+build/zap bolt scenes/figure6.zap -o "$O/figure6.inc"
+# Figure 6 at half the size: its bolt, not the glow, is most of its time
+for name in figure7 figure6; do
+	sed '/^#declare Zap_Glow_Camera = /d' scenes/$name.pov >"$O/$name-shells.pov"
+	tc="" ts="" gw=$W gh=$H what="Figure 7, two glowing spheres"
+	[ $name = figure6 ] && gw=$((W / 2)) gh=$((H / 2)) what="Figure 6's still, the coach struck"
+	for i in $(seq "$RUNS"); do
+		pov scenes/$name.pov "$O/$name.png" $gw $gh "$O"
+		tc="$tc $(trace)"
+		pov "$O/$name-shells.pov" "$O/$name-shells.png" $gw $gh "$O"
+		ts="$ts $(trace)"
+	done
+	row "$what, the glow drawn for the camera (trace)" "${gw}x$gh, +A0.0" "$(stats $tc) s" \
+		"$(ratio "$(med $ts)" "$(med $tc)")x faster than the model's shells (trace $(stats $ts) s)"
+done
+t=""
+for i in $(seq "$RUNS"); do
+	rm -f build/figure7.png
+	timed make --no-print-directory build/figure7.png
+	t="$t $secs"
+done
+row "make figure7, the whole step" "640x480, +A0.0" "$(stats $t) s" "zap model and POV-Ray"
+goal "make figure7 within 10 s" "$(med $t) s" "$(med $t) <= 10"
+
 # Scaling: the same bolt with every segment cut into 10 and 100 (zap bolt
 # --split; 100, 8 s and more a run), the same view; then the
 # default still at three sizes (-A).

@@ -733,6 +733,34 @@ else
 		"before $before, after $after, main $main3; $(tail -5 "$G/pov.log")"
 fi
 
+# The glow drawn for one camera (Zap_Glow_Camera) against zap render:
+# random models (tests/glow/verify.sh cases 1-12), each seen in
+# perspective, orthographic and from inside its glow.
+GLOW_DIR=$G/verify ZAP=$ZAP POVRAY=$POVRAY sh tests/glow/verify.sh 1 12 >"$G/verify.out" 2>&1
+grep -q '^[0-9]* passed, [0-9]* failed$' "$G/verify.out" || bad "tests/glow/verify.sh 1 12 runs to its end" "$(tail -5 "$G/verify.out")"
+grep '^ok - \|^FAIL - ' "$G/verify.out"
+pass=$((pass + $(grep -c '^ok - ' "$G/verify.out")))
+fail=$((fail + $(grep -c '^FAIL - ' "$G/verify.out")))
+# POV-Ray skips a blob's surface within 0.01 of where a ray starts: the
+# surface seen through the shells must be the surface seen alone
+for soft in scenes/figure7.soft tests/glow/ellipsoid.soft; do
+	$ZAP model "$soft" -o "$G/model.inc" && for shells in 0 1; do
+		$POVRAY +Itests/glow-surface.pov +O"$G/surface$shells.exr" +FE +W320 +H240 +Q9 -A -J -D +WT2 +L"$G" +Ltemplates \
+			Declare=Shells=$shells >"$G/pov.log" 2>&1 && oiiotool --dumpdata "$G/surface$shells.exr" >"$G/surface$shells.txt"
+	done
+	if build/imgcmp match "$G/surface0.txt" "$G/surface1.txt" 0.001 0.001 1 >"$G/cmp.out" 2>&1; then
+		ok "$soft: its surface through the camera glow's shells is its surface alone ($(cat "$G/cmp.out"))"
+	else
+		bad "$soft: its surface through the camera glow's shells is its surface alone" "$(cat "$G/cmp.out"; tail -3 "$G/pov.log")"
+	fi
+done
+# ... and the include without Zap_Glow_Camera keeps its shells
+$ZAP model tests/glow/sphere.soft -o "$G/model.inc"
+grep -q '^#ifdef (Zap_Glow_Camera)$' "$G/model.inc" && grep -q 'Zap_Shell(Model_Glow_M' "$G/model.inc" &&
+	grep -q 'Zap_Camera_Glow_Texture(Model_Shell_0,' "$G/model.inc" &&
+	ok "a model's include holds both glows: the shells, and one drawn for Zap_Glow_Camera" ||
+	bad "a model's include holds both glows: the shells, and one drawn for Zap_Glow_Camera"
+
 echo "# animation: frames through make"
 A=$T/anim
 mkdir -p "$A"
