@@ -261,11 +261,12 @@ build/zap model scenes/figure7.soft --prefix Figure7 -o "$O/figure7.inc"
 build/zap model scenes/coach.soft --prefix Coach -o "$O/coach.inc"
 build/zap model scenes/loco.soft --prefix Loco -o "$O/loco.inc"
 build/zap bolt scenes/figure6.zap -o "$O/figure6.inc"
-# Figure 6 at half the size: its bolt, not the glow, is most of its time
+# At half the bench's size, to keep it under 10 minutes.
+gw=$((W / 2)) gh=$((H / 2))
 for name in figure7 figure6; do
 	sed '/^#declare Zap_Glow_Camera = /d' scenes/$name.pov >"$O/$name-shells.pov"
-	tc="" ts="" gw=$W gh=$H what="Figure 7, two glowing spheres"
-	[ $name = figure6 ] && gw=$((W / 2)) gh=$((H / 2)) what="Figure 6's still, the coach struck"
+	tc="" ts="" what="Figure 7, two glowing spheres"
+	[ $name = figure6 ] && what="Figure 6's still, the coach struck"
 	for i in $(seq "$RUNS"); do
 		pov scenes/$name.pov "$O/$name.png" $gw $gh "$O"
 		tc="$tc $(trace)"
