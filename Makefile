@@ -174,17 +174,28 @@ build/figure5.png: $(FIGURE5:%=build/figure5/%.png)
 
 figure5: build/figure5.png
 
+# The stills of the strike and of Figure 6 have their bolts prefiltered for
+# their scenes' cameras, one include per size, and are rendered with
+# adaptive anti-aliasing for their objects' edges (README, "Fast renders").
+# The strike's camera is Base + <14, 5, -42> looking at Base + <-6, 0.6
+# Height, 0>, Base under strike.zap's target: change both together.
+STRIKE_CAMERA  = --location 852,1060,3758 --look-at 832,1062.2,3800 --angle 50
+FIGURE6_CAMERA = --location 818,1057.8,3774 --look-at 829,1060.5,3800 --angle 56
+OBJECTFLAGS    = +Q9 +A0.1 +AM2 +R1 -J -D +WT2
+size_options   = --width $(word 1,$(subst x, ,$(1))) --height $(word 2,$(subst x, ,$(1)))
+build/strike/%/strike.inc: scenes/strike.zap build/zap
+	@mkdir -p $(dir $@)
+	build/zap bolt scenes/strike.zap $(STRIKE_CAMERA) $(call size_options,$*) -o $@
+
 # Figure 8: lightning over water, lit by its own line lights; and a bolt
 # aimed at a pole by its target, lighting a shed that casts a shadow.
-build/strike.inc: scenes/strike.zap build/zap
-	build/zap bolt scenes/strike.zap -o $@
-
 build/figure8.png: scenes/figure8.pov build/light.inc $(TEMPLATES)
 	$(call render,scenes/figure8.pov,$@,$(WIDTH),$(HEIGHT),build)
 	@echo "zap: wrote $@"
 
-build/strike.png: scenes/strike.pov build/strike.inc $(TEMPLATES)
-	$(call render,scenes/strike.pov,$@,$(WIDTH),$(HEIGHT),build)
+build/strike.png: POVFLAGS = $(OBJECTFLAGS)
+build/strike.png: scenes/strike.pov build/strike/$(WIDTH)x$(HEIGHT)/strike.inc $(TEMPLATES)
+	$(call render,scenes/strike.pov,$@,$(WIDTH),$(HEIGHT),build/strike/$(WIDTH)x$(HEIGHT))
 	@echo "zap: wrote $@"
 
 figure8: build/figure8.png
@@ -201,11 +212,14 @@ build/figure7.png: scenes/figure7.pov build/figure7.inc $(TEMPLATES)
 	$(call render,scenes/figure7.pov,$@,$(WIDTH),$(HEIGHT),build)
 	@echo "zap: wrote $@"
 
-build/figure6.inc: scenes/figure6.zap build/zap
-	build/zap bolt scenes/figure6.zap -o $@
+build/figure6/%/figure6.inc: scenes/figure6.zap build/zap
+	@mkdir -p $(dir $@)
+	build/zap bolt scenes/figure6.zap $(FIGURE6_CAMERA) $(call size_options,$*) -o $@
 
-build/figure6.png: scenes/figure6.pov build/figure6.inc build/coach.inc build/loco.inc $(TEMPLATES)
-	$(call render,scenes/figure6.pov,$@,$(WIDTH),$(HEIGHT),build)
+build/figure6.png: POVFLAGS = $(OBJECTFLAGS)
+build/figure6.png: scenes/figure6.pov build/figure6/$(WIDTH)x$(HEIGHT)/figure6.inc build/coach.inc build/loco.inc \
+		$(TEMPLATES)
+	$(call render,scenes/figure6.pov,$@,$(WIDTH),$(HEIGHT),build/figure6/$(WIDTH)x$(HEIGHT),+Lbuild)
 	@echo "zap: wrote $@"
 
 build/negative.png: scenes/negative.pov build/negative.inc $(TEMPLATES)

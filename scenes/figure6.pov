@@ -17,13 +17,19 @@ Zap_Include("figure6")  // figure6.inc, or frame Zap_Frame's figure6-NNN.inc
 #include "coach.inc"
 #include "loco.inc"
 global_settings { assumed_gamma 1.0 max_trace_level Coach_Trace_Level }
-camera {
-  perspective
-  location Eye
-  look_at <829, 1060.5, 3800>
-  right x * image_width / image_height
-  angle 56
-}
+// make figure6 prefilters the still's bolt for this camera (the Makefile's
+// FIGURE6_CAMERA); an animation's frames are not prefiltered
+#if (Zap_Prefiltered)
+  camera { Zap_Camera }
+#else
+  camera {
+    perspective
+    location Eye
+    look_at <829, 1060.5, 3800>
+    right x * image_width / image_height
+    angle 56
+  }
+#end
 background { rgb <0.003, 0.004, 0.008> }
 object { Zap_Bolt }
 Zap_Lights()

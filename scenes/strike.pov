@@ -11,13 +11,19 @@ Zap_Include("strike")  // strike.inc, or frame Zap_Frame's strike-NNN.inc
 #declare Zap_Light_Color = Zap_Light_Color * Flash;
 #declare Base = <Zap_Target.x, Zap_Ground, Zap_Target.z>;
 #declare Height = Zap_Target.y - Zap_Ground;
-camera {
-  perspective
-  location Base + <14, 5, -42>
-  look_at Base + <-6, Height * 0.6, 0>
-  right x * image_width / image_height
-  angle 50
-}
+// make strike prefilters the bolt for this camera (the Makefile's
+// STRIKE_CAMERA); an animation's frames are not prefiltered
+#if (Zap_Prefiltered)
+  camera { Zap_Camera }
+#else
+  camera {
+    perspective
+    location Base + <14, 5, -42>
+    look_at Base + <-6, Height * 0.6, 0>
+    right x * image_width / image_height
+    angle 50
+  }
+#end
 background { rgb <0.003, 0.004, 0.008> }
 object { Zap_Bolt }
 Zap_Lights()

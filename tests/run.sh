@@ -598,6 +598,22 @@ grep -q '^#declare Zap_Prefiltered = false;$' "$P/aa/light.inc" && grep -q '^#de
 	grep -q '^#declare Zap_Prefilter_Width = 320;$' "$P/px/light.inc" && grep -q '^camera { perspective$' "$P/px/light.inc" &&
 	ok "the include says whether it is prefiltered, and for which camera" ||
 	bad "the include says whether it is prefiltered, and for which camera"
+# make strike prefilters its bolt for the Makefile's STRIKE_CAMERA: it must
+# be the camera scenes/strike.pov makes from strike.zap's target and ground
+cam=$(make -s -pn 2>/dev/null | sed -n 's/^STRIKE_CAMERA = //p' | head -1)
+$ZAP bolt scenes/strike.zap -o "$P/strike.inc"
+want=$(awk '/^#declare Zap_Target = / { gsub(/[<>;,]/, " "); x = $4; y = $5; z = $6 }
+	/^#declare Zap_Ground = / { sub(/;/, ""); g = $4 }
+	END { printf "--location %g,%g,%g --look-at %g,%g,%g --angle 50", x + 14, g + 5, z - 42, x - 6, g + 0.6 * (y - g), z }' \
+	"$P/strike.inc")
+[ "$cam" = "$want" ] && ok "make strike's camera is scenes/strike.pov's ($cam)" ||
+	bad "make strike's camera is scenes/strike.pov's" "Makefile: $cam; strike.pov: $want"
+cam=$(make -s -pn 2>/dev/null | sed -n 's/^FIGURE6_CAMERA = //p' | head -1)
+want="--location $(sed -n 's/^#declare Eye = <\(.*\)>;$/\1/p' scenes/figure6.pov | tr -d ' ')"
+want="$want --look-at $(sed -n 's/^ *look_at <\(.*\)>$/\1/p' scenes/figure6.pov | tr -d ' ')"
+want="$want --angle $(sed -n 's/^ *angle \([0-9.]*\)$/\1/p' scenes/figure6.pov)"
+[ "$cam" = "$want" ] && ok "make figure6's camera is scenes/figure6.pov's ($cam)" ||
+	bad "make figure6's camera is scenes/figure6.pov's" "Makefile: $cam; figure6.pov: $want"
 $POVRAY +Iscenes/default.pov +O"$P/other.png" +W80 +H60 +Q9 -A -J -D +WT2 +L"$P/px" +Ltemplates >"$P/other.log" 2>&1
 tr '\n' ' ' <"$P/other.log" | sed 's/  */ /g' | grep -q 'Parse Warning: zap: this bolt is prefiltered for 320x240 pixels' &&
 	ok "rendered at another size, the include warns" || bad "rendered at another size, the include warns" "$(tail -3 "$P/other.log")"
