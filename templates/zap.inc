@@ -126,10 +126,10 @@
 // A glow drawn for one camera: declare Zap_Glow_Camera (its location)
 // before a model's include, and Zap_Glow_Direction too for an orthographic
 // camera. Each positive primitive then has a shell about its reach (the
-// ellipsoid itself, or a sphere), whose pigment computes eq. (5)-(6) for the camera's ray through
-// the point shaded: only the primitive with the ray's largest v lights
-// its shell, half at each of its two crossings, and the surface adds
-// what its crossings have not.
+// ellipsoid itself, or a sphere), whose pigment computes eq. (5)-(6) for
+// the camera's ray through the point shaded: only the primitive with the
+// ray's largest v lights its shell, half at each of its two crossings, and
+// the surface adds what its crossings have not (gen/glow.c writes them).
 // c F at a point (Zap_Field_*), and at the point of the ray o + t d
 // (t >= 0, d a unit vector) closest to the primitive, as zap render
 // takes it (Zap_Ray_*).
@@ -199,6 +199,9 @@
   sqrt(max(0, R2 - Zap_Norm2(lx, ly, lz) + pow(lx * ex + ly * ey + lz * ez, 2) / Zap_Norm2(ex, ey, ez)) / Zap_Norm2(ex, ey, ez))
 }
 #declare Zap_Crossed = function(T, tP, Fv, Clip) { select(T, 0, select(T - tP, select(Fv - Clip, 1, 0), 0)) }
+// A shell's (or the surface's) texture, as Zap_Shell_Texture's.
+// Input:  Value   a function of (x, y, z) in [0, 1): the share of Colour
+//         Colour  the light at Value 1, e.g. m k
 #macro Zap_Camera_Glow_Texture(Value, Colour)
   texture {
     pigment { function { Value(x, y, z) }
