@@ -157,6 +157,11 @@ glow_write_camera(FILE *f, const Model *m, const char *P)
 	double clip = fmax(m->threshold - 0.015 * slope_bound(m), m->threshold / 2);
 	int i, j, first = 1;
 
+	if (!positive(m)) {
+		fprintf(f, "// no primitive is positive: no glow\n#declare %s_Glow = sphere { 0, 0 }\n"
+		           "#declare %s_Surface_Glow = texture { pigment { rgbt 1 } }\n", P, P);
+		return;
+	}
 	fprintf(f, "#local %s_E = Zap_Glow_Camera + <0, 0, 0>;\n"
 	           "#local %s_Ex = %s_E.x; #local %s_Ey = %s_E.y; #local %s_Ez = %s_E.z;\n",
 	        P, P, P, P, P, P, P);

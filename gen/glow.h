@@ -16,8 +16,8 @@
  * most 256; 10 when no primitive is positive (there is no glow). */
 int glow_trace_level(const Model *m);
 
-/* The SDL of P_Glow and P_Surface_Glow (and the functions they use),
- * for models with a positive primitive. */
+/* The SDL of P_Glow and P_Surface_Glow (and the functions they use);
+ * a model without a positive primitive has no glow. */
 void glow_write_camera(FILE *f, const Model *m, const char *P);
 
 #endif

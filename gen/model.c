@@ -409,11 +409,7 @@ model_write(FILE *f, const Model *m, const char *P, const char *B)
 	fprintf(f, "#end\n");
 	fprintf(f, "#declare %s_Surface = blob { threshold %s_Threshold %s_Components() }\n", P, P, P);
 	fprintf(f, "#ifdef (Zap_Glow_Camera)\n");
-	if (glow_trace_level(m) > 10)
-		glow_write_camera(f, m, P);
-	else
-		fprintf(f, "// no primitive is positive: no glow\n#declare %s_Glow = sphere { 0, 0 }\n"
-		           "#declare %s_Surface_Glow = texture { pigment { rgbt 1 } }\n", P, P);
+	glow_write_camera(f, m, P);
 	fprintf(f, "#else\n");
 	fprintf(f, "// shell I at F = k (I - 1/2) / shells adds m k / (2 shells) per crossing\n");
 	fprintf(f, "#declare %s_Glow = union {\n  #local %s_I = 1;\n  #while (%s_I <= %s_Shells)\n"
