@@ -36,6 +36,10 @@ unsafe = $(if $(2),$(call unsafe,$(subst $(firstword $(2)),,$(1)),$(wordlist 2,$
 given = $(if $(filter file default,$(origin $(1))),$($(1)),$(value $(1)))
 check_names = $(foreach v,$(1),$(if $(or $(call unsafe,$(call given,$(v)),$(SAFE_CHARS)),$(filter-out 1,$(words $(call given,$(v))))),\
 	$(error zap: expected $(v) as one word of letters, digits and . _ - / +, found '$(call given,$(v))')))
+# check_words VARS: the same for a value of several such words and commas
+# (camera options); make splits words at newlines too, so none survives.
+check_words = $(foreach v,$(1),$(foreach w,$(call given,$(v)),$(if $(call unsafe,$(w),$(SAFE_CHARS) $(comma)),\
+	$(error zap: expected $(v) as words of letters, digits, commas and . _ - / +, found '$(call given,$(v))'))))
 $(call check_names,WIDTH HEIGHT FORMAT)
 
 comma := ,
@@ -50,7 +54,7 @@ SEEDS = 1 2 3 4 5 6 7 8
 .DELETE_ON_ERROR:
 .SECONDARY:
 .PHONY: all deps deps-test deps-fuzz fuzz fuzz-spec fuzz-model test verify goldens figure2 figure5 figure6 figure7 figure8 strike negative pictures install bench clean preview \
-	anim anim-includes
+	anim anim-includes FORCE
 
 all: build/default.$(FORMAT)
 	@echo "zap: rendered build/default.$(FORMAT)"
@@ -174,9 +178,10 @@ build/figure5.png: $(FIGURE5:%=build/figure5/%.png)
 
 figure5: build/figure5.png
 
-# The stills of the strike and of Figure 6 have their bolts prefiltered for
-# their scenes' cameras, one include per size, and are rendered with
-# adaptive anti-aliasing for their objects' edges (README, "Fast renders").
+# The stills of the strike and of Figures 6 and 8, and their animations'
+# frames, have their bolts prefiltered for their scenes' cameras, one
+# include per size, and are rendered with adaptive anti-aliasing for their
+# objects' edges (README, "Fast renders").
 # The strike's camera is Base + <14, 5, -42> looking at Base + <-6, 0.6
 # Height, 0>, Base under strike.zap's target: change both together.
 STRIKE_CAMERA  = --location 852,1060,3758 --look-at 832,1062.2,3800 --angle 50
@@ -187,10 +192,18 @@ build/strike/%/strike.inc: scenes/strike.zap build/zap
 	@mkdir -p $(dir $@)
 	build/zap bolt scenes/strike.zap $(STRIKE_CAMERA) $(call size_options,$*) -o $@
 
-# Figure 8: lightning over water, lit by its own line lights; and a bolt
-# aimed at a pole by its target, lighting a shed that casts a shadow.
-build/figure8.png: scenes/figure8.pov build/light.inc $(TEMPLATES)
-	$(call render,scenes/figure8.pov,$@,$(WIDTH),$(HEIGHT),build)
+# Figure 8: lightning over water, lit by its own line lights; its camera is
+# light.zap's target + <-40, 8, -200> looking at it + <-5, 22, 0>, as
+# scenes/figure8.pov makes it. The strike: a bolt aimed at a pole by its
+# target, lighting a shed that casts a shadow.
+FIGURE8_CAMERA = --location 790,1063,3600 --look-at 825,1077,3800 --angle 52
+build/figure8/%/light.inc: scenes/light.zap build/zap
+	@mkdir -p $(dir $@)
+	build/zap bolt scenes/light.zap $(FIGURE8_CAMERA) $(call size_options,$*) -o $@
+
+build/figure8.png: POVFLAGS = $(OBJECTFLAGS)
+build/figure8.png: scenes/figure8.pov build/figure8/$(WIDTH)x$(HEIGHT)/light.inc $(TEMPLATES)
+	$(call render,scenes/figure8.pov,$@,$(WIDTH),$(HEIGHT),build/figure8/$(WIDTH)x$(HEIGHT))
 	@echo "zap: wrote $@"
 
 build/strike.png: POVFLAGS = $(OBJECTFLAGS)
@@ -244,7 +257,17 @@ ANIM_INC    = $(basename $(notdir $(ANIM_SPEC)))
 ANIM_DIR    = build/anim/$(SCENE)
 ANIM_WIDTH  = 320
 ANIM_HEIGHT = 240
+# The frames' bolts are prefiltered for ANIM_CAMERA (zap bolt's camera
+# options: CAMERA_name when ANIM_POV is the shipped scenes/name.pov, or a
+# user's for their scene) and rendered with OBJECTFLAGS; empty, they are
+# drawn for any view.
+CAMERA_figure6 = $(FIGURE6_CAMERA)
+CAMERA_figure8 = $(FIGURE8_CAMERA)
+CAMERA_strike  = $(STRIKE_CAMERA)
+ANIM_CAMERA = $(if $(filter scenes/$(SCENE).pov,$(ANIM_POV)),$(CAMERA_$(SCENE)))
 $(call check_names,SCENE ANIM_POV ANIM_SPEC ANIM_DIR ANIM_WIDTH ANIM_HEIGHT)
+$(call check_words,ANIM_CAMERA)
+ANIM_VIEW = $(if $(strip $(ANIM_CAMERA)),$(strip $(ANIM_CAMERA)) --width $(ANIM_WIDTH) --height $(ANIM_HEIGHT))
 
 
 # The frame list, the frame rate and the contact sheet's frames (four of
@@ -265,10 +288,17 @@ $(ANIM_DIR)/frames.mk: $(ANIM_SPEC) build/zap
 		      for (k = 1; k <= 8; k++) if (s[k] >= 1 && s[k] <= n && s[k] > last) { printf " %s", f[s[k]]; last = s[k] } \
 		      print "" }' >$@.tmp && mv $@.tmp $@
 
-$(ANIM_DIR)/$(ANIM_INC)-%.inc: $(ANIM_SPEC) build/zap
-	build/zap bolt $(ANIM_SPEC) --frame $* -o $@
+# The camera and size the frames were made for, rewritten only when they
+# change, so that a new view or size renders every frame again.
+$(ANIM_DIR)/view: FORCE
+	@mkdir -p $(ANIM_DIR)
+	@echo '$(ANIM_VIEW) $(ANIM_WIDTH)x$(ANIM_HEIGHT)' | cmp -s - $@ || echo '$(ANIM_VIEW) $(ANIM_WIDTH)x$(ANIM_HEIGHT)' >$@
 
-$(ANIM_DIR)/frame-%.png: $(ANIM_POV) $(ANIM_DIR)/$(ANIM_INC)-%.inc $(NEEDS_$(SCENE)) $(TEMPLATES)
+$(ANIM_DIR)/$(ANIM_INC)-%.inc: $(ANIM_SPEC) $(ANIM_DIR)/view build/zap
+	build/zap bolt $(ANIM_SPEC) --frame $* $(ANIM_VIEW) -o $@
+
+$(ANIM_DIR)/frame-%.png: POVFLAGS := $(if $(ANIM_VIEW),$(OBJECTFLAGS),$(POVFLAGS))
+$(ANIM_DIR)/frame-%.png: $(ANIM_POV) $(ANIM_DIR)/$(ANIM_INC)-%.inc $(ANIM_DIR)/view $(NEEDS_$(SCENE)) $(TEMPLATES)
 	$(call render,$(ANIM_POV),$@,$(ANIM_WIDTH),$(ANIM_HEIGHT),$(ANIM_DIR),Declare=Zap_Frame=$* +Lbuild,$*)
 
 ANIM_PNGS = $(ANIM_FRAMES:%=$(ANIM_DIR)/frame-%.png)

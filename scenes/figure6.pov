@@ -18,7 +18,7 @@ Zap_Include("figure6")  // figure6.inc, or frame Zap_Frame's figure6-NNN.inc
 #include "loco.inc"
 global_settings { assumed_gamma 1.0 max_trace_level Coach_Trace_Level }
 // make figure6 prefilters the still's bolt for this camera (the Makefile's
-// FIGURE6_CAMERA); an animation's frames are not prefiltered
+// FIGURE6_CAMERA), as its animation's frames are
 #if (Zap_Prefiltered)
   camera { Zap_Camera }
 #else

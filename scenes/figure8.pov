@@ -11,17 +11,19 @@ global_settings { assumed_gamma 1.0 max_trace_level 6 }
 #include "zap.inc"
 Zap_Include("light")  // light.inc, or frame Zap_Frame's light-NNN.inc
 #declare Zap_Light_Color = Zap_Light_Color * Flash;
-#declare Strike = Zap_End[Zap_Count - 1];
-#for (I, 0, Zap_Count - 1)
-  #if (Zap_Level[I] = 0) #declare Strike = Zap_End[I]; #end
+// make figure8 and its animation prefilter the bolt for this camera (the
+// Makefile's FIGURE8_CAMERA)
+#if (Zap_Prefiltered)
+  camera { Zap_Camera }
+#else
+  camera {
+    perspective
+    location <Zap_Target.x - 40, Zap_Ground + 8, Zap_Target.z - 200>
+    look_at <Zap_Target.x - 5, Zap_Ground + 22, Zap_Target.z>
+    right x * image_width / image_height
+    angle 52
+  }
 #end
-camera {
-  perspective
-  location <Strike.x - 40, Zap_Ground + 8, Strike.z - 200>
-  look_at <Strike.x - 5, Zap_Ground + 22, Strike.z>
-  right x * image_width / image_height
-  angle 52
-}
 background { rgb <0.003, 0.004, 0.008> }
 object { Zap_Bolt }
 Zap_Lights()

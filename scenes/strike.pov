@@ -12,7 +12,7 @@ Zap_Include("strike")  // strike.inc, or frame Zap_Frame's strike-NNN.inc
 #declare Base = <Zap_Target.x, Zap_Ground, Zap_Target.z>;
 #declare Height = Zap_Target.y - Zap_Ground;
 // make strike prefilters the bolt for this camera (the Makefile's
-// STRIKE_CAMERA); an animation's frames are not prefiltered
+// STRIKE_CAMERA), as its animation's frames are
 #if (Zap_Prefiltered)
   camera { Zap_Camera }
 #else

@@ -288,10 +288,11 @@ done <"$J/names"
 # with its message before any recipe runs
 for assign in "SCENE=x;touch $J/pwned" "ANIM_DIR=\$\$(touch $J/pwned)" "ANIM_SPEC=a.zap touch $J/pwned" \
 	"WIDTH=64
-touch $J/pwned" "FORMAT=png\`touch $J/pwned\`" "SCENE=\$(shell touch $J/pwned)"; do
+touch $J/pwned" "FORMAT=png\`touch $J/pwned\`" "SCENE=\$(shell touch $J/pwned)" \
+	"ANIM_CAMERA=--angle 40;touch $J/pwned" "ANIM_CAMERA=--angle \$(shell touch $J/pwned)" "ANIM_CAMERA=--angle 40'x'"; do
 	make -n anim "$assign" >"$J/make.out" 2>&1
 	status=$?
-	[ $status -eq 2 ] && grep -q "^Makefile:[0-9]*: \*\*\* zap: expected [A-Z_]* as one word of letters" "$J/make.out" &&
+	[ $status -eq 2 ] && grep -q "^Makefile:[0-9]*: \*\*\* zap: expected [A-Z_]* as \(one word\|words\) of letters" "$J/make.out" &&
 		[ ! -e "$J/pwned" ] && ok "make anim $(printf '%s' "$assign" | head -1 | cut -c1-40) is refused" ||
 		bad "make anim $(printf '%s' "$assign" | head -1 | cut -c1-40) is refused" "exit $status: $(cat "$J/make.out")"
 done
@@ -614,6 +615,13 @@ want="$want --look-at $(sed -n 's/^ *look_at <\(.*\)>$/\1/p' scenes/figure6.pov 
 want="$want --angle $(sed -n 's/^ *angle \([0-9.]*\)$/\1/p' scenes/figure6.pov)"
 [ "$cam" = "$want" ] && ok "make figure6's camera is scenes/figure6.pov's ($cam)" ||
 	bad "make figure6's camera is scenes/figure6.pov's" "Makefile: $cam; figure6.pov: $want"
+cam=$(make -s -pn 2>/dev/null | sed -n 's/^FIGURE8_CAMERA = //p' | head -1)
+want=$(awk '/^#declare Zap_Target = / { gsub(/[<>;,]/, " "); x = $4; z = $6 }
+	/^#declare Zap_Ground = / { sub(/;/, ""); g = $4 }
+	END { printf "--location %g,%g,%g --look-at %g,%g,%g --angle 52", x - 40, g + 8, z - 200, x - 5, g + 22, z }' \
+	"$P/aa/light.inc")
+[ "$cam" = "$want" ] && ok "make figure8's camera is scenes/figure8.pov's ($cam)" ||
+	bad "make figure8's camera is scenes/figure8.pov's" "Makefile: $cam; figure8.pov: $want"
 $POVRAY +Iscenes/default.pov +O"$P/other.png" +W80 +H60 +Q9 -A -J -D +WT2 +L"$P/px" +Ltemplates >"$P/other.log" 2>&1
 tr '\n' ' ' <"$P/other.log" | sed 's/  */ /g' | grep -q 'Parse Warning: zap: this bolt is prefiltered for 320x240 pixels' &&
 	ok "rendered at another size, the include warns" || bad "rendered at another size, the include warns" "$(tail -3 "$P/other.log")"
@@ -873,6 +881,33 @@ for how in interrupt kill-povray kill-make; do
 			"left $left; $(tail -5 "$A/$how-2.log")"
 	fi
 done
+# Frames prefiltered for the scene's camera (ANIM_CAMERA): includes made
+# for it at the frames' size, rendered with OBJECTFLAGS, about the light of
+# the frames drawn for any view; a new size makes every frame again.
+cam="--location 0,1.5,-8 --look-at 0,1.2,0 --angle 40"
+anim "$A/pf" ANIM_CAMERA="$cam" >"$A/pf1.log" 2>&1
+flags=$(make -s -pn 2>/dev/null | sed -n 's/^OBJECTFLAGS *= //p' | head -1)
+light() { oiiotool "$1" --printstats | awk '/Stats Avg/ { print $3 + $4 + $5 }'; }
+far=$(for i in 1 2 3 4 5 6; do echo "$(light "$A/out/frame-00$i.png") $(light "$A/pf/frame-00$i.png")"; done |
+	awk '{ r = $2 / $1; if (r < 0.97 || r > 1.03) printf "frame %d: %.3f; ", NR, r }')
+if [ "$(renders "$A/pf1.log")" -eq 6 ] && [ "$(grep -c -- "--frame 00[1-6] $cam --width 80 --height 60 -o" "$A/pf1.log")" -eq 6 ] &&
+	[ "$(grep -c -- "+W80 +H60 $flags " "$A/pf1.log")" -eq 6 ] && grep -q '^#declare Zap_Prefilter_Width = 80;$' "$A/pf/tiny-004.inc" &&
+	! grep -q 'prefiltered for' "$A"/pf/frame-*.png.log && [ -z "$far" ]; then
+	ok "make anim ANIM_CAMERA=... prefilters each frame for the camera, its mean pixel within 3%"
+else
+	bad "make anim ANIM_CAMERA=... prefilters each frame for the camera, its mean pixel within 3%" "$far $(tail -5 "$A/pf1.log")"
+fi
+anim "$A/pf" ANIM_CAMERA="$cam" >"$A/pf2.log" 2>&1
+anim "$A/pf" ANIM_CAMERA="$cam" ANIM_WIDTH=96 ANIM_HEIGHT=72 >"$A/pf3.log" 2>&1
+w96=$(grep -c '^#declare Zap_Prefilter_Width = 96;$' "$A/pf/tiny-004.inc")
+anim "$A/pf" >"$A/pf4.log" 2>&1
+if [ "$(renders "$A/pf2.log")" -eq 0 ] && [ "$(renders "$A/pf3.log")" -eq 6 ] && [ "$w96" -eq 1 ] &&
+	[ "$(renders "$A/pf4.log")" -eq 6 ] && grep -q '^#declare Zap_Prefiltered = false;$' "$A/pf/tiny-004.inc" &&
+	[ "$(oiiotool --info "$A/pf/frame-006.png" | grep -c ' 80 x  *60')" -eq 1 ]; then
+	ok "an animation is made again for a new size or camera, and only then"
+else
+	bad "an animation is made again for a new size or camera, and only then" "$(tail -3 "$A/pf2.log") / $(tail -3 "$A/pf3.log") / $(tail -3 "$A/pf4.log")"
+fi
 # make -j4: every file is written by one job, once.
 anim "$A/j4" -j4 >"$A/j4.log" 2>&1
 dups=$(grep -o ' +O[^ ]*\| -o [^ ]*' "$A/j4.log" | sort | uniq -d)

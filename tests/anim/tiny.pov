@@ -5,7 +5,12 @@
 global_settings { assumed_gamma 1.0 }
 #include "zap.inc"
 Zap_Include("tiny")
-camera { location <0, 1.5, -8> look_at <0, 1.2, 0> angle 40 }
+// the test's prefiltered frames are made for this camera (ANIM_CAMERA)
+#if (Zap_Prefiltered)
+  camera { Zap_Camera }
+#else
+  camera { location <0, 1.5, -8> look_at <0, 1.2, 0> angle 40 }
+#end
 background { rgb 0 }
 object { Zap_Bolt }
 Zap_Lights()
