@@ -1,4 +1,5 @@
 /* Animation curves and frames; see anim.h and the README's "Animation". */
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -55,8 +56,9 @@ int
 anim_reached(const Bolt *b, const Spec *s, int i, int f)
 {
 	double last = b->seg[b->chan[0].count - 1].age, age = b->seg[i].age;
+	double now = fmin((double)f, s->leader_frames);
 
-	return age == 0 || (age + 1) * s->leader_frames <= (double)f * (last + 1);
+	return age == 0 || (age + 1) * s->leader_frames <= now * (last + 1);
 }
 
 int
@@ -105,13 +107,16 @@ anim_frame(const Bolt *full, const Spec *s, int f, Bolt *out)
 	return 0;
 }
 
-/* The frame from which segment i shows: reached frames are the f >= it. */
+/* The frame from which segment i shows (reached frames are the f >= it),
+ * or INT_MAX for a segment the contact leaves out. */
 static int
 first_frame(const Bolt *b, const Spec *s, int i)
 {
 	double last = b->seg[b->chan[0].count - 1].age;
 	int f = (int)ceil((b->seg[i].age + 1) * s->leader_frames / (last + 1));
 
+	if (!anim_reached(b, s, i, (int)ceil(s->leader_frames)))
+		return INT_MAX;
 	f = f < 1 ? 1 : f;
 	while (f > 1 && anim_reached(b, s, i, f - 1))
 		f--;

@@ -24,7 +24,9 @@ double anim_main(const Spec *s, int f);
 double anim_branch(const Spec *s, int f);
 
 /* Whether segment i of b has been reached by frame f: its age, in frames,
- * is leader_frames (age + 1) / (A + 1), A the main channel's last age. */
+ * is leader_frames (age + 1) / (A + 1), A the main channel's last age.
+ * The return stroke stops the leader: from the contact on, a frame holds
+ * what the contact's did, and a branch not reached by then never shows. */
 int anim_reached(const Bolt *b, const Spec *s, int i, int f);
 
 /* The bolt as frame f shows it: the reached segments of full, each with

@@ -146,12 +146,16 @@ expect "frame 0 is a usage error" 2 $ZAP bolt scenes/light.zap --frame 0
 expect "timeline runs" 0 $ZAP timeline scenes/light.zap
 [ "$(grep -vc '^#' "$T/out")" -eq 30 ] && grep -q '^# contact_frame 8 stroke_period 4 strokes 4 fps 30$' "$T/out" &&
 	ok "timeline prints 30 frames and the contact" || bad "timeline prints 30 frames and the contact" "$(head -3 "$T/out")"
-# frame 30 is 22 frames after the contact: the sinusoid's envelope 0.5^(22/4)
+# frame 30 is 22 frames after the contact: the sinusoid's envelope 0.5^(22/4);
+# it holds the contact's segments, as the timeline counts them
 $ZAP bolt scenes/light.zap --frame 30 -o "$T/f30.inc"
-[ "$(sed -n 's/^#declare Zap_Count = \(.*\);/\1/p' "$T/f30.inc")" = "$(sed -n 's/^#declare Zap_Count = \(.*\);/\1/p' "$T/keep.orig")" ] &&
+$ZAP bolt scenes/light.zap --frame 8 -o "$T/f8.inc"
+count() { sed -n 's/^#declare Zap_Count = \(.*\);/\1/p' "$1"; }
+[ "$(count "$T/f30.inc")" = "$(count "$T/f8.inc")" ] && [ "$(count "$T/f30.inc")" -lt "$(count "$T/keep.orig")" ] &&
+	[ "$(awk '$1 == 8 || $1 == 30 { print $4 }' "$T/out" | sort -u)" = "$(count "$T/f8.inc")" ] &&
 	grep -q '^#declare Zap_Frame = 30;$' "$T/f30.inc" && grep -q '^#declare Zap_Main_Intensity = 0.02209708691;$' "$T/f30.inc" &&
-	ok "frame 30 holds every segment at the timeline's intensity" ||
-	bad "frame 30 holds every segment at the timeline's intensity" "$(grep 'Zap_Frame\|Intensity\|Zap_Count' "$T/f30.inc")"
+	ok "frame 30 holds the contact's segments ($(count "$T/f8.inc") of $(count "$T/keep.orig")) at the timeline's intensity" ||
+	bad "frame 30 holds the contact's segments at the timeline's intensity" "$(grep 'Zap_Frame\|Intensity\|Zap_Count' "$T/f30.inc" "$T/f8.inc")"
 expect "stats runs" 0 $ZAP stats scenes/light.zap
 grep -q '^level 1 ' "$T/out" && grep -q '^deviation_deg ' "$T/out" && grep -q '^branch_height ' "$T/out" &&
 	ok "stats prints levels, deviation and branch heights" || bad "stats prints levels, deviation and branch heights"

@@ -814,13 +814,14 @@ test_curves(void)
 }
 
 /* Frames: the leader reaches ground zero at leader_frames and not before;
- * a frame's bolt is its reached segments, joined, with their intensity. */
+ * a frame's bolt is its reached segments, joined, with their intensity;
+ * from the contact on, nothing more appears. */
 static void
 test_frames(void)
 {
 	Spec s;
 	Bolt b, fb;
-	int f, bad = 0, grew = 1, prev = 0, i;
+	int f, bad = 0, grew = 1, prev = 0, i, contact = 0, after = 0;
 
 	must_parse(&s, "LIGHTNING(leader_frames = 10)");
 	must_grow(&b, &s);
@@ -834,6 +835,9 @@ test_frames(void)
 		bad += hit != (f >= 10);
 		grew &= fb.nseg >= prev;
 		prev = fb.nseg;
+		if (f == 10)
+			contact = fb.nseg;
+		after += f > 10 && fb.nseg != contact;
 		for (i = 0; i < fb.nseg; i++) {
 			const Segment *g = &fb.seg[i];
 			double want = g->level == 0 ? anim_main(&s, f) : anim_branch(&s, f);
@@ -844,9 +848,11 @@ test_frames(void)
 		}
 		bolt_free(&fb);
 	}
-	check(!bad && grew && prev == b.nseg, "the leader reaches ground zero at leader_frames = 10 exactly; "
-	      "each frame's segments joined, growing, with their curve's intensity",
-	      "%d wrong, grew %d, last frame %d of %d", bad, grew, prev, b.nseg);
+	check(!bad && grew && !after && contact > 0 && contact < b.nseg, "the leader reaches ground zero at "
+	      "leader_frames = 10 exactly; each frame's segments joined, growing, with their curve's intensity; "
+	      "every later frame holds the contact's segments, fewer than the still's",
+	      "%d wrong, grew %d, %d later frames differ from the contact's %d segments (still %d)", bad, grew, after,
+	      contact, b.nseg);
 	bolt_free(&b);
 }
 
