@@ -327,14 +327,15 @@ mkdir -p "$L/each" "$L/k"
 build/zap bolt "$L/each.zap" -o "$L/each/light.inc"
 build/zap bolt scenes/light.zap -o "$L/k/light.inc"
 te="" tk="" we="" wk=""
+LW=$((W / 4)) LH=$((H / 4))
 for i in $(seq "$RUNS"); do
 	for d in each k; do
-		pov scenes/figure8.pov "$L/$d/figure8.png" $((W / 2)) $((H / 2)) "$L/$d"
+		pov scenes/figure8.pov "$L/$d/figure8.png" $LW $LH "$L/$d"
 		if [ $d = each ]; then te="$te $(trace)" we="$we $secs"; else tk="$tk $(trace)" wk="$wk $secs"; fi
 	done
 done
 for d in each k; do
-	env $POVENV povray +Iscenes/figure8.pov +O"$L/$d/figure8.exr" +FE +W$((W / 2)) +H$((H / 2)) +Q9 -A -J -D +WT2 +L"$L/$d" +Ltemplates >/dev/null 2>&1
+	env $POVENV povray +Iscenes/figure8.pov +O"$L/$d/figure8.exr" +FE +W$LW +H$LH +Q9 -A -J -D +WT2 +L"$L/$d" +Ltemplates >/dev/null 2>&1
 	dump "$L/$d/figure8.exr"
 done
 lights() { sed -n 's/^#declare Zap_Light_Count = \(.*\);/\1/p' "$L/$1/light.inc"; }
@@ -342,29 +343,105 @@ kdiff=$(build/imgcmp mean "$L/each/figure8.exr.txt" "$L/k/figure8.exr.txt" 1000)
 worst=$(echo "$kdiff" | sed -n 's/.*worst pixel \([0-9.]*\) .*/\1/p')
 worst=${worst:-1} # 1 where the images could not be compared
 rk=$(ratio "$(med $te)" "$(med $tk)")
-row "Figure 8, one line light per segment (trace)" "$(lights each) lights, $((W / 2))x$((H / 2)), +A0.0" "$(stats $te) s" \
+row "Figure 8, one line light per segment (trace)" "$(lights each) lights, ${LW}x$LH, +A0.0" "$(stats $te) s" \
 	"wall $(stats $we) s"
-row "Figure 8, K line lights (trace)" "$(lights k) lights, $((W / 2))x$((H / 2)), +A0.0" "$(stats $tk) s" \
+row "Figure 8, K line lights (trace)" "$(lights k) lights, ${LW}x$LH, +A0.0" "$(stats $tk) s" \
 	"${rk}x faster (wall $(stats $wk) s, $(ratio "$(med $we)" "$(med $wk)")x); at -A against one per segment: $(echo "$kdiff" | sed 's/|/\\|/g')"
 goal "K lights at least 10x faster than one per segment, under 2% difference" \
 	"${rk}x faster (trace), worst pixel $(awk "BEGIN{printf \"%.1f\", 100 * $worst}")% of its value" \
 	"$(med $te) >= 10 * $(med $tk) && $worst < 0.02"
 
-# Animation: the default animation (Figure 6, 30 frames) through make,
-# from nothing, one job and two.
-AW=$((320 / ADIV)) AH=$((240 / ADIV))
-for j in 1 2; do
-	t=""
-	for i in $(seq "$RUNS"); do
-		rm -rf "$B/anim"
-		timed make --no-print-directory -j$j anim ANIM_DIR="$B/anim" ANIM_WIDTH=$AW ANIM_HEIGHT=$AH
-		t="$t $secs"
-	done
-	frames=$(ls "$B"/anim/frame-*.png 2>/dev/null | wc -l)
-	eval "tj$j=\"$t\""
-	row "animation, make -j$j anim (Figure 6)" "$frames frames, ${AW}x$AH" "$(stats $t) s" \
-		"$(awk "BEGIN{printf \"%.1f\", $frames * 60 / $(med $t)}") frames per minute$([ $j = 2 ] && echo "; -j2 is $(ratio "$(med $tj1)" "$(med $tj2)")x faster")"
+# Looking straight up the main channel from ground zero (tests/upward.pov),
+# the worst view for the media: 3 x 3 rays a pixel, the bolt drawn for any
+# view, against the bolt prefiltered for this camera and one ray a pixel,
+# alternating. The issue's 3 s is for 120x90; at 1/DIV of it, 1/DIV^2 of
+# the pixels.
+U=$B/up
+mkdir -p "$U/aa" "$U/pf"
+UW=$((120 / DIV)) UH=$((90 / DIV))
+build/zap bolt scenes/light.zap -o "$U/aa/bolt.inc"
+# the copy takes Zap_Camera when prefiltered and prints its own camera
+{ sed 's/^camera {/#if (Zap_Prefiltered) camera { Zap_Camera } #else camera {/; s/^}$/} #end/' tests/upward.pov
+  printf '#debug concat("zap-camera: --location ", vstr(3, Zap_End[Last_Main] + <0, 0.01, 0>, ",", 0, 9), " --look-at ", vstr(3, Zap_Start[0], ",", 0, 9), ";\\n")\n'
+} >"$U/upward.pov"
+env $POVENV povray +I"$U/upward.pov" +O"$U/cam.png" +W1 +H1 -D +L"$U/aa" +Ltemplates >"$U/cam.log" 2>&1
+ucam=$(tr '\n' ' ' <"$U/cam.log" | sed -n 's/.*zap-camera: \([^;]*\);.*/\1/p')
+build/zap bolt scenes/light.zap $ucam --angle 40 --width $UW --height $UH -o "$U/pf/bolt.inc"
+tu="" tp=""
+for i in $(seq "$RUNS"); do
+	pov "$U/upward.pov" "$U/aa.png" $UW $UH "$U/aa"
+	tu="$tu $(trace)"
+	pov "$U/upward.pov" "$U/pf.png" $UW $UH "$U/pf" -A
+	tp="$tp $(trace)"
 done
+for k in aa pf; do
+	pov "$U/upward.pov" "$U/$k.exr" $UW $UH "$U/$k" +FE $([ $k = pf ] && echo -A)
+	dump "$U/$k.exr"
+done
+row "up the channel from ground zero, prefiltered, one ray a pixel (trace)" "${UW}x$UH, -A" "$(stats $tp) s" \
+	"$(ratio "$(med $tu)" "$(med $tp)")x faster than 3 x 3 rays a pixel (trace $(stats $tu) s); against it: $(build/imgcmp verify "$U/aa.exr.txt" "$U/pf.exr.txt" 0.03 0.01 0.99 0.01 | sed 's/ of the reference.*//; s/ within tolerance//')"
+goal "up the channel within 3 s at 120x90, $(awk "BEGIN{printf \"%.3g\", 3 / $DIV / $DIV}") s here" "$(med $tp) s" \
+	"$(med $tp) <= 3 / $DIV / $DIV"
+
+# A user's own landscape (tests/bench/landscape.pov): a tree struck, a
+# house, the bolt's lights in a light group, prefiltered for its camera
+# and rendered as make renders the strike; with one bolt and with two,
+# each with its lights and without them, alternating.
+N=$B/landscape
+mkdir -p "$N"
+NW=$((320 / DIV)) NH=$((240 / DIV))
+ncam="--location 852,1060,3758 --look-at 832,1061.3,3800 --angle 55 --width $NW --height $NH"
+# shellcheck disable=SC2086
+build/zap bolt tests/bench/landscape.zap $ncam -o "$N/bolt.inc"
+# shellcheck disable=SC2086
+build/zap bolt tests/bench/landscape2.zap --prefix Zap2 $ncam -o "$N/bolt2.inc"
+OBJ="+Q9 +A0.1 +AM2 +R1 -J -D +WT2"
+for v in 1:1 1:0 2:1 2:0; do eval "t_l${v%:*}${v#*:}=''"; done
+for i in $(seq "$RUNS"); do
+	for v in 1:1 1:0 2:1 2:0; do
+		timed env $POVENV povray +Itests/bench/landscape.pov +O"$N/l$v.png" +W$NW +H$NH $OBJ +L"$N" +Ltemplates \
+			Declare=Bolts=${v%:*} Declare=Lights=${v#*:}
+		eval "t_l${v%:*}${v#*:}=\"\$t_l${v%:*}${v#*:} \$(trace)\""
+	done
+done
+for b in 1 2; do
+	eval "tl=\$t_l${b}1 t0=\$t_l${b}0"
+	rl=$(ratio "$(med $tl)" "$(med $t0)")
+	row "a user's landscape, $b bolt$([ $b = 2 ] && echo s) and their lights (trace)" "${NW}x$NH, prefiltered, +A0.1 +AM2 +R1" \
+		"$(stats $tl) s" "${rl}x the trace without the lights ($(stats $t0) s)"
+	goal "a user's landscape, $b bolt$([ $b = 2 ] && echo s): the lights at most double the trace" "${rl}x" "$rl <= 2"
+	goal "a user's landscape, $b bolt$([ $b = 2 ] && echo s), within $((10 * b)) s at 320x240, $(awk "BEGIN{printf \"%.3g\", 10 * $b / $DIV / $DIV}") s here" \
+		"$(med $tl) s" "$(med $tl) <= 10 * $b / $DIV / $DIV"
+done
+
+# make's stills of the scenes with objects, each the whole step at its
+# own 640x480 (the bolt prefiltered for the scene's camera), alternating.
+for k in figure8 strike figure6; do eval "t_$k=''"; done
+for i in $(seq "$RUNS"); do
+	for k in figure8 strike figure6; do
+		rm -rf build/$k build/$k.png
+		timed make --no-print-directory build/$k.png
+		eval "t_$k=\"\$t_$k $secs\""
+	done
+done
+for k in figure8:15 strike:20 figure6:30; do
+	eval "t=\$t_${k%:*}"
+	row "make ${k%:*}, the whole step" "640x480, prefiltered, +A0.1 +AM2 +R1" "$(stats $t) s" "zap bolt and POV-Ray"
+	goal "make ${k%:*} within ${k#*:} s" "$(med $t) s" "$(med $t) <= ${k#*:}"
+done
+
+# Animation: the default animation (Figure 6, 30 frames, prefiltered)
+# through make -j2, from nothing.
+AW=$((320 / ADIV)) AH=$((240 / ADIV))
+t=""
+for i in $(seq "$RUNS"); do
+	rm -rf "$B/anim"
+	timed make --no-print-directory -j2 anim ANIM_DIR="$B/anim" ANIM_WIDTH=$AW ANIM_HEIGHT=$AH
+	t="$t $secs"
+done
+frames=$(ls "$B"/anim/frame-*.png 2>/dev/null | wc -l)
+row "animation, make -j2 anim (Figure 6)" "$frames frames, ${AW}x$AH" "$(stats $t) s" \
+	"$(awk "BEGIN{printf \"%.1f\", $frames * 60 / $(med $t)}") frames per minute"
 
 total=$(($(date +%s) - t_start))
 goal "make bench under 10 minutes" "$total s" "$total < 600"
