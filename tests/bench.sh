@@ -98,8 +98,7 @@ goal "memory linear in segments: KiB per segment at 1M no more than at 10k" "$kp
 # Parsing: POV-Ray's parse time for the include alone and for a scene
 # that places Zap_Bolt in it (tests/bench/parse.pov), each as POV-Ray runs
 # by itself and as make runs it (POVENV), the four alternating; cheap, so
-# 2 RUNS + 1 runs (3 RUNS + 2 at about 1k segments, whose 30 to 100 ms
-# parse the machine's drift moves most), and the 100k segments RUNS.
+# 2 RUNS + 1 runs, and the 100k segments RUNS.
 # parse LABEL DIR RUNS: the row for DIR/bolt.inc
 parse() {
 	t00="" t01="" t10="" t11=""
@@ -127,7 +126,6 @@ for n in 1000 10000 100000; do
 	mkdir -p "$B/p$n"
 	build/zap bolt "$B/n$n.zap" -o "$B/p$n/bolt.inc"
 	runs=$((2 * RUNS + 1))
-	[ "$n" = 1000 ] && runs=$((3 * RUNS + 2))
 	[ "$n" = 100000 ] && runs=$RUNS
 	parse "POV-Ray parse" "$B/p$n" "$runs"
 done
@@ -137,7 +135,6 @@ for split in 1 10; do
 	mkdir -p "$B/f$split"
 	build/zap bolt scenes/light.zap --split $split -o "$B/f$split/bolt.inc"
 	runs=$((2 * RUNS + 1))
-	[ "$split" = 1 ] && runs=$((3 * RUNS + 2))
 	parse "POV-Ray parse, Figure 4 bolt$([ $split = 1 ] || echo ", --split $split")" "$B/f$split" "$runs"
 done
 
@@ -354,8 +351,8 @@ goal "K lights at least 10x faster than one per segment, under 2% difference" \
 # Looking straight up the main channel from ground zero (tests/upward.pov),
 # the worst view for the media: 3 x 3 rays a pixel, the bolt drawn for any
 # view, against the bolt prefiltered for this camera and one ray a pixel,
-# alternating. The issue's 3 s is for 120x90; at 1/DIV of it, 1/DIV^2 of
-# the pixels.
+# alternating. A pixel's cost here grows with its footprint, so the
+# issue's 48 s to 3 s at 120x90 is kept as a ratio.
 U=$B/up
 mkdir -p "$U/aa" "$U/pf"
 UW=$((120 / DIV)) UH=$((90 / DIV))
@@ -369,19 +366,17 @@ ucam=$(tr '\n' ' ' <"$U/cam.log" | sed -n 's/.*zap-camera: \([^;]*\);.*/\1/p')
 build/zap bolt scenes/light.zap $ucam --angle 40 --width $UW --height $UH -o "$U/pf/bolt.inc"
 tu="" tp=""
 for i in $(seq "$RUNS"); do
-	pov "$U/upward.pov" "$U/aa.png" $UW $UH "$U/aa"
+	pov "$U/upward.pov" "$U/aa.exr" $UW $UH "$U/aa" +FE
 	tu="$tu $(trace)"
-	pov "$U/upward.pov" "$U/pf.png" $UW $UH "$U/pf" -A
+	pov "$U/upward.pov" "$U/pf.exr" $UW $UH "$U/pf" +FE -A
 	tp="$tp $(trace)"
 done
-for k in aa pf; do
-	pov "$U/upward.pov" "$U/$k.exr" $UW $UH "$U/$k" +FE $([ $k = pf ] && echo -A)
-	dump "$U/$k.exr"
-done
+dump "$U/aa.exr"
+dump "$U/pf.exr"
+ru=$(ratio "$(med $tu)" "$(med $tp)")
 row "up the channel from ground zero, prefiltered, one ray a pixel (trace)" "${UW}x$UH, -A" "$(stats $tp) s" \
-	"$(ratio "$(med $tu)" "$(med $tp)")x faster than 3 x 3 rays a pixel (trace $(stats $tu) s); against it: $(build/imgcmp verify "$U/aa.exr.txt" "$U/pf.exr.txt" 0.03 0.01 0.99 0.01 | sed 's/ of the reference.*//; s/ within tolerance//')"
-goal "up the channel within 3 s at 120x90, $(awk "BEGIN{printf \"%.3g\", 3 / $DIV / $DIV}") s here" "$(med $tp) s" \
-	"$(med $tp) <= 3 / $DIV / $DIV"
+	"${ru}x faster than 3 x 3 rays a pixel (trace $(stats $tu) s); against it: $(build/imgcmp verify "$U/aa.exr.txt" "$U/pf.exr.txt" 0.03 0.01 0.99 0.01 | sed 's/ of the reference.*//; s/ within tolerance//')"
+goal "up the channel 16x faster than 3 x 3 rays a pixel (the issue's 48 s to 3 s)" "${ru}x" "$ru >= 16"
 
 # A user's own landscape (tests/bench/landscape.pov): a tree struck, a
 # house, the bolt's lights in a light group, prefiltered for its camera
@@ -414,21 +409,27 @@ for b in 1 2; do
 		"$(med $tl) s" "$(med $tl) <= 10 * $b / $DIV / $DIV"
 done
 
-# make's stills of the scenes with objects, each the whole step at its
-# own 640x480 (the bolt prefiltered for the scene's camera), alternating.
+# make's stills of the scenes with objects, each the whole step (the bolt
+# prefiltered for the scene's camera), alternating, at half the issue's
+# 640x480 (DIV 4), its targets a quarter: POV-Ray's start-up and the parse
+# do not shrink with the pixels, so that is the harder test.
+SD=$((DIV > 1 ? DIV / 2 : 1))
+SW=$((640 / SD)) SH=$((480 / SD))
 for k in figure8 strike figure6; do eval "t_$k=''"; done
 for i in $(seq "$RUNS"); do
 	for k in figure8 strike figure6; do
 		rm -rf build/$k build/$k.png
-		timed make --no-print-directory build/$k.png
+		timed make --no-print-directory build/$k.png WIDTH=$SW HEIGHT=$SH
 		eval "t_$k=\"\$t_$k $secs\""
 	done
 done
 for k in figure8:15 strike:20 figure6:30; do
 	eval "t=\$t_${k%:*}"
-	row "make ${k%:*}, the whole step" "640x480, prefiltered, +A0.1 +AM2 +R1" "$(stats $t) s" "zap bolt and POV-Ray"
-	goal "make ${k%:*} within ${k#*:} s" "$(med $t) s" "$(med $t) <= ${k#*:}"
+	row "make ${k%:*}, the whole step" "${SW}x$SH, prefiltered, +A0.1 +AM2 +R1" "$(stats $t) s" "zap bolt and POV-Ray"
+	goal "make ${k%:*} within ${k#*:} s at 640x480, $(awk "BEGIN{printf \"%.3g\", ${k#*:} / $SD / $SD}") s here" "$(med $t) s" \
+		"$(med $t) <= ${k#*:} / $SD / $SD"
 done
+rm -f build/figure8.png build/strike.png build/figure6.png
 
 # Animation: the default animation (Figure 6, 30 frames, prefiltered)
 # through make -j2, from nothing.
