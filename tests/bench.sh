@@ -357,8 +357,8 @@ U=$B/up
 mkdir -p "$U/aa" "$U/pf"
 UW=$((120 / DIV)) UH=$((90 / DIV))
 build/zap bolt scenes/light.zap -o "$U/aa/bolt.inc"
-# the copy takes Zap_Camera when prefiltered and prints its own camera
-{ sed 's/^camera {/#if (Zap_Prefiltered) camera { Zap_Camera } #else camera {/; s/^}$/} #end/' tests/upward.pov
+# a copy that prints its camera, for zap bolt to prefilter for
+{ cat tests/upward.pov
   printf '#debug concat("zap-camera: --location ", vstr(3, Zap_End[Last_Main] + <0, 0.01, 0>, ",", 0, 9), " --look-at ", vstr(3, Zap_Start[0], ",", 0, 9), ";\\n")\n'
 } >"$U/upward.pov"
 env $POVENV povray +I"$U/upward.pov" +O"$U/cam.png" +W1 +H1 -D +L"$U/aa" +Ltemplates >"$U/cam.log" 2>&1

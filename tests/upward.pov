@@ -8,10 +8,15 @@ global_settings { assumed_gamma 1.0 }
 #for (I, 0, Zap_Count - 1)
   #if (Zap_Level[I] = 0) #declare Last_Main = I; #end
 #end
-camera {
-  location Zap_End[Last_Main] + <0, 0.01, 0>
-  look_at Zap_Start[0]
-  angle 40
-}
+// a bolt prefiltered for this camera (make bench) brings it as Zap_Camera
+#if (Zap_Prefiltered)
+  camera { Zap_Camera }
+#else
+  camera {
+    location Zap_End[Last_Main] + <0, 0.01, 0>
+    look_at Zap_Start[0]
+    angle 40
+  }
+#end
 background { rgb 0 }
 object { Zap_Bolt }
