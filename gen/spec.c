@@ -62,15 +62,77 @@ static const Field fields[] = {
 #define NPAPER 14
 #define F_TARGET 14
 
+/* NAME as written, or with "color" for its "colour", as COLOR{} is
+ * accepted for COLOUR{}. */
+static void
+spelled(char *out, size_t size, const char *name, int american)
+{
+	const char *u = american ? strstr(name, "colour") : NULL;
+
+	if (u)
+		snprintf(out, size, "%.*scolor%s", (int)(u - name), name, u + 6);
+	else
+		snprintf(out, size, "%s", name);
+}
+
 static const Field *
 field_named(const Token *t)
 {
-	int i;
+	char alt[64];
+	int i, a;
 
 	for (i = 0; i < NFIELDS; i++)
-		if (lex_is_word(t, fields[i].name))
-			return &fields[i];
+		for (a = 0; a < 2; a++) {
+			spelled(alt, sizeof alt, fields[i].name, a);
+			if (lex_is_word(t, alt))
+				return &fields[i];
+		}
 	return NULL;
+}
+
+/* Edit distance (insertions, deletions, substitutions, and swaps of two
+ * neighbours) between the token and NAME, at most 64 letters each. */
+static int
+distance(const Token *t, const char *name)
+{
+	int n = (int)strlen(name), m = t->len, d[3][65], i, j;
+
+	if (m > 64 || n > 64)
+		return 99;
+	for (j = 0; j <= n; j++)
+		d[0][j] = j;
+	for (i = 1; i <= m; i++) {
+		int *r = d[i % 3], *p = d[(i - 1) % 3], *q = d[(i + 1) % 3];
+		r[0] = i;
+		for (j = 1; j <= n; j++) {
+			int c = t->p[i - 1] != name[j - 1], v = p[j - 1] + c;
+			v = p[j] + 1 < v ? p[j] + 1 : v;
+			v = r[j - 1] + 1 < v ? r[j - 1] + 1 : v;
+			if (i > 1 && j > 1 && t->p[i - 1] == name[j - 2] && t->p[i - 2] == name[j - 1] && q[j - 2] + 1 < v)
+				v = q[j - 2] + 1;
+			r[j] = v;
+		}
+	}
+	return d[m % 3][n];
+}
+
+/* "; did you mean NAME?" for the field nearest a misspelled name (within
+ * a quarter of its length in edits, at least one), else "". */
+static const char *
+suggestion(const Token *t)
+{
+	static char buf[96];
+	int i, best = 99, k = -1, most = t->len / 4 > 1 ? t->len / 4 : 1;
+
+	for (i = 0; i < NFIELDS; i++) {
+		int d = distance(t, fields[i].name);
+		if (d < best)
+			best = d, k = i;
+	}
+	if (k < 0 || best > most)
+		return "";
+	snprintf(buf, sizeof buf, "; did you mean %s?", fields[k].name);
+	return buf;
 }
 
 /* NAME '=' starts a named field; the lexer is copied to look ahead. */
@@ -94,6 +156,19 @@ is_unknown_name(const Lexer *lx)
 		return 0;
 	lex_next(&ahead);
 	return lex_is_punct(&ahead.tok, '=');
+}
+
+/* A field's name, or one near it, not followed by '=' (nor by '{', as a
+ * constructor is): a name that lost its '='. */
+static int
+is_bare_name(const Lexer *lx)
+{
+	Lexer ahead = *lx;
+
+	if (lx->tok.kind != TK_IDENT || (!field_named(&lx->tok) && !*suggestion(&lx->tok)))
+		return 0;
+	lex_next(&ahead);
+	return !lex_is_punct(&ahead.tok, '{') && !lex_is_punct(&ahead.tok, '=');
 }
 
 /* Figure 4's values, so that a spec needs only what it changes. */
@@ -264,18 +339,24 @@ spec_parse(Spec *s, const char *file, const char *text)
 			lex_next(&lx);
 			named = 1;
 		} else if (is_unknown_name(&lx)) {
-			lex_error(&lx, at.line, at.col, "expected a field name (zap --help lists them), found %s",
-			         lex_found(&at));
+			lex_error(&lx, at.line, at.col, "expected a field name (zap --help lists them), found %s%s",
+			         lex_found(&at), suggestion(&at));
+			return ZAP_EINPUT;
+		} else if (!named && npos < NPAPER && is_bare_name(&lx)) {
+			lex_error(&lx, at.line, at.col, "expected %s for %s, found %s, a name without '='%s",
+			         lex_ctor_names[fields[npos].type], fields[npos].name, lex_found(&at),
+			         field_named(&at) ? "" : suggestion(&at));
 			return ZAP_EINPUT;
 		} else if (!named && npos < NPAPER) {
 			f = &fields[npos++];
 		} else if (lx.tok.kind == TK_IDENT) {
-			lex_error(&lx, at.line, at.col, "expected a field name (zap --help lists them), found %s",
-			         lex_found(&at));
+			lex_error(&lx, at.line, at.col, "expected a field name (zap --help lists them), found %s%s",
+			         lex_found(&at), suggestion(&at));
 			return ZAP_EINPUT;
 		} else {
-			lex_error(&lx, at.line, at.col, "expected a named field (name = value) or ')', found %s",
-			         lex_found(&at));
+			lex_error(&lx, at.line, at.col, "expected a named field (name = value) or ')', found %s%s",
+			         lex_found(&at), named ? " (positional values come first, in the paper's order)"
+			                               : " (the paper's 14 positional values are all given)");
 			return ZAP_EINPUT;
 		}
 		i = (int)(f - fields);

@@ -113,6 +113,12 @@ cases() {
 }
 echo "# spec cases: a .err file holds the expected message; none means valid"
 cases bolt zap '^#declare Zap_Count = ' tests/spec/*.zap scenes/*.zap
+# glow_color and light_color are glow_colour and light_colour
+sed 's/color/colour/g; s/COLOR/COLOUR/g; /^--/d' tests/spec/american.zap >"$T/british.zap"
+$ZAP bolt tests/spec/american.zap -o "$T/american.inc" && $ZAP bolt "$T/british.zap" -o "$T/british.inc" &&
+	grep -q 'glow_colour' "$T/british.zap" && [ "$(sed 1d "$T/american.inc")" = "$(sed 1d "$T/british.inc")" ] &&
+	ok "the colour fields' American spellings give the same include" ||
+	bad "the colour fields' American spellings give the same include"
 echo "# model cases: implicit models (.soft), a .err beside means invalid"
 cases model soft '^#macro Model_Components()' tests/model/*.soft tests/glow/*.soft scenes/*.soft
 
@@ -603,6 +609,20 @@ grep -q '^#declare Zap_Prefiltered = false;$' "$P/aa/light.inc" && grep -q '^#de
 	grep -q '^#declare Zap_Prefilter_Width = 320;$' "$P/px/light.inc" && grep -q '^camera { perspective$' "$P/px/light.inc" &&
 	ok "the include says whether it is prefiltered, and for which camera" ||
 	bad "the include says whether it is prefiltered, and for which camera"
+# Two bolts under one prefix stop the parse naming --prefix; the same
+# include read twice is harmless.
+$ZAP bolt scenes/light.zap --seed 3 -o "$P/aa/other.inc"
+for two in light other; do
+	printf '#version 3.7;\n#include "light.inc"\n#include "%s.inc"\ncamera { location <830, 1100, 3700> look_at <830, 1100, 3800> }\nobject { Zap_Bolt }\n' \
+		"$two" >"$P/aa/$two-twice.pov"
+	$POVRAY +I"$P/aa/$two-twice.pov" +O"$P/aa/twice.png" +W16 +H12 -D +L"$P/aa" +Ltemplates >"$P/aa/$two-twice.log" 2>&1
+	eval "st_$two=$?"
+done
+[ "$st_light" -eq 0 ] && [ "$st_other" -ne 0 ] &&
+	tr '\n' ' ' <"$P/aa/other-twice.log" | sed 's/  */ /g' | grep -q 'zap: a second bolt under the prefix Zap: give each bolt its own, zap bolt --prefix NAME' &&
+	ok "a second bolt under one prefix stops the parse naming --prefix; the same include twice renders" ||
+	bad "a second bolt under one prefix stops the parse naming --prefix; the same include twice renders" \
+		"exit $st_light and $st_other: $(grep -A2 'Parse Error' "$P/aa/other-twice.log")"
 # make strike prefilters its bolt for the Makefile's STRIKE_CAMERA: it must
 # be the camera scenes/strike.pov makes from strike.zap's target and ground
 cam=$(make -s -pn 2>/dev/null | sed -n 's/^STRIKE_CAMERA = //p' | head -1)

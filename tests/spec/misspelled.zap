@@ -1,0 +1,3 @@
+LIGHTNING(
+  segment_lenght = UNIFORM{0.4, 1.6},
+)
