@@ -277,6 +277,25 @@ run_model(Args *a)
 	return rc;
 }
 
+/* A bolt POV-Ray takes long to parse (about 0.3 s per 10,000 segments)
+ * is written, but not silently: the warning names the fields that made it
+ * so large. */
+#define WARN_SEGMENTS 50000
+static void
+warn_size(const Bolt *b, const Spec *s)
+{
+	int main_count = b->nchan > 0 ? b->chan[0].count : 0;
+
+	if (b->nseg <= WARN_SEGMENTS)
+		return;
+	warnf("warning: %s grows %d segments, %d of them in the main channel (segment_length %g to %g over a drop "
+	      "of %g)%s; POV-Ray will take about %.0f s to parse them: longer segments or fewer branches make it smaller",
+	      s->file, b->nseg, main_count, s->segment_length.lo, s->segment_length.hi, s->seed_point.y - s->ground,
+	      b->nseg - main_count > main_count ? ", the rest in branches (branch_probability, branch_segments, max_depth)"
+	                                        : "",
+	      b->nseg * 0.3 / 10000);
+}
+
 int
 main(int argc, char **argv)
 {
@@ -358,6 +377,8 @@ main(int argc, char **argv)
 	rc = bolt_grow(&bolt, &spec);
 	if (rc != ZAP_OK)
 		return rc;
+	if (!strcmp(a.cmd, "bolt"))
+		warn_size(&bolt, &spec);
 	if (a.split > 1 && (double)bolt.nseg * a.split > spec.max_segments) {
 		char buf[160];
 		snprintf(buf, sizeof buf, "expected --split to give at most max_segments = %.0f segments, found %d x %d",

@@ -388,6 +388,17 @@ grep -q "^zap: $M/huge.zap:1:16777217: expected at most 16777216 bytes, found mo
 	ok "a too large file and a NUL byte are placed at their line and column" ||
 	bad "a too large file and a NUL byte are placed at their line and column" "$(grep 'huge\|nul' "$T/stderr")"
 rm -f "$M/huge.zap"
+# A bolt past 50,000 segments is written, with a warning naming its fields.
+printf 'LIGHTNING(segment_length = UNIFORM{0.002, 0.003})\n' >"$T/big.zap"
+$ZAP bolt "$T/big.zap" -o "$T/big.inc" 2>"$T/big.err"
+st=$?
+[ $st -eq 0 ] && [ "$(tail -1 "$T/big.inc")" = "#end" ] && [ "$(count "$T/big.inc")" -gt 50000 ] &&
+	grep -q "^zap: warning: $T/big.zap grows $(count "$T/big.inc") segments, .* (segment_length 0.002 to 0.003 over a drop of 95)" "$T/big.err" &&
+	! $ZAP bolt scenes/light.zap -o "$T/small.inc" 2>&1 | grep -q . &&
+	ok "a bolt past 50,000 segments is written with a warning naming segment_length; Figure 4's says nothing" ||
+	bad "a bolt past 50,000 segments is written with a warning naming segment_length" "exit $st: $(cat "$T/big.err")"
+cat "$T/big.err" >>"$T/stderr"
+rm -f "$T/big.inc"
 # Every message in gen/ is one the suite triggers: each format, made a
 # pattern, matches a case file's message or a line the suite saw on
 # standard error. Left out: running out of memory past the first
