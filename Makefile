@@ -128,6 +128,12 @@ render = $(POVENV) $(POVRAY) +I$(1) +O$(2).tmp$(suffix $(2)) +W$(3) +H$(4) $(POV
 	echo "zap: povray failed rendering $(1) to $(2)$(if $(7), (frame $(7)))"; exit 1; }; \
 	mv $(2).tmp$(suffix $(2)) $(2)
 
+# The size the stills are rendered at, rewritten only when it changes, so
+# that a new WIDTH or HEIGHT renders each still again, and only then.
+build/size: FORCE
+	@mkdir -p build
+	@echo '$(WIDTH)x$(HEIGHT)' | cmp -s - $@ || echo '$(WIDTH)x$(HEIGHT)' >$@
+
 # The default still's bolt is prefiltered for the frame it is rendered at
 # (scenes/default.pov's camera, Zap_Frame_Camera with a margin of 0.06),
 # one include per size.
@@ -136,7 +142,7 @@ build/default/%/light.inc: scenes/light.zap build/zap
 	build/zap bolt scenes/light.zap --frame-view $(subst x,$(comma),$*),0.06 -o $@
 
 build/default.$(FORMAT): POVFLAGS = $(FASTFLAGS)
-build/default.$(FORMAT): scenes/default.pov build/default/$(WIDTH)x$(HEIGHT)/light.inc $(TEMPLATES)
+build/default.$(FORMAT): scenes/default.pov build/default/$(WIDTH)x$(HEIGHT)/light.inc build/size $(TEMPLATES)
 	$(call render,scenes/default.pov,$@,$(WIDTH),$(HEIGHT),build/default/$(WIDTH)x$(HEIGHT))
 
 # A preview to iterate with: the default still at 320x240 with half the
@@ -202,12 +208,12 @@ build/figure8/%/light.inc: scenes/light.zap build/zap
 	build/zap bolt scenes/light.zap $(FIGURE8_CAMERA) $(call size_options,$*) -o $@
 
 build/figure8.png: POVFLAGS = $(OBJECTFLAGS)
-build/figure8.png: scenes/figure8.pov build/figure8/$(WIDTH)x$(HEIGHT)/light.inc $(TEMPLATES)
+build/figure8.png: scenes/figure8.pov build/figure8/$(WIDTH)x$(HEIGHT)/light.inc build/size $(TEMPLATES)
 	$(call render,scenes/figure8.pov,$@,$(WIDTH),$(HEIGHT),build/figure8/$(WIDTH)x$(HEIGHT))
 	@echo "zap: wrote $@"
 
 build/strike.png: POVFLAGS = $(OBJECTFLAGS)
-build/strike.png: scenes/strike.pov build/strike/$(WIDTH)x$(HEIGHT)/strike.inc $(TEMPLATES)
+build/strike.png: scenes/strike.pov build/strike/$(WIDTH)x$(HEIGHT)/strike.inc build/size $(TEMPLATES)
 	$(call render,scenes/strike.pov,$@,$(WIDTH),$(HEIGHT),build/strike/$(WIDTH)x$(HEIGHT))
 	@echo "zap: wrote $@"
 
@@ -221,7 +227,7 @@ build/%.inc: scenes/%.soft build/zap
 
 # Figure 7: two soft spheres blending, glowing; Figure 6's still: the
 # train at the frame the coach is struck.
-build/figure7.png: scenes/figure7.pov build/figure7.inc $(TEMPLATES)
+build/figure7.png: scenes/figure7.pov build/figure7.inc build/size $(TEMPLATES)
 	$(call render,scenes/figure7.pov,$@,$(WIDTH),$(HEIGHT),build)
 	@echo "zap: wrote $@"
 
@@ -230,12 +236,12 @@ build/figure6/%/figure6.inc: scenes/figure6.zap build/zap
 	build/zap bolt scenes/figure6.zap $(FIGURE6_CAMERA) $(call size_options,$*) -o $@
 
 build/figure6.png: POVFLAGS = $(OBJECTFLAGS)
-build/figure6.png: scenes/figure6.pov build/figure6/$(WIDTH)x$(HEIGHT)/figure6.inc build/coach.inc build/loco.inc \
+build/figure6.png: scenes/figure6.pov build/figure6/$(WIDTH)x$(HEIGHT)/figure6.inc build/coach.inc build/loco.inc build/size \
 		$(TEMPLATES)
 	$(call render,scenes/figure6.pov,$@,$(WIDTH),$(HEIGHT),build/figure6/$(WIDTH)x$(HEIGHT),+Lbuild)
 	@echo "zap: wrote $@"
 
-build/negative.png: scenes/negative.pov build/negative.inc $(TEMPLATES)
+build/negative.png: scenes/negative.pov build/negative.inc build/size $(TEMPLATES)
 	$(call render,scenes/negative.pov,$@,$(WIDTH),$(HEIGHT),build)
 	@echo "zap: wrote $@"
 

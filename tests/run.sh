@@ -952,5 +952,15 @@ else
 	bad "make -j4 anim writes each include and frame once" "twice: $dups; $(tail -5 "$A/j4.log")"
 fi
 
+# A still is rendered again for a new size, and only then (build/size).
+got=""
+rm -f build/figure7.png
+for size in 64x48 64x48 80x60 64x48; do
+	${MAKE:-make} --no-print-directory --no-silent figure7 WIDTH=${size%x*} HEIGHT=${size#*x} >"$T/size.log" 2>&1
+	got="$got $(renders "$T/size.log")$(oiiotool --info build/figure7.png | grep -c " ${size%x*} x  *${size#*x},")"
+done
+[ "$got" = " 11 01 11 11" ] && ok "make figure7 renders again for a new size, back to an old one too, and only then" ||
+	bad "make figure7 renders again for a new size, back to an old one too, and only then" "renders and sizes:$got"
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
