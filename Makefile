@@ -128,11 +128,14 @@ render = $(POVENV) $(POVRAY) +I$(1) +O$(2).tmp$(suffix $(2)) +W$(3) +H$(4) $(POV
 	echo "zap: povray failed rendering $(1) to $(2)$(if $(7), (frame $(7)))"; exit 1; }; \
 	mv $(2).tmp$(suffix $(2)) $(2)
 
+# write_changed TEXT: the target holds TEXT (checked names only), its time
+# kept when it already did, so what depends on it is remade on a change.
+write_changed = @mkdir -p $(dir $@); echo '$(1)' | cmp -s - $@ || echo '$(1)' >$@
+
 # The size the stills are rendered at, rewritten only when it changes, so
 # that a new WIDTH or HEIGHT renders each still again, and only then.
 build/size: FORCE
-	@mkdir -p build
-	@echo '$(WIDTH)x$(HEIGHT)' | cmp -s - $@ || echo '$(WIDTH)x$(HEIGHT)' >$@
+	$(call write_changed,$(WIDTH)x$(HEIGHT))
 
 # The default still's bolt is prefiltered for the frame it is rendered at
 # (scenes/default.pov's camera, Zap_Frame_Camera with a margin of 0.06),
@@ -297,8 +300,7 @@ $(ANIM_DIR)/frames.mk: $(ANIM_SPEC) build/zap
 # The camera and size the frames were made for, rewritten only when they
 # change, so that a new view or size renders every frame again.
 $(ANIM_DIR)/view: FORCE
-	@mkdir -p $(ANIM_DIR)
-	@echo '$(ANIM_VIEW) $(ANIM_WIDTH)x$(ANIM_HEIGHT)' | cmp -s - $@ || echo '$(ANIM_VIEW) $(ANIM_WIDTH)x$(ANIM_HEIGHT)' >$@
+	$(call write_changed,$(ANIM_VIEW) $(ANIM_WIDTH)x$(ANIM_HEIGHT))
 
 $(ANIM_DIR)/$(ANIM_INC)-%.inc: $(ANIM_SPEC) $(ANIM_DIR)/view build/zap
 	build/zap bolt $(ANIM_SPEC) --frame $* $(ANIM_VIEW) -o $@

@@ -390,7 +390,7 @@ ncam="--location 852,1060,3758 --look-at 832,1061.3,3800 --angle 55 --width $NW 
 build/zap bolt tests/bench/landscape.zap $ncam -o "$N/bolt.inc"
 # shellcheck disable=SC2086
 build/zap bolt tests/bench/landscape2.zap --prefix Zap2 $ncam -o "$N/bolt2.inc"
-OBJ="+Q9 +A0.1 +AM2 +R1 -J -D +WT2"
+OBJ=$(make -s -pn 2>/dev/null | sed -n 's/^OBJECTFLAGS *= //p' | head -1)
 for v in 1:1 1:0 2:1 2:0; do eval "t_l${v%:*}${v#*:}=''"; done
 for i in $(seq "$RUNS"); do
 	for v in 1:1 1:0 2:1 2:0; do
