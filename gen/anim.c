@@ -6,7 +6,6 @@
 
 #include "anim.h"
 
-#define PI 3.14159265358979323846
 /* No intensity falls below this, so a long fade never leaves a container
  * without light (whose density POV-Ray would be given as 0/0). */
 #define ANIM_FLOOR 1e-9

@@ -475,9 +475,7 @@ bolt_gain(const Segment *g, const Spec *s)
 	return s->branch_fade > 0 ? pow(g->life, s->branch_fade) : 1;
 }
 
-/* glow_sum = channel: every channel cut into steps at every W of arc from
- * its start, at points on the channel itself, so that cutting a segment
- * into pieces moves none of them (the last step is the rest). */
+/* glow_sum = channel: the point of channel c at arc s from its start. */
 static Vec
 point_at(const Bolt *b, const Channel *c, const double *arc0, double s)
 {
@@ -498,88 +496,107 @@ point_at(const Bolt *b, const Channel *c, const double *arc0, double s)
 	}
 }
 
+/* The integral of the hat max(0, 1 - |s| / h) from -h to t. */
+static double
+hat_below(double t, double h)
+{
+	if (t <= -h)
+		return 0;
+	if (t >= h)
+		return h;
+	return t <= 0 ? (t + h) * (t + h) / (2 * h) : h - (h - t) * (h - t) / (2 * h);
+}
+
+/* The balls stand at arcs fixed by the channel's length alone, on the
+ * channel itself, so that cutting its segments moves none of them; the
+ * hats sum to 1 along it, so the masses sum to the integral of life x
+ * brightness over its arc. */
 int
-bolt_glow_steps(const Bolt *b, double W, GlowSteps *gs)
+bolt_glow_balls(const Bolt *b, double W, GlowBalls *gb)
 {
 	int c, i, k, n = 0;
 
-	memset(gs, 0, sizeof *gs);
-	gs->W = W;
-	gs->arc0 = malloc((size_t)b->nseg * sizeof *gs->arc0);
-	gs->first = malloc((size_t)b->nchan * sizeof *gs->first);
-	gs->count = malloc((size_t)b->nchan * sizeof *gs->count);
-	gs->length = malloc((size_t)b->nchan * sizeof *gs->length);
-	if (!gs->arc0 || !gs->first || !gs->count || !gs->length)
+	memset(gb, 0, sizeof *gb);
+	gb->W = W;
+	gb->arc0 = malloc((size_t)b->nseg * sizeof *gb->arc0);
+	gb->first = malloc((size_t)b->nchan * sizeof *gb->first);
+	gb->count = malloc((size_t)b->nchan * sizeof *gb->count);
+	gb->length = malloc((size_t)b->nchan * sizeof *gb->length);
+	if (!gb->arc0 || !gb->first || !gb->count || !gb->length)
 		return -1;
 	for (c = 0; c < b->nchan; c++) {
 		const Channel *ch = &b->chan[c];
 		double L = 0;
 		for (i = ch->first; i < ch->first + ch->count; i++) {
-			gs->arc0[i] = L;
+			gb->arc0[i] = L;
 			L += vec_len(vec_sub(b->seg[i].b, b->seg[i].a));
 		}
-		gs->length[c] = L;
-		gs->first[c] = n;
-		gs->count[c] = L > W ? (int)ceil(L / W - 1e-9) : 1;
-		n += gs->count[c];
+		gb->length[c] = L;
+		gb->first[c] = n;
+		gb->count[c] = 1 + (L > W ? (int)ceil(L / W - 1e-9) : 1);
+		n += gb->count[c];
 	}
-	gs->a = malloc((size_t)n * sizeof *gs->a);
-	gs->b = malloc((size_t)n * sizeof *gs->b);
-	gs->life = calloc((size_t)n, sizeof *gs->life);
-	if (!gs->a || !gs->b || !gs->life)
+	gb->arc = malloc((size_t)n * sizeof *gb->arc);
+	gb->at = malloc((size_t)n * sizeof *gb->at);
+	gb->mass = calloc((size_t)n, sizeof *gb->mass);
+	if (!gb->arc || !gb->at || !gb->mass)
 		return -1;
 	for (c = 0; c < b->nchan; c++) {
 		const Channel *ch = &b->chan[c];
-		for (k = 0; k < gs->count[c]; k++) {
-			double s0 = k * W, s1 = k + 1 < gs->count[c] ? (k + 1) * W : gs->length[c];
-			gs->a[gs->first[c] + k] = point_at(b, ch, gs->arc0, s0);
-			gs->b[gs->first[c] + k] = point_at(b, ch, gs->arc0, s1);
+		int m = gb->count[c] - 1, x = gb->first[c];
+		double L = gb->length[c], h = L / m;
+		for (k = 0; k <= m; k++) {
+			gb->arc[x + k] = k < m ? k * h : L;
+			gb->at[x + k] = point_at(b, ch, gb->arc0, gb->arc[x + k]);
 		}
-		/* each step's life (times brightness), weighed by arc */
-		for (i = ch->first; i < ch->first + ch->count; i++) {
+		for (i = ch->first; i < ch->first + ch->count && h > 0; i++) {
 			const Segment *g = &b->seg[i];
-			double len = vec_len(vec_sub(g->b, g->a)), s0 = gs->arc0[i], s1 = s0 + len;
-			for (k = bolt_step_of(gs, c, s0); k < gs->count[c] && k * W < s1; k++) {
-				double e0 = k * W, e1 = k + 1 < gs->count[c] ? (k + 1) * W : gs->length[c];
-				double o = fmin(s1, e1) - fmax(s0, e0);
-				if (o > 0 && e1 > e0)
-					gs->life[gs->first[c] + k] += g->life * g->bright * o / (e1 - e0);
-				else if (e1 <= e0)
-					gs->life[gs->first[c] + k] = g->life * g->bright;
-			}
+			double s0 = gb->arc0[i], s1 = s0 + vec_len(vec_sub(g->b, g->a));
+			int k0 = (int)fmax(floor(s0 / h) - 1, 0), k1 = (int)fmin(ceil(s1 / h) + 1, m);
+			for (k = k0; k <= k1; k++)
+				gb->mass[x + k] += g->life * g->bright *
+				                   (hat_below(s1 - gb->arc[x + k], h) - hat_below(s0 - gb->arc[x + k], h));
 		}
 	}
 	return 0;
 }
 
-/* The step of channel c at arc s. */
-int
-bolt_step_of(const GlowSteps *gs, int c, double s)
+/* The balls of channel c at arcs from s0 to s1, k0 .. k1 - 1: s0 <= arc <
+ * s1, or arc <= s1 where s1 is the channel's end, so that the segments of
+ * a channel (or its runs) share its balls out, each to exactly one. */
+void
+bolt_balls_in(const GlowBalls *gb, int c, double s0, double s1, int *k0, int *k1)
 {
-	int k = (int)floor(s / gs->W);
+	int x = gb->first[c], n = gb->count[c], lo = 0, hi = n;
 
-	return k < 0 ? 0 : k >= gs->count[c] ? gs->count[c] - 1 : k;
-}
-
-/* The unit chord of step k (absolute) or zero where k is outside its
- * channel's steps [first, first + count). */
-Vec
-bolt_step_chord(const GlowSteps *gs, int c, int k)
-{
-	Vec d;
-
-	if (k < gs->first[c] || k >= gs->first[c] + gs->count[c])
-		return vec(0, 0, 0);
-	d = vec_sub(gs->b[k], gs->a[k]);
-	return vec_len(d) > 0 ? vec_unit(d) : vec(0, 1, 0);
+	while (lo < hi) {   /* the first ball at s0 or beyond */
+		int mid = (lo + hi) / 2;
+		if (gb->arc[x + mid] < s0)
+			lo = mid + 1;
+		else
+			hi = mid;
+	}
+	*k0 = x + lo;
+	if (s1 >= gb->length[c]) {
+		*k1 = x + n;
+		return;
+	}
+	for (hi = n; lo < hi;) {   /* the first at s1 or beyond */
+		int mid = (lo + hi) / 2;
+		if (gb->arc[x + mid] < s1)
+			lo = mid + 1;
+		else
+			hi = mid;
+	}
+	*k1 = x + lo;
 }
 
 void
-bolt_glow_steps_free(GlowSteps *gs)
+bolt_glow_balls_free(GlowBalls *gb)
 {
-	free(gs->arc0), free(gs->first), free(gs->count), free(gs->length);
-	free(gs->a), free(gs->b), free(gs->life);
-	memset(gs, 0, sizeof *gs);
+	free(gb->arc0), free(gb->first), free(gb->count), free(gb->length);
+	free(gb->arc), free(gb->at), free(gb->mass);
+	memset(gb, 0, sizeof *gb);
 }
 
 /* Cut every segment into n equal pieces: the same bolt, n times the

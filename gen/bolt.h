@@ -45,21 +45,23 @@ double bolt_branch_p(const Spec *s, double y);
 void bolt_frame(Vec d, Vec *u, Vec *v);
 void bolt_bounds(Bolt *b);
 double bolt_gain(const Segment *g, const Spec *s);
-/* glow_sum = channel: each channel cut into steps W of arc long (the
- * last the rest), at points on it: channel c's steps are first[c] ..
- * first[c] + count[c] - 1, step k from a[k] to b[k]; arc0[i] is the arc
- * from segment i's channel's start to its start. */
+/* glow_sum = channel: balls along each channel, at its ends and every
+ * step of arc between (its length cut into equal steps at most W long),
+ * each standing for the channel's life x brightness under its hat (the
+ * triangle one step wide on each side): channel c's balls are first[c]
+ * .. first[c] + count[c] - 1, ball k at arc arc[k], point at[k], of
+ * mass[k] (in units of arc); arc0[i] is the arc from segment i's
+ * channel's start to its start. */
 typedef struct {
 	double W;
 	double *arc0, *length;     /* per segment; per channel */
 	int *first, *count;        /* per channel */
-	Vec *a, *b;                /* per step */
-	double *life;              /* per step: its segments' life x brightness, by arc */
-} GlowSteps;
+	double *arc, *mass;        /* per ball */
+	Vec *at;
+} GlowBalls;
 
-int bolt_glow_steps(const Bolt *b, double W, GlowSteps *gs);
-int bolt_step_of(const GlowSteps *gs, int c, double s);
-Vec bolt_step_chord(const GlowSteps *gs, int c, int k);
-void bolt_glow_steps_free(GlowSteps *gs);
+int bolt_glow_balls(const Bolt *b, double W, GlowBalls *gb);
+void bolt_balls_in(const GlowBalls *gb, int c, double s0, double s1, int *k0, int *k1);
+void bolt_glow_balls_free(GlowBalls *gb);
 
 #endif

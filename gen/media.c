@@ -4,7 +4,6 @@
 
 #include "media.h"
 
-#define PI 3.14159265358979323846
 #define PROFILE_STEPS 4096   /* table entries over [0, reach] */
 #define ABEL_PANELS 2000     /* Simpson panels of one inverse Abel integral */
 
@@ -209,47 +208,11 @@ media_glow(Vec a, Vec b, double W, double reach, Vec o, Vec d)
 	return sum;
 }
 
-/* Cuts p to where (o + t d - at).nrm <= 0; 0 when nothing is left. */
-static int
-half_space(Piece *p, Vec at, Vec nrm, Vec o, Vec d)
-{
-	double a = vec_dot(d, nrm), c = vec_dot(vec_sub(at, o), nrm);
-
-	if (fabs(a) < 1e-14)
-		return c >= 0 && p->t1 > p->t0;
-	if (a > 0)
-		p->t1 = fmin(p->t1, c / a);
-	else
-		p->t0 = fmax(p->t0, c / a);
-	return p->t1 > p->t0;
-}
-
-/* The ball exp(-(|p - c|/W)^2) / (W sqrt(pi)) where (p - c).(side u) <= 0:
- * behind c along u (side 1) or ahead of it (-1). */
-static double
-half_ball(Vec c, Vec u, int side, double W, double reach, Vec o, Vec d)
+double
+media_ball(Vec c, double W, double reach, Vec o, Vec d)
 {
 	Vec w = vec_sub(o, c);
 	Piece p = {0, HUGE_VAL, 1, 2 * vec_dot(d, w), vec_dot(w, w)};
 
-	if (!half_space(&p, c, vec_scale(u, side), o, d) || !clip(&p, reach * reach))
-		return 0;
-	return gauss_piece(&p, W);
-}
-
-double
-media_tube(const MediaTube *tb, double W, double reach, Vec o, Vec d)
-{
-	Vec u = vec_unit(vec_sub(tb->c1, tb->c0)), w0 = vec_sub(o, tb->c0);
-	double bu = vec_dot(d, u), e = vec_dot(w0, u), sum = 0;
-	Piece p = {0, HUGE_VAL, 1 - bu * bu, 2 * (vec_dot(d, w0) - e * bu), vec_dot(w0, w0) - e * e};
-
-	if (half_space(&p, tb->p1, tb->n1, o, d) && half_space(&p, tb->p0, vec_scale(tb->n0, -1), o, d) &&
-	    clip(&p, reach * reach))
-		sum += gauss_piece(&p, W);
-	if (tb->cap0)
-		sum += half_ball(tb->p0, u, 1, W, reach, o, d);
-	if (tb->cap1)
-		sum += half_ball(tb->p1, u, -1, W, reach, o, d);
-	return sum;
+	return clip(&p, reach * reach) ? gauss_piece(&p, W) : 0;
 }

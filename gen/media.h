@@ -28,15 +28,8 @@ double media_channel(const MediaProfile *p, Vec a, Vec b, double w, Vec o, Vec d
  * in closed form. */
 double media_glow(Vec a, Vec b, double W, double reach, Vec o, Vec d);
 
-/* glow_sum = channel: one piece of a channel's tube, the Gaussian of the
- * distance to the line c0-c1 where (p - p0).n0 >= 0 and (p - p1).n1 <= 0,
- * and the half balls beyond p0 and p1 where cap0 and cap1 (its ends are
- * the channel's). The same density, cut at reach, integrated. */
-typedef struct {
-	Vec c0, c1, p0, n0, p1, n1;
-	int cap0, cap1;
-} MediaTube;
-
-double media_tube(const MediaTube *t, double W, double reach, Vec o, Vec d);
+/* glow_sum = channel: a ball's exp(-(|p - c|/W)^2) / (W sqrt(pi)), cut
+ * at |p - c| = reach, in closed form. */
+double media_ball(Vec c, double W, double reach, Vec o, Vec d);
 
 #endif

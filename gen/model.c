@@ -13,7 +13,6 @@
 #include "util.h"
 
 #define NUM "%.10g"
-#define PI 3.14159265358979323846
 #define MAX_MODEL_BYTES (16 << 20)
 
 #define MF(name, type, member, lo, hi, open, what) \

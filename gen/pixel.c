@@ -4,7 +4,6 @@
 
 #include "pixel.h"
 
-#define PI 3.14159265358979323846
 /* A pixel at most 1/8 of the channel's half-width (the channel 16
  * pixels wide or more) is left out; then buckets an eighth of an octave
  * apart, the footprint within 4.4% of the pixel's (a quarter octave let

@@ -26,8 +26,8 @@ typedef struct {
 	int *order;
 	Vec *lo, *hi, *mid;
 	MediaProfile prof[3];    /* --media: the channel's radial densities */
-	int once;                /* glow_sum = channel: steps holds bolt_glow_steps' */
-	GlowSteps steps;
+	int once;                /* glow_sum = channel: balls holds bolt_glow_balls' */
+	GlowBalls balls;
 } Scene;
 
 void
@@ -141,7 +141,7 @@ reach(const Scene *sc, int i)
 		for (c = 0; c < 3; c++)
 			r = fmax(r, sc->reach[c] * width_scale(sc, i));
 	if (sc->o->glow)
-		r = fmax(r, sc->glow_reach + (sc->once ? sc->s->glow_width : 0));
+		r = fmax(r, sc->glow_reach);
 	return r;
 }
 
@@ -214,46 +214,26 @@ hits_box(const Node *n, Vec o, Vec inv)
 	return 1;
 }
 
-/* glow_sum = channel: the glow of the steps (bolt_glow_steps) that start
- * on segment i. Eq. (3) for a step's chord, less the same for the ball
- * at its end where the next step starts (a joint counts once); with
- * --media, the line integral of the include's piece of the channel's
- * tube, mitred where steps meet (shade.c's run_piece). */
-static Vec
-mitre(Vec u, Vec v)
-{
-	Vec s = vec_add(u, v);
-
-	return vec_len(v) > 0 && vec_len(s) > 1e-6 ? vec_unit(s) : u;
-}
-
+/* glow_sum = channel: the glow of the balls (bolt_glow_balls) on segment
+ * i: each mass / (W sqrt(pi)) exp(-(d/W)^2) at distance d from the ray,
+ * the line integral of its density mass exp(-(r/W)^2) / (pi W^2); with
+ * --media, that integral cut at the glow's reach, as the include cuts it. */
 static void
-step_glow(const Scene *sc, int i, Vec o, Vec dir, double *px)
+ball_glow(const Scene *sc, int i, Vec o, Vec dir, double *px)
 {
-	const Bolt *b = sc->b;
-	const GlowSteps *gs = &sc->steps;
-	double W = sc->s->glow_width, glow = 0, d, s0 = gs->arc0[i];
-	double s1 = s0 + vec_len(vec_sub(b->seg[i].b, b->seg[i].a));
-	int ch = b->seg[i].channel, k, c;
+	const GlowBalls *gb = &sc->balls;
+	double W = sc->s->glow_width, glow = 0, d, s0 = gb->arc0[i];
+	double s1 = s0 + vec_len(vec_sub(sc->b->seg[i].b, sc->b->seg[i].a));
+	int k, k0, k1, c;
 
-	for (k = bolt_step_of(gs, ch, s0); k < gs->count[ch] && (k * W < s1 || (k == 0 && s0 == 0)); k++) {
-		int x = gs->first[ch] + k;
-		Vec u = bolt_step_chord(gs, ch, x), prev = bolt_step_chord(gs, ch, x - 1), next = bolt_step_chord(gs, ch, x + 1);
-		if (k * W < s0)   /* it starts on the segment before */
-			continue;
+	bolt_balls_in(gb, sc->b->seg[i].channel, s0, s1, &k0, &k1);
+	for (k = k0; k < k1; k++) {
 		if (sc->o->media) {
-			MediaTube t = {gs->a[x], gs->b[x], gs->a[x], mitre(u, prev), gs->b[x], mitre(u, next),
-			               vec_len(prev) <= 0, vec_len(next) <= 0};
-			glow += gs->life[x] * media_tube(&t, W, sc->glow_reach, o, dir);
+			glow += gb->mass[k] / (W * sqrt(PI)) * media_ball(gb->at[k], W, sc->glow_reach, o, dir);
 			continue;
 		}
-		d = seg_ray_dist(gs->a[x], gs->b[x], o, dir);
-		glow += d < sc->glow_reach ? gs->life[x] * exp(-(d / W) * (d / W)) : 0;
-		if (vec_len(next) > 0) {
-			d = seg_ray_dist(gs->b[x], gs->b[x], o, dir);
-			if (d < sc->glow_reach)
-				glow -= (gs->life[x] + gs->life[x + 1]) / 2 * exp(-(d / W) * (d / W));
-		}
+		d = seg_ray_dist(gb->at[k], gb->at[k], o, dir);
+		glow += d < sc->glow_reach ? gb->mass[k] / (W * sqrt(PI)) * exp(-(d / W) * (d / W)) : 0;
 	}
 	for (c = 0; c < 3; c++)
 		px[c] += comp(sc->o->glow_colour, c) * glow;
@@ -281,7 +261,7 @@ shade_segment(const Scene *sc, int i, double d, Vec o, Vec dir, double *px)
 		}
 	}
 	if (sc->o->glow && sc->once)
-		step_glow(sc, i, o, dir, px);
+		ball_glow(sc, i, o, dir, px);
 }
 
 static void
@@ -333,7 +313,7 @@ ref_render(const Bolt *b, const Spec *s, const Camera *cam, const RefOptions *o)
 	sc.mid = malloc((size_t)b->nseg * sizeof(Vec));
 	img = malloc((size_t)cam->width * cam->height * 3 * sizeof *img);
 	sc.once = s->glow_sum == GLOW_CHANNEL;
-	fail |= sc.once && bolt_glow_steps(b, s->glow_width, &sc.steps) < 0;
+	fail |= sc.once && bolt_glow_balls(b, s->glow_width, &sc.balls) < 0;
 	for (c = 0; c < 3 && o->media; c++)
 		fail |= media_profile(&sc.prof[c], sc.nc[c], shade_extent(sc.nc[c])) < 0;
 	if (fail || !sc.node || !sc.order || !sc.lo || !sc.hi || !sc.mid || !img) {
@@ -367,7 +347,7 @@ done:
 	free(sc.hi);
 	free(sc.mid);
 	if (sc.once)
-		bolt_glow_steps_free(&sc.steps);
+		bolt_glow_balls_free(&sc.balls);
 	for (c = 0; c < 3; c++)
 		media_profile_free(&sc.prof[c]);
 	return img;

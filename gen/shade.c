@@ -8,16 +8,22 @@
 #include "shade.h"
 #include "util.h"
 
-#define PI 3.14159265358979323846
 #define NUM "%g"  /* zprintf's: as printf's %.10g */
-/* Neighbouring sections' containers meet at a shared joint; were their
- * spheres there the same, POV-Ray would see one surface and drop the
- * second container's media, and at 0.1% apart it still did. Sections
- * are made 0 to 7% wider in turn, which changes nothing inside (the
- * densities are zero at the old edge): neighbours differ by 1%, and
- * sections two apart by 2%, for where two such spheres were alike a ray
- * midway between them crossed both at one point and lost a segment. */
-#define ALTERNATE(k) (1 + 0.01 * ((k) % 8))
+/* Containers that meet at a joint (a section's channel groups, and
+ * neighbouring sections) have spheres there with one centre; POV-Ray
+ * skips a surface it meets within 1e-4 units of the last one
+ * (MIN_ISECT_DEPTH), and with it the media behind, so those radii must
+ * differ. A capsule's radius is rounded up to the grid of its container's
+ * turn t = 0 .. 7, the powers of 1.01^8 times 1.01^t: radii of different
+ * turns differ by 1% at least. The densities are zero past the old
+ * radius, so nothing inside changes. Sections alternate, sections two
+ * apart differ by 2% (where two alike spheres were, a ray midway between
+ * them crossed both at one point and lost a segment), and a section's
+ * groups take turns 3 apart. A fixed 1% more a section left neighbours
+ * as close as the capsules' own radii fell: 0.006% in make verify's
+ * case 9301, which lost 2% of its light. */
+#define TURN(sec, g) (((sec) + 3 * (g)) % 8)
+#define TURN_STEP 1.01
 /* A glow run whose segments are all at most W/12 long (Figure 4's are
  * W/15 at most) carries its own capsule in its joints' balls: that
  * capsule is under 4.5% of its glow, so the balls' softer ends err by
@@ -344,6 +350,15 @@ typedef struct {
 	double r;            /* its container capsule's radius */
 } Entry;
 
+/* r rounded up to turn t's grid, TURN_STEP^(8 m + t). */
+static double
+on_turn(double r, int t)
+{
+	double m = ceil((log(r) / log(TURN_STEP) - t) / 8 - 1e-9);
+
+	return pow(TURN_STEP, 8 * m + t);
+}
+
 /* A container: capsules around links pt[2k]-pt[2k+1] of radius e[k].r,
  * start[k] whether link k needs its start sphere. A link that continues
  * the one before (no start sphere, its start that one's end) joins its
@@ -354,7 +369,7 @@ typedef struct {
  * links ends inside the next, which starts one link back: two end discs
  * in one plane would be coincident surfaces. */
 static void
-write_capsules(FILE *f, const char *P, const Joint *pt, const Entry *e, const int *start, int n, double grow)
+write_capsules(FILE *f, const char *P, const Joint *pt, const Entry *e, const int *start, int n, int turn)
 {
 	int i = 0, j, k, cut;
 
@@ -372,7 +387,7 @@ write_capsules(FILE *f, const char *P, const Joint *pt, const Entry *e, const in
 			R = fmax(R, e[j + 1].r);
 			stray = m;
 		}
-		capsule(f, P, pt[2 * i], pt[2 * j + 1], (R + stray) * grow, start[i]);
+		capsule(f, P, pt[2 * i], pt[2 * j + 1], on_turn(R + stray, turn), start[i]);
 		i = cut ? j : j + 1;
 	}
 }
@@ -796,7 +811,7 @@ reach_of(const Footprints *tn, int i, int g)
  * was, and its half balls' grow from cap0 to cap. */
 static int
 write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, const int *cls, int g,
-              const int group[3], double extent, double peak, const Footprints *tn, double grow, Entry *e, int *in,
+              const int group[3], double extent, double peak, const Footprints *tn, int turn, Entry *e, int *in,
               Joint *pt)
 {
 	double wc = 0;
@@ -836,7 +851,7 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 		in[i] = needs_start(b, idx, i);
 	}
 	zprintf(f, "merge{\n");
-	write_capsules(f, P, pt, e, in, n, grow);
+	write_capsules(f, P, pt, e, in, n, turn);
 	zprintf(f, "interior{media{%s_Channel_Sampling emission %s_Channel_Color*<", P, P);
 	for (c = 0; c < 3; c++)
 		zprintf(f, "%s" NUM, c ? "," : "", group[c] == g ? peak / wc * sl.total : 0.0);
@@ -926,16 +941,13 @@ mitre(Vec u, Vec v)
  * of a bent run neither overlap nor leave a wedge between them (cut
  * square, both did: rows along a bend's plane were 7% off); at the run's
  * ends it is square and the half ball beyond it is a copy of P_Cap_Glow
- * or P_Cap0_Glow. axis, if not NULL, is the chord the Gaussian is of
- * where p0-p1 is part of a longer step (glow_sum = channel). R is the
- * profile's reach. Sets e's box; returns the number of copies, as
- * seg_copies does. */
+ * or P_Cap0_Glow. R is the profile's reach. Sets e's box; returns the
+ * number of copies, as seg_copies does. */
 static int
-run_piece(FILE *f, const char *P, int k, Vec p0, Vec p1, const Vec *axis, Vec prev, Vec next, double R, Entry *e)
+run_piece(FILE *f, const char *P, int k, Vec p0, Vec p1, Vec prev, Vec next, double R, Entry *e)
 {
-	Vec a0 = axis ? axis[0] : p0, a1 = axis ? axis[1] : p1;
-	Vec u = chord(a0, a1), e1, e2, m = vec_scale(vec_add(a0, a1), 0.5), ey, ns, ne;
-	double h = vec_len(vec_sub(a1, a0)) / 2;
+	Vec u = chord(p0, p1), e1, e2, m = vec_scale(vec_add(p0, p1), 0.5), ey, ns, ne;
+	double h = vec_len(vec_sub(p1, p0)) / 2;
 	int n = 1;
 
 	frame(u, &e1, &e2);
@@ -965,47 +977,45 @@ run_piece(FILE *f, const char *P, int k, Vec p0, Vec p1, const Vec *axis, Vec pr
 		n++;
 	}
 	zprintf(f, "}}\n");
-	e->lo = vec_sub(vec_min(vec_min(p0, p1), vec_min(a0, a1)), vec(R, R, R));
-	e->hi = vec_add(vec_max(vec_max(p0, p1), vec_max(a0, a1)), vec(R, R, R));
+	e->lo = vec_sub(vec_min(p0, p1), vec(R, R, R));
+	e->hi = vec_add(vec_max(p0, p1), vec(R, R, R));
 	return n;
 }
 
-/* glow_sum = channel, a run idx[i..j] of one channel's segments: the
- * channel's tube, one piece per step (bolt_glow_steps) or the part of a
- * step the run holds, each the Gaussian of the distance to the whole
- * step's chord, mitred where steps meet and cut square where the run
- * ends inside a step (a section's edge), so that the sections' pieces
- * meet without a gap or an overlap. Returns the next entry. */
+/* glow_sum = channel, a run idx[i..j] of one channel's segments: its
+ * share of the channel's balls (bolt_glow_balls), each a copy of
+ * P_Glow_Point, mass exp(-(r/W)^2) / (pi W^2): along a straight channel
+ * they sum to the tube exp(-(d/W)^2) / (W sqrt(pi)), a ripple of 2
+ * exp(-pi^2) = 1e-4 at one ball every W. A sum of round, smooth terms
+ * is smooth everywhere, as POV-Ray's even samples need: a tube of mitred
+ * pieces had edges where the planes of a bend's two ends met within the
+ * glow (make verify's case 9304, its glow alone: 91.9% of pixels). The
+ * container links the balls' centres, each ball's sphere inside it.
+ * Returns the next entry. */
 static int
-tube_run(FILE *f, const Bolt *b, const char *P, const int *idx, int i, int j, const GlowSteps *gs, double ext,
-         double norm, int sec, const int *ends, Entry *e, int *in, Joint *pt, int ne)
+ball_run(FILE *f, const Bolt *b, const char *P, const int *idx, int i, int j, const GlowBalls *gb, double ext,
+         double norm, Entry *e, int *in, Joint *pt, int ne)
 {
-	int c = b->seg[idx[i]].channel, k, k0, k1, first = gs->first[c];
-	double W = gs->W, sa = gs->arc0[idx[i]], sb = gs->arc0[idx[j]] + seglen(b, idx[j]);
+	int c = b->seg[idx[i]].channel, k, k0, k1, chain = 0;
 
-	k0 = bolt_step_of(gs, c, sa);
-	k1 = bolt_step_of(gs, c, sb);
-	if (k1 > k0 && sb <= k1 * W)   /* the run ends where step k1 starts */
-		k1--;
-	for (k = k0; k <= k1; k++) {
-		int x = first + k, last = k + 1 == gs->count[c];
-		int cut0 = sa > k * W, cut1 = sb < (last ? gs->length[c] : (k + 1) * W);
-		Vec axis[2] = {gs->a[x], gs->b[x]}, u = bolt_step_chord(gs, c, x), p0, p1, prev, next;
-		double dev;
-
-		p0 = cut0 ? b->seg[idx[i]].a : gs->a[x];
-		p1 = cut1 ? b->seg[idx[j]].b : gs->b[x];
-		prev = cut0 ? u : bolt_step_chord(gs, c, x - 1);
-		next = cut1 ? u : bolt_step_chord(gs, c, x + 1);
-		e[ne].w = gs->life[x] * norm * run_piece(f, P, ne, p0, p1, axis, prev, next, ext, &e[ne]);
-		/* the container's link p0-p1, wide enough for the axis too */
-		dev = fmax(sqrt(vec_seg_dist2(axis[0], p0, p1)), sqrt(vec_seg_dist2(axis[1], p0, p1)));
-		e[ne].r = ext * 1.001 + dev;
-		pt[2 * ne].v = p0;
-		pt[2 * ne].ref = cut0 || k == 0 ? 2 * idx[i] : -1;
-		pt[2 * ne + 1].v = p1;
-		pt[2 * ne + 1].ref = cut1 || last ? 2 * idx[j] + 1 : -1;
-		in[ne] = k > k0 ? 0 : b->seg[idx[i]].parent < 0 || ends[b->seg[idx[i]].parent] != sec;
+	bolt_balls_in(gb, c, gb->arc0[idx[i]], gb->arc0[idx[j]] + seglen(b, idx[j]), &k0, &k1);
+	for (k = k0; k < k1; k++) {
+		Vec q = gb->at[k];
+		if (gb->mass[k] <= 0) {   /* a dark ball leaves a gap */
+			chain = 0;
+			continue;
+		}
+		zprintf(f, "#local %s_E_%d = density{%s_Glow_Point scale " NUM " translate<" NUM "," NUM "," NUM ">}\n", P,
+		        ne, P, ext, q.x, q.y, q.z);
+		e[ne].lo = vec_sub(q, vec(ext, ext, ext));
+		e[ne].hi = vec_add(q, vec(ext, ext, ext));
+		e[ne].w = gb->mass[k] * norm * norm;
+		e[ne].r = ext * 1.001;
+		pt[2 * ne + 1].v = q;
+		pt[2 * ne + 1].ref = -1;
+		pt[2 * ne] = chain ? pt[2 * ne - 1] : pt[2 * ne + 1];
+		in[ne] = !chain;
+		chain = 1;
 		ne++;
 	}
 	return ne;
@@ -1032,7 +1042,7 @@ tube_run(FILE *f, const Bolt *b, const char *P, const int *idx, int i, int j, co
  * what it holds. */
 static int
 write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, int sec,
-           Entry *e, int *in, Joint *pt, int *ends, const GlowSteps *gs)
+           Entry *e, int *in, Joint *pt, int *ends, const GlowBalls *gs)
 {
 	double W = s->glow_width, ext = sqrt(log(1 / SHADE_EPS)) * W, norm = 1 / (W * sqrt(PI));
 	int i = 0, j, k, m, mn, x, ne = 0, fold, restart, once = s->glow_sum == GLOW_CHANNEL;
@@ -1070,7 +1080,7 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 		/* the run idx[i..j], a step idx[k..m] at a time; prev and next
 		 * the neighbouring steps' chords (zero at the run's ends) */
 		if (once) {
-			ne = tube_run(f, b, P, idx, i, j, gs, ext, norm, sec, ends, e, in, pt, ne);
+			ne = ball_run(f, b, P, idx, i, j, gs, ext, norm, e, in, pt, ne);
 			i = j + 1;
 			continue;
 		}
@@ -1130,7 +1140,7 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 			prev_u = prev;
 			prev = u;
 			if (!fold) {
-				e[ne].w = life * norm * run_piece(f, P, ne, p0, p1, NULL, prev_u, next, ext, &e[ne]);
+				e[ne].w = life * norm * run_piece(f, P, ne, p0, p1, prev_u, next, ext, &e[ne]);
 				e[ne].r = r;
 				ne++;
 				/* the ball's link: of no length at the step's end */
@@ -1157,7 +1167,7 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 	if (ne == 0)
 		return 0;
 	zprintf(f, "#local %s_Glow_Container = merge{\n", P);
-	write_capsules(f, P, pt, e, in, ne, ALTERNATE(sec));
+	write_capsules(f, P, pt, e, in, ne, TURN(sec, 0));
 	zprintf(f, "}\n");
 	if (write_slabs(f, P, e, ne, ext / 2, &sl) < 0)
 		return -1;
@@ -1328,7 +1338,7 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P, const Pixel *p
 	int group[3], ngroups = shade_groups(s, group), g, k, sec;
 	int *section = malloc((size_t)b->nseg * sizeof *section);
 	int *idx = malloc((size_t)b->nseg * sizeof *idx);
-	GlowSteps gsteps = {0}, *gs = s->glow_sum == GLOW_CHANNEL ? &gsteps : NULL;
+	GlowBalls gballs = {0}, *gs = s->glow_sum == GLOW_CHANNEL ? &gballs : NULL;
 	int *in, *ends, nsec, nglow, per;
 	double *hg = malloc((size_t)b->nseg * sizeof *hg);
 	long *key = malloc((size_t)b->nseg * sizeof *key);
@@ -1352,12 +1362,12 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P, const Pixel *p
 	/* sections at least twice the channel's reach: the 24 sections of a
 	 * short bolt all overlapped, and rays near the channel crossing
 	 * their many close sphere surfaces lost light (make verify) */
-	if (!section || !idx || (gs && bolt_glow_steps(b, s->glow_width, gs) < 0) || !hg || !key || !cls || !in || !ends ||
+	if (!section || !idx || (gs && bolt_glow_balls(b, s->glow_width, gs) < 0) || !hg || !key || !cls || !in || !ends ||
 	    !e || !pt || (tn && !tents.bk) || (nsec = shade_sections(b, 2 * channel_reach(s), section, &seclen)) < 0 ||
 	    classes(b, s, hg, key, &nkey, cls) < 0) {
 		warnf("out of memory writing the shading");
 		if (gs)
-			bolt_glow_steps_free(gs);
+			bolt_glow_balls_free(gs);
 		free(section), free(idx), free(hg), free(key), free(cls), free(in), free(ends), free(e), free(pt);
 		free(tn ? tents.bk : NULL);
 		return -1;
@@ -1395,7 +1405,7 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P, const Pixel *p
 		write_frames(f, b, s, P, idx + at[sec], n, hg, key, cls);
 		for (g = 0; g < ngroups && rc == 0; g++)
 			rc = write_channel(f, b, s, P, idx + at[sec], n, cls, g, group, extent[g], peak[g], tn,
-			                   ALTERNATE(sec), e, in, pt);
+			                   TURN(sec, g), e, in, pt);
 	}
 	/* glow sections span several channel sections: the glow is wide and
 	 * smooth, and fewer, longer containers cut the rays into fewer
@@ -1411,7 +1421,7 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P, const Pixel *p
 	free(section);
 	free(idx);
 	if (gs)
-		bolt_glow_steps_free(gs);
+		bolt_glow_balls_free(gs);
 	free(hg);
 	free(key);
 	free(cls);

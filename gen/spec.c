@@ -11,7 +11,6 @@
 #include "spec.h"
 #include "util.h"
 
-#define PI 3.14159265358979323846
 #define MAX_SPEC_BYTES (16 << 20)
 
 static const char *const branching_words[] = {"random", "controlled", NULL};

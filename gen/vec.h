@@ -6,6 +6,8 @@
 
 #include <math.h>
 
+#define PI 3.14159265358979323846
+
 typedef struct {
 	double x, y, z;
 } Vec;

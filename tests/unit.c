@@ -1267,31 +1267,60 @@ test_photo_measures(void)
 	      "box dimension 1.25-1.45, nothing along the ground", "%s%d along the ground", what, crawl);
 }
 
-/* glow_sum = channel's steps stand every W of arc on the channel, the
- * same whatever its segments: a straight channel of 10 in 4 segments,
- * W = 3, steps end at 3, 6, 9 and 10, and cut in 3 every segment moves
- * none of them. */
+/* glow_sum = channel's balls stand at the channel's ends and every step
+ * of arc between, the same whatever its segments: a straight channel of
+ * 10 in 4 segments, W = 3, has balls at arcs 0, 2.5, 5, 7.5 and 10 of
+ * masses 1.25, 2.5, 2.5, 2.5 and 1.25; cut in 3 every segment moves none
+ * and weighs none differently; an unlit first segment takes its arc's
+ * share from the first two. Along a straight channel 100 long their
+ * glow is the tube exp(-(d/W)^2) to 2e-4, at any point beside it. */
 static void
-test_glow_steps(void)
+test_glow_balls(void)
 {
-	Vec pts[5] = {{0, 10, 0}, {0, 7.5, 0}, {0, 5, 0}, {0, 2.5, 0}, {0, 0, 0}};
-	GlowSteps g1, g3;
+	Vec pts[5] = {{0, 10, 0}, {0, 7.5, 0}, {0, 5, 0}, {0, 2.5, 0}, {0, 0, 0}}, line[51];
+	double mass[5] = {1.25, 2.5, 2.5, 2.5, 1.25}, worst = 0, y;
+	GlowBalls g1, g3;
 	Bolt b;
-	int k, same = 1;
+	int k, same = 1, at = 1;
 
 	path_bolt(&b, pts, 4);
-	if (bolt_glow_steps(&b, 3, &g1) < 0)
+	if (bolt_glow_balls(&b, 3, &g1) < 0)
 		exit(1);
-	check(g1.count[0] == 4 && fabs(g1.b[0].y - 7) < 1e-12 && fabs(g1.b[2].y - 1) < 1e-12 && g1.b[3].y == 0 &&
-	      g1.life[3] == 1, "a 10-unit channel in steps of 3: ends at 7, 4, 1 and 0", "%d steps, %g %g %g", g1.count[0],
-	      g1.b[0].y, g1.b[2].y, g1.b[3].y);
-	if (bolt_split(&b, 3) < 0 || bolt_glow_steps(&b, 3, &g3) < 0)
+	for (k = 0; k < 5 && g1.count[0] == 5; k++)
+		at &= fabs(g1.at[k].y - (10 - 2.5 * k)) < 1e-12 && fabs(g1.mass[k] - mass[k]) < 1e-12;
+	check(g1.count[0] == 5 && at, "a 10-unit channel, W = 3: balls every 2.5, masses 1.25, 2.5, 2.5, 2.5, 1.25",
+	      "%d balls", g1.count[0]);
+	if (bolt_split(&b, 3) < 0 || bolt_glow_balls(&b, 3, &g3) < 0)
 		exit(1);
-	for (k = 0; k < 4; k++)
-		same &= g3.count[0] == 4 && vec_len(vec_sub(g1.a[k], g3.a[k])) < 1e-12 && vec_len(vec_sub(g1.b[k], g3.b[k])) < 1e-12;
-	check(same, "its segments cut in 3, the steps stand where they stood", "%d steps", g3.count[0]);
-	bolt_glow_steps_free(&g1);
-	bolt_glow_steps_free(&g3);
+	for (k = 0; k < 5; k++)
+		same &= g3.count[0] == 5 && vec_len(vec_sub(g1.at[k], g3.at[k])) < 1e-12 && fabs(g1.mass[k] - g3.mass[k]) < 1e-12;
+	check(same, "its segments cut in 3, the balls stand and weigh as they did", "%d balls", g3.count[0]);
+	bolt_glow_balls_free(&g1);
+	bolt_glow_balls_free(&g3);
+	bolt_free(&b);
+	path_bolt(&b, pts, 4);
+	b.seg[0].life = 0;
+	if (bolt_glow_balls(&b, 3, &g1) < 0)
+		exit(1);
+	check(g1.mass[0] == 0 && fabs(g1.mass[1] - 1.25) < 1e-12 && fabs(g1.mass[2] - 2.5) < 1e-12,
+	      "the first segment unlit: the first ball dark, the second half its mass", "%g %g", g1.mass[0], g1.mass[1]);
+	bolt_glow_balls_free(&g1);
+	bolt_free(&b);
+	for (k = 0; k <= 50; k++)
+		line[k] = vec(0, 100 - 2 * k, 0);
+	path_bolt(&b, line, 50);
+	if (bolt_glow_balls(&b, 3, &g1) < 0)
+		exit(1);
+	/* a ray square to the channel at distance d, height y: the balls'
+	 * sum is exp(-(d/W)^2) times their sum at d = 0, which must be 1 */
+	for (y = 40; y <= 60; y += 0.37) {
+		double sum = 0;
+		for (k = 0; k < g1.count[0]; k++)
+			sum += g1.mass[k] / (3 * sqrt(PI)) * exp(-pow(g1.at[k].y - y, 2) / 9);
+		worst = fmax(worst, fabs(sum - 1));
+	}
+	check(worst < 2e-4, "along a straight channel the balls' glow is exp(-(d/W)^2) to 2e-4", "off by %g", worst);
+	bolt_glow_balls_free(&g1);
 	bolt_free(&b);
 }
 
@@ -1380,7 +1409,7 @@ main(void)
 	test_landing();
 	test_photo_measures();
 	test_style();
-	test_glow_steps();
+	test_glow_balls();
 	test_branch_fade();
 	return failures ? 1 : 0;
 }

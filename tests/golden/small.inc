@@ -444,7 +444,7 @@ texture{Zap_Skeleton_Texture} no_shadow
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{Zap_Start[0],Zap_End[0],0.06243060913}sphere{Zap_Start[0],0.06243060913}sphere{Zap_End[0],0.06243060913}
+cylinder{Zap_Start[0],Zap_End[0],0.06677076179}sphere{Zap_Start[0],0.06677076179}sphere{Zap_End[0],0.06677076179}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<13.80173915,13.80173915,0>
 density{function{floor(min(max((y-2.676675224)/0.3857553855,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
@@ -452,7 +452,7 @@ density{function{floor(min(max((y-2.676675224)/0.3857553855,0),0.99999)*1)/128}d
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{Zap_Start[0],Zap_End[0],0.1393666648}sphere{Zap_Start[0],0.1393666648}sphere{Zap_End[0],0.1393666648}
+cylinder{Zap_Start[0],Zap_End[0],0.1408281145}sphere{Zap_Start[0],0.1408281145}sphere{Zap_End[0],0.1408281145}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,6.336564128>
 density{function{floor(min(max((y-2.599739168)/0.5396274969,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
@@ -461,7 +461,7 @@ density{function{floor(min(max((y-2.599739168)/0.5396274969,0),0.99999)*1)/128}d
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{Zap_Start[1],Zap_End[1],0.06305491522}sphere{Zap_Start[1],0.06305491522}sphere{Zap_End[1],0.06305491522}
+cylinder{Zap_Start[1],Zap_End[1],0.0674384694}sphere{Zap_Start[1],0.0674384694}sphere{Zap_End[1],0.0674384694}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<13.80173915,13.80173915,0>
 density{function{floor(min(max((y-2.435002935)/0.3665335069,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
@@ -469,7 +469,7 @@ density{function{floor(min(max((y-2.435002935)/0.3665335069,0),0.99999)*1)/128}d
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{Zap_Start[1],Zap_End[1],0.1407603314}sphere{Zap_Start[1],0.1407603314}sphere{Zap_End[1],0.1407603314}
+cylinder{Zap_Start[1],Zap_End[1],0.1422363957}sphere{Zap_Start[1],0.1422363957}sphere{Zap_End[1],0.1422363957}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,6.336564128>
 density{function{floor(min(max((y-2.358066879)/0.5204056183,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
@@ -486,9 +486,9 @@ density{function{floor(min(max((y-2.358066879)/0.5204056183,0),0.99999)*1)/128}d
 #local Zap_Slab_2 = density{average density_map{
 [1 Zap_E_0][4.499198781 rgb 0]}}
 merge{
-cylinder{Zap_Start[2],Zap_End[2],0.06367922131}sphere{Zap_Start[2],0.06367922131}sphere{Zap_End[2],0.06367922131}
-cylinder{Zap_Start[11],Zap_End[11],0.029051835}sphere{Zap_Start[11],0.029051835}sphere{Zap_End[11],0.029051835}
-cylinder{Zap_Start[12],Zap_End[12],0.02759924325}sphere{Zap_End[12],0.02759924325}
+cylinder{Zap_Start[2],Zap_End[2],0.062901078}sphere{Zap_Start[2],0.062901078}sphere{Zap_End[2],0.062901078}
+cylinder{Zap_Start[11],Zap_End[11],0.03072693036}sphere{Zap_Start[11],0.03072693036}sphere{Zap_End[11],0.03072693036}
+cylinder{Zap_Start[12],Zap_End[12],0.02837580466}sphere{Zap_End[12],0.02837580466}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<75.8985071,75.8985071,0>
 density{function{floor(min(max((y-1.891855315)/0.668008838,0),0.99999)*3)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2]}}}}}
@@ -502,9 +502,9 @@ density{function{floor(min(max((y-1.891855315)/0.668008838,0),0.99999)*3)/128}de
 #local Zap_Slab_2 = density{average density_map{
 [1 Zap_E_0][4.499198781 rgb 0]}}
 merge{
-cylinder{Zap_Start[2],Zap_End[2],0.1421539981}sphere{Zap_Start[2],0.1421539981}sphere{Zap_End[2],0.1421539981}
-cylinder{Zap_Start[11],Zap_End[11],0.06485372169}sphere{Zap_Start[11],0.06485372169}sphere{Zap_End[11],0.06485372169}
-cylinder{Zap_Start[12],Zap_End[12],0.06161103561}sphere{Zap_End[12],0.06161103561}
+cylinder{Zap_Start[2],Zap_End[2],0.1436587596}sphere{Zap_Start[2],0.1436587596}sphere{Zap_End[2],0.1436587596}
+cylinder{Zap_Start[11],Zap_End[11],0.06480704356}sphere{Zap_Start[11],0.06480704356}sphere{Zap_End[11],0.06480704356}
+cylinder{Zap_Start[12],Zap_End[12],0.06480704356}sphere{Zap_End[12],0.06480704356}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,34.84602573>
 density{function{floor(min(max((y-1.858510421)/0.7782897882,0),0.99999)*3)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2]}}}}}
@@ -533,12 +533,12 @@ density{function{floor(min(max((y-1.858510421)/0.7782897882,0),0.99999)*3)/128}d
 #local Zap_Slab_5 = density{average density_map{
 [1 Zap_E_0][11.20596473 rgb 0]}}
 merge{
-cylinder{Zap_Start[3],Zap_End[3],0.06430352741}sphere{Zap_Start[3],0.06430352741}sphere{Zap_End[3],0.06430352741}
-cylinder{Zap_Start[13],Zap_End[13],0.02991561691}sphere{Zap_Start[13],0.02991561691}sphere{Zap_End[13],0.02991561691}
-cylinder{Zap_Start[14],Zap_End[14],0.02841983606}sphere{Zap_End[14],0.02841983606}
-cylinder{Zap_Start[15],Zap_End[15],0.02699884426}sphere{Zap_End[15],0.02699884426}
-cylinder{Zap_Start[21],Zap_End[21],0.02991561691}sphere{Zap_Start[21],0.02991561691}sphere{Zap_End[21],0.02991561691}
-cylinder{Zap_Start[22],Zap_End[22],0.02841983606}sphere{Zap_End[22],0.02841983606}
+cylinder{Zap_Start[3],Zap_End[3],0.06353008878}sphere{Zap_Start[3],0.06353008878}sphere{Zap_End[3],0.06353008878}
+cylinder{Zap_Start[13],Zap_End[13],0.03103419966}sphere{Zap_Start[13],0.03103419966}sphere{Zap_End[13],0.03103419966}
+cylinder{Zap_Start[14],Zap_End[14],0.02865956271}sphere{Zap_End[14],0.02865956271}
+cylinder{Zap_Start[15],Zap_End[15],0.02646662533}sphere{Zap_End[15],0.02646662533}
+cylinder{Zap_Start[21],Zap_End[21],0.03103419966}sphere{Zap_Start[21],0.03103419966}sphere{Zap_End[21],0.03103419966}
+cylinder{Zap_Start[22],Zap_End[22],0.02865956271}sphere{Zap_End[22],0.02865956271}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<168.4635412,168.4635412,0>
 density{function{floor(min(max((y-1.57464)/0.7788844954,0),0.99999)*6)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5]}}}}}
@@ -561,12 +561,12 @@ density{function{floor(min(max((y-1.57464)/0.7788844954,0),0.99999)*6)/128}densi
 #local Zap_Slab_5 = density{average density_map{
 [1 Zap_E_0][11.20596473 rgb 0]}}
 merge{
-cylinder{Zap_Start[3],Zap_End[3],0.1435476647}sphere{Zap_Start[3],0.1435476647}sphere{Zap_End[3],0.1435476647}
-cylinder{Zap_Start[13],Zap_End[13],0.06678198101}sphere{Zap_Start[13],0.06678198101}sphere{Zap_End[13],0.06678198101}
-cylinder{Zap_Start[14],Zap_End[14],0.06344288196}sphere{Zap_End[14],0.06344288196}
-cylinder{Zap_Start[15],Zap_End[15],0.06027073787}sphere{Zap_End[15],0.06027073787}
-cylinder{Zap_Start[21],Zap_End[21],0.06678198101}sphere{Zap_Start[21],0.06678198101}sphere{Zap_End[21],0.06678198101}
-cylinder{Zap_Start[22],Zap_End[22],0.06344288196}sphere{Zap_End[22],0.06344288196}
+cylinder{Zap_Start[3],Zap_End[3],0.1450953472}sphere{Zap_Start[3],0.1450953472}sphere{Zap_End[3],0.1450953472}
+cylinder{Zap_Start[13],Zap_End[13],0.065455114}sphere{Zap_Start[13],0.065455114}sphere{Zap_End[13],0.065455114}
+cylinder{Zap_Start[14],Zap_End[14],0.065455114}sphere{Zap_End[14],0.065455114}
+cylinder{Zap_Start[15],Zap_End[15],0.0604466996}sphere{Zap_End[15],0.0604466996}
+cylinder{Zap_Start[21],Zap_End[21],0.065455114}sphere{Zap_Start[21],0.065455114}sphere{Zap_End[21],0.065455114}
+cylinder{Zap_Start[22],Zap_End[22],0.065455114}sphere{Zap_End[22],0.065455114}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,77.34387824>
 density{function{floor(min(max((y-1.54233719)/0.8881233604,0),0.99999)*6)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5]}}}}}
@@ -575,7 +575,7 @@ density{function{floor(min(max((y-1.54233719)/0.8881233604,0),0.99999)*6)/128}de
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{Zap_Start[4],Zap_End[4],0.0649278335}sphere{Zap_Start[4],0.0649278335}sphere{Zap_End[4],0.0649278335}
+cylinder{Zap_Start[4],Zap_End[4],0.06416538966}sphere{Zap_Start[4],0.06416538966}sphere{Zap_End[4],0.06416538966}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<13.80173915,13.80173915,0>
 density{function{floor(min(max((y-1.591584944)/0.5011886918,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
@@ -583,7 +583,7 @@ density{function{floor(min(max((y-1.591584944)/0.5011886918,0),0.99999)*1)/128}d
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{Zap_Start[4],Zap_End[4],0.1449413314}sphere{Zap_Start[4],0.1449413314}sphere{Zap_End[4],0.1449413314}
+cylinder{Zap_Start[4],Zap_End[4],0.1465463007}sphere{Zap_Start[4],0.1465463007}sphere{Zap_End[4],0.1465463007}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,6.336564128>
 density{function{floor(min(max((y-1.514648889)/0.6550608031,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
@@ -624,15 +624,15 @@ density{function{floor(min(max((y-1.514648889)/0.6550608031,0),0.99999)*1)/128}d
 #local Zap_Slab_8 = density{average density_map{
 [1 Zap_E_0][14.82976764 rgb 0]}}
 merge{
-cylinder{Zap_Start[5],Zap_End[5],0.06555213959}sphere{Zap_Start[5],0.06555213959}sphere{Zap_End[5],0.06555213959}
-cylinder{Zap_Start[16],Zap_End[16],0.03873102297}sphere{Zap_Start[16],0.03873102297}sphere{Zap_End[16],0.03873102297}
-cylinder{Zap_Start[17],Zap_End[17],0.03679447182}sphere{Zap_End[17],0.03679447182}
-cylinder{Zap_Start[18],Zap_End[18],0.03495474823}sphere{Zap_End[18],0.03495474823}
-cylinder{Zap_Start[19],Zap_End[19],0.03320701082}sphere{Zap_End[19],0.03320701082}
-cylinder{Zap_Start[23],Zap_End[23],0.03679447182}sphere{Zap_Start[23],0.03679447182}sphere{Zap_End[23],0.03679447182}
-cylinder{Zap_Start[24],Zap_End[24],0.03495474823}sphere{Zap_End[24],0.03495474823}
-cylinder{Zap_Start[25],Zap_End[25],0.03495474823}sphere{Zap_Start[25],0.03495474823}sphere{Zap_End[25],0.03495474823}
-cylinder{Zap_Start[26],Zap_End[26],0.03320701082}sphere{Zap_End[26],0.03320701082}
+cylinder{Zap_Start[5],Zap_End[5],0.06480704356}sphere{Zap_Start[5],0.06480704356}sphere{Zap_End[5],0.06480704356}
+cylinder{Zap_Start[16],Zap_End[16],0.03712147958}sphere{Zap_Start[16],0.03712147958}sphere{Zap_End[16],0.03712147958}
+cylinder{Zap_Start[17],Zap_End[17],0.03712147958}sphere{Zap_End[17],0.03712147958}
+cylinder{Zap_Start[18],Zap_End[18],0.03428106359}sphere{Zap_End[18],0.03428106359}
+cylinder{Zap_Start[19],Zap_End[19],0.03165798707}sphere{Zap_End[19],0.03165798707}
+cylinder{Zap_Start[23],Zap_End[23],0.03712147958}sphere{Zap_Start[23],0.03712147958}sphere{Zap_End[23],0.03712147958}
+cylinder{Zap_Start[24],Zap_End[24],0.03428106359}sphere{Zap_End[24],0.03428106359}
+cylinder{Zap_Start[25],Zap_End[25],0.03428106359}sphere{Zap_Start[25],0.03428106359}sphere{Zap_End[25],0.03428106359}
+cylinder{Zap_Start[26],Zap_End[26],0.03165798707}sphere{Zap_End[26],0.03165798707}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<218.4783238,218.4783238,0>
 density{function{floor(min(max((y--0.03162572459)/1.748071887,0),0.99999)*9)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5][0.046875 Zap_Slab_6][0.0546875 Zap_Slab_7]
@@ -665,15 +665,15 @@ density{function{floor(min(max((y--0.03162572459)/1.748071887,0),0.99999)*9)/128
 #local Zap_Slab_8 = density{average density_map{
 [1 Zap_E_0][14.82976764 rgb 0]}}
 merge{
-cylinder{Zap_Start[5],Zap_End[5],0.146334998}sphere{Zap_Start[5],0.146334998}sphere{Zap_End[5],0.146334998}
-cylinder{Zap_Start[16],Zap_End[16],0.08646100961}sphere{Zap_Start[16],0.08646100961}sphere{Zap_End[16],0.08646100961}
-cylinder{Zap_Start[17],Zap_End[17],0.08213795913}sphere{Zap_End[17],0.08213795913}
-cylinder{Zap_Start[18],Zap_End[18],0.07803106117}sphere{Zap_End[18],0.07803106117}
-cylinder{Zap_Start[19],Zap_End[19],0.07412950811}sphere{Zap_End[19],0.07412950811}
-cylinder{Zap_Start[23],Zap_End[23],0.08213795913}sphere{Zap_Start[23],0.08213795913}sphere{Zap_End[23],0.08213795913}
-cylinder{Zap_Start[24],Zap_End[24],0.07803106117}sphere{Zap_End[24],0.07803106117}
-cylinder{Zap_Start[25],Zap_End[25],0.07803106117}sphere{Zap_Start[25],0.07803106117}sphere{Zap_End[25],0.07803106117}
-cylinder{Zap_Start[26],Zap_End[26],0.07412950811}sphere{Zap_End[26],0.07412950811}
+cylinder{Zap_Start[5],Zap_End[5],0.1480117637}sphere{Zap_Start[5],0.1480117637}sphere{Zap_End[5],0.1480117637}
+cylinder{Zap_Start[16],Zap_End[16],0.08478114975}sphere{Zap_Start[16],0.08478114975}sphere{Zap_End[16],0.08478114975}
+cylinder{Zap_Start[17],Zap_End[17],0.07829396938}sphere{Zap_End[17],0.07829396938}
+cylinder{Zap_Start[18],Zap_End[18],0.07829396938}sphere{Zap_End[18],0.07829396938}
+cylinder{Zap_Start[19],Zap_End[19],0.07230316714}sphere{Zap_End[19],0.07230316714}
+cylinder{Zap_Start[23],Zap_End[23],0.07829396938}sphere{Zap_Start[23],0.07829396938}sphere{Zap_End[23],0.07829396938}
+cylinder{Zap_Start[24],Zap_End[24],0.07829396938}sphere{Zap_End[24],0.07829396938}
+cylinder{Zap_Start[25],Zap_End[25],0.07829396938}sphere{Zap_Start[25],0.07829396938}sphere{Zap_End[25],0.07829396938}
+cylinder{Zap_Start[26],Zap_End[26],0.07230316714}sphere{Zap_End[26],0.07230316714}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,100.3063378>
 density{function{floor(min(max((y--0.07059953154)/1.86398175,0),0.99999)*9)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5][0.046875 Zap_Slab_6][0.0546875 Zap_Slab_7]
@@ -683,7 +683,7 @@ density{function{floor(min(max((y--0.07059953154)/1.86398175,0),0.99999)*9)/128}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{Zap_Start[6],Zap_End[6],0.06617644568}sphere{Zap_Start[6],0.06617644568}sphere{Zap_End[6],0.06617644568}
+cylinder{Zap_Start[6],Zap_End[6],0.065455114}sphere{Zap_Start[6],0.065455114}sphere{Zap_End[6],0.065455114}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<13.80173915,13.80173915,0>
 density{function{floor(min(max((y-0.9672474335)/0.3992567619,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
@@ -691,7 +691,7 @@ density{function{floor(min(max((y-0.9672474335)/0.3992567619,0),0.99999)*1)/128}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{Zap_Start[6],Zap_End[6],0.1477286647}sphere{Zap_Start[6],0.1477286647}sphere{Zap_End[6],0.1477286647}
+cylinder{Zap_Start[6],Zap_End[6],0.1494918814}sphere{Zap_Start[6],0.1494918814}sphere{Zap_End[6],0.1494918814}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,6.336564128>
 density{function{floor(min(max((y-0.8903113778)/0.5531288732,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
@@ -700,7 +700,7 @@ density{function{floor(min(max((y-0.8903113778)/0.5531288732,0),0.99999)*1)/128}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{Zap_Start[7],Zap_End[7],0.06680075177}sphere{Zap_Start[7],0.06680075177}sphere{Zap_End[7],0.06680075177}
+cylinder{Zap_Start[7],Zap_End[7],0.06610966514}sphere{Zap_Start[7],0.06610966514}sphere{Zap_End[7],0.06610966514}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<13.80173915,13.80173915,0>
 density{function{floor(min(max((y-0.664348894)/0.4277597577,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
@@ -708,7 +708,7 @@ density{function{floor(min(max((y-0.664348894)/0.4277597577,0),0.99999)*1)/128}d
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{Zap_Start[7],Zap_End[7],0.1491223313}sphere{Zap_Start[7],0.1491223313}sphere{Zap_End[7],0.1491223313}
+cylinder{Zap_Start[7],Zap_End[7],0.1394337768}sphere{Zap_Start[7],0.1394337768}sphere{Zap_End[7],0.1394337768}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,6.336564128>
 density{function{floor(min(max((y-0.5874128384)/0.581631869,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
@@ -717,7 +717,7 @@ density{function{floor(min(max((y-0.5874128384)/0.581631869,0),0.99999)*1)/128}d
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{Zap_Start[8],Zap_End[8],0.06243060913}sphere{Zap_Start[8],0.06243060913}sphere{Zap_End[8],0.06243060913}
+cylinder{Zap_Start[8],Zap_End[8],0.06677076179}sphere{Zap_Start[8],0.06677076179}sphere{Zap_End[8],0.06677076179}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<13.80173915,13.80173915,0>
 density{function{floor(min(max((y-0.3286826504)/0.4605274619,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
@@ -725,7 +725,7 @@ density{function{floor(min(max((y-0.3286826504)/0.4605274619,0),0.99999)*1)/128}
 #local Zap_Slab_0 = density{average density_map{
 [1 Zap_E_0][0 rgb 0]}}
 merge{
-cylinder{Zap_Start[8],Zap_End[8],0.1393666648}sphere{Zap_Start[8],0.1393666648}sphere{Zap_End[8],0.1393666648}
+cylinder{Zap_Start[8],Zap_End[8],0.1408281145}sphere{Zap_Start[8],0.1408281145}sphere{Zap_End[8],0.1408281145}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,6.336564128>
 density{function{floor(min(max((y-0.2517465947)/0.6143995732,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
@@ -742,9 +742,9 @@ density{function{floor(min(max((y-0.2517465947)/0.6143995732,0),0.99999)*1)/128}
 #local Zap_Slab_2 = density{average density_map{
 [1 Zap_E_0][2.945076018 rgb 0]}}
 merge{
-cylinder{Zap_Start[9],Zap_End[9],0.06305491522}sphere{Zap_Start[9],0.06305491522}sphere{Zap_End[9],0.06305491522}
-cylinder{Zap_Start[10],Zap_End[10],0.06305491522}sphere{Zap_End[10],0.06305491522}
-cylinder{Zap_Start[20],Zap_End[20],0.03241771254}sphere{Zap_Start[20],0.03241771254}sphere{Zap_End[20],0.03241771254}
+cylinder{Zap_Start[9],Zap_End[9],0.0674384694}sphere{Zap_Start[9],0.0674384694}sphere{Zap_End[9],0.0674384694}
+cylinder{Zap_Start[10],Zap_End[10],0.0674384694}sphere{Zap_End[10],0.0674384694}
+cylinder{Zap_Start[20],Zap_End[20],0.0329434283}sphere{Zap_Start[20],0.0329434283}sphere{Zap_End[20],0.0329434283}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<54.44891012,54.44891012,0>
 density{function{floor(min(max((y--0.06243060913)/0.5159744778,0),0.99999)*3)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2]}}}}}
@@ -758,9 +758,9 @@ density{function{floor(min(max((y--0.06243060913)/0.5159744778,0),0.99999)*3)/12
 #local Zap_Slab_2 = density{average density_map{
 [1 Zap_E_0][2.945076018 rgb 0]}}
 merge{
-cylinder{Zap_Start[9],Zap_End[9],0.1407603314}sphere{Zap_Start[9],0.1407603314}sphere{Zap_End[9],0.1407603314}
-cylinder{Zap_Start[10],Zap_End[10],0.1407603314}sphere{Zap_End[10],0.1407603314}
-cylinder{Zap_Start[20],Zap_End[20],0.07236752195}sphere{Zap_Start[20],0.07236752195}sphere{Zap_End[20],0.07236752195}
+cylinder{Zap_Start[9],Zap_End[9],0.1422363957}sphere{Zap_Start[9],0.1422363957}sphere{Zap_End[9],0.1422363957}
+cylinder{Zap_Start[10],Zap_End[10],0.1422363957}sphere{Zap_End[10],0.1422363957}
+cylinder{Zap_Start[20],Zap_End[20],0.07523896566}sphere{Zap_Start[20],0.07523896566}sphere{Zap_End[20],0.07523896566}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,24.99822718>
 density{function{floor(min(max((y--0.1393666648)/0.6698465891,0),0.99999)*3)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2]}}}}}
@@ -817,23 +817,23 @@ Zap_Container()
 #local Zap_T_26 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<5.631268754,0,175.8825182> translate<-0.1223548081,0.05295970418,0.3672577659>}
 #local Zap_E_26 = density{average density_map{[1 Zap_Body_Glow scale<1,0.03516098913,1>][1 Zap_Cap_Glow translate 0.03516098913*y][1 Zap_Cap0_Glow translate -0.03516098913*y]} transform Zap_T_26}
 #local Zap_Glow_Container = merge{
-cylinder{Zap_Start[0],Zap_End[1],1.577641757}sphere{Zap_Start[0],1.577641757}sphere{Zap_End[1],1.577641757}
-cylinder{Zap_Start[2],Zap_End[3],1.528180872}sphere{Zap_End[3],1.528180872}
-cylinder{Zap_Start[4],Zap_End[4],1.517427129}sphere{Zap_End[4],1.517427129}
-cylinder{Zap_Start[5],Zap_End[5],1.517427129}sphere{Zap_End[5],1.517427129}
-cylinder{Zap_Start[6],Zap_End[6],1.517427129}sphere{Zap_End[6],1.517427129}
-cylinder{Zap_Start[7],Zap_End[7],1.517427129}sphere{Zap_End[7],1.517427129}
-cylinder{Zap_Start[8],Zap_End[10],1.569286399}sphere{Zap_End[10],1.569286399}
-cylinder{Zap_Start[11],Zap_End[11],1.517427129}sphere{Zap_End[11],1.517427129}
-cylinder{Zap_Start[12],Zap_End[12],1.517427129}sphere{Zap_End[12],1.517427129}
-cylinder{Zap_Start[13],Zap_End[15],1.646209379}sphere{Zap_End[15],1.646209379}
-cylinder{Zap_Start[16],Zap_End[16],1.517427129}sphere{Zap_End[16],1.517427129}
-cylinder{Zap_Start[17],Zap_End[19],1.557695335}sphere{Zap_End[19],1.557695335}
-cylinder{Zap_Start[20],Zap_End[20],1.517427129}sphere{Zap_End[20],1.517427129}
-cylinder{Zap_Start[21],Zap_End[22],1.518944557}sphere{Zap_Start[21],1.518944557}sphere{Zap_End[22],1.518944557}
-cylinder{Zap_Start[23],Zap_End[23],1.517427129}sphere{Zap_End[23],1.517427129}
-cylinder{Zap_Start[24],Zap_End[24],1.517427129}sphere{Zap_End[24],1.517427129}
-cylinder{Zap_Start[25],Zap_End[26],1.554289256}sphere{Zap_End[26],1.554289256}
+cylinder{Zap_Start[0],Zap_End[1],1.612226078}sphere{Zap_Start[0],1.612226078}sphere{Zap_End[1],1.612226078}
+cylinder{Zap_Start[2],Zap_End[3],1.612226078}sphere{Zap_End[3],1.612226078}
+cylinder{Zap_Start[4],Zap_End[4],1.612226078}sphere{Zap_End[4],1.612226078}
+cylinder{Zap_Start[5],Zap_End[5],1.612226078}sphere{Zap_End[5],1.612226078}
+cylinder{Zap_Start[6],Zap_End[6],1.612226078}sphere{Zap_End[6],1.612226078}
+cylinder{Zap_Start[7],Zap_End[7],1.612226078}sphere{Zap_End[7],1.612226078}
+cylinder{Zap_Start[8],Zap_End[10],1.612226078}sphere{Zap_End[10],1.612226078}
+cylinder{Zap_Start[11],Zap_End[11],1.612226078}sphere{Zap_End[11],1.612226078}
+cylinder{Zap_Start[12],Zap_End[12],1.612226078}sphere{Zap_End[12],1.612226078}
+cylinder{Zap_Start[13],Zap_End[15],1.745809819}sphere{Zap_End[15],1.745809819}
+cylinder{Zap_Start[16],Zap_End[16],1.612226078}sphere{Zap_End[16],1.612226078}
+cylinder{Zap_Start[17],Zap_End[19],1.612226078}sphere{Zap_End[19],1.612226078}
+cylinder{Zap_Start[20],Zap_End[20],1.612226078}sphere{Zap_End[20],1.612226078}
+cylinder{Zap_Start[21],Zap_End[22],1.612226078}sphere{Zap_Start[21],1.612226078}sphere{Zap_End[22],1.612226078}
+cylinder{Zap_Start[23],Zap_End[23],1.612226078}sphere{Zap_End[23],1.612226078}
+cylinder{Zap_Start[24],Zap_End[24],1.612226078}sphere{Zap_End[24],1.612226078}
+cylinder{Zap_Start[25],Zap_End[26],1.612226078}sphere{Zap_End[26],1.612226078}
 }
 #local Zap_Slab_0 = density{average density_map{
 [3.385137501 Zap_E_7][3.385137501 Zap_E_8][3.385137501 Zap_E_9][3.385137501 Zap_E_10][1.122649306 Zap_E_17][1.066516841 Zap_E_18][1.013190999 Zap_E_19][0.8947529842 Zap_E_20]
