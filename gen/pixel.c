@@ -61,9 +61,8 @@ pixel_bucket(const Pixel *px, Vec a, Vec b, double hw)
 	return (int)k * PIXEL_ANGLES + (int)fmin(t / 45 * PIXEL_ANGLES, PIXEL_ANGLES - 1);
 }
 
-/* bucket k's footprint: boxes *a and *b wide, in channel half-widths */
-static void
-footprint(int k, double *a, double *b)
+void
+pixel_footprint(int k, double *a, double *b)
 {
 	double q = PIXEL_Q0 * pow(2, (double)(k / PIXEL_ANGLES) / PIXEL_STEPS);
 	double t = (k % PIXEL_ANGLES + 0.5) * 45 / PIXEL_ANGLES * PI / 180;
@@ -77,7 +76,7 @@ pixel_reach(int k)
 {
 	double a, b;
 
-	footprint(k, &a, &b);
+	pixel_footprint(k, &a, &b);
 	return (a + b) / 2;
 }
 
@@ -158,7 +157,7 @@ pixel_profile(PixelProfile *pp, double n, int k, double xn)
 	pp->n = n, pp->xn = xn;
 	pp->a = pp->b = 0;
 	if (k >= 0)
-		footprint(k, &pp->a, &pp->b);
+		pixel_footprint(k, &pp->a, &pp->b);
 	x = xn + (pp->a + pp->b) / 2;
 	pp->h = xn / PIXEL_GRID;
 	pp->F = malloc(2 * (PIXEL_GRID + 1) * sizeof *pp->F);

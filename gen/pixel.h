@@ -32,6 +32,8 @@ void pixel_frame(Pixel *px, const Bolt *b, int width, int height, double margin)
  * a-b: -1 where the pixel is so small against the channel that it needs
  * no prefilter, or the segment is behind the camera. */
 int pixel_bucket(const Pixel *px, Vec a, Vec b, double hw);
+/* Bucket k's footprint: boxes *a and *b wide, in channel half-widths. */
+void pixel_footprint(int k, double *a, double *b);
 /* How far bucket k's footprint reaches from its middle, in channel
  * half-widths. */
 double pixel_reach(int k);

@@ -1,8 +1,11 @@
 /* Emissive-media shading; see shade.h and the README's "Shading". */
+#define _POSIX_C_SOURCE 200809L  /* sysconf */
 #include <limits.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "pixel.h"
 #include "shade.h"
@@ -157,7 +160,7 @@ chord_fits(Grid *g, int a, int b, double tol)
 static double
 profile_table(double (*f)(double u, const void *arg), const void *arg, ShadeTable *t)
 {
-	static Grid g;       /* 37 KB: not on the stack */
+	static _Thread_local Grid g;   /* 37 KB: not on the stack */
 	double tol = SHADE_TOL;
 	int k, a, b, coarse = SHADE_GRID / 16;
 
@@ -1258,6 +1261,65 @@ channel_reach(const Spec *s)
 	return r;
 }
 
+/* A channel group's prefiltered tables, one per bucket in use, the
+ * inverse Abel transform of each footprint's convolved cross-section:
+ * nearly all of zap bolt's time with a camera (1 s of the default
+ * scene's 5), so they are worked out on every core, each whole on one,
+ * and come out the same whatever the cores. */
+typedef struct {
+	double n, xn;
+	const int *k;
+	int nk, next, fail;
+	ShadeTable *tab;
+	double *peak, *cap;
+	pthread_mutex_t mu;
+} Tables;
+
+static void *
+tables_work(void *arg)
+{
+	Tables *t = arg;
+	PixelProfile pp;
+
+	for (;;) {
+		int i, bad;
+		pthread_mutex_lock(&t->mu);
+		i = t->next++;
+		pthread_mutex_unlock(&t->mu);
+		if (i >= t->nk)
+			return NULL;
+		bad = pixel_profile(&pp, t->n, t->k[i], t->xn) < 0;
+		if (bad) {
+			pthread_mutex_lock(&t->mu);
+			t->fail = 1;
+			pthread_mutex_unlock(&t->mu);
+			continue;
+		}
+		t->peak[i] = profile_table(pixel_density, &pp, &t->tab[i]);
+		t->cap[i] = pp.cap;
+		pixel_profile_free(&pp);
+	}
+}
+
+/* 0, or -1 out of memory */
+static int
+pixel_tables(Tables *t)
+{
+	pthread_t th[16];
+	long cores = sysconf(_SC_NPROCESSORS_ONLN);
+	int n = (int)fmin(fmin(cores > 0 ? cores : 1, 16), t->nk), i, made = 0;
+
+	t->next = t->fail = 0;
+	pthread_mutex_init(&t->mu, NULL);
+	for (i = 1; i < n; i++)
+		made += pthread_create(&th[made], NULL, tables_work, t) == 0;
+	tables_work(t);
+	for (i = 0; i < made; i++)
+		pthread_join(th[i], NULL);
+	pthread_mutex_destroy(&t->mu);
+	return t->fail ? -1 : 0;
+}
+
 /* Each channel group's profile and class templates (class_templates):
  * its own for the segments not prefiltered, and with px, each bucket's
  * that segments are in, its footprint convolved in (pixel.h), with only
@@ -1271,10 +1333,16 @@ channel_templates(FILE *f, const Bolt *b, const Spec *s, const char *P, const in
 	ShadeTable tab;
 	PixelProfile pp;
 	char name[32], in_use[PIXEL_BUCKETS], *used = calloc((size_t)nkey + 1, 1);
-	int c, g, i, k, own;
+	int c, g, i, j, k, own, ks[PIXEL_BUCKETS];
+	double peaks[PIXEL_BUCKETS], caps[PIXEL_BUCKETS];
+	Tables tb = {0};
 
-	if (!used)
+	tb.k = ks, tb.peak = peaks, tb.cap = caps;
+	tb.tab = px->on ? malloc(PIXEL_BUCKETS * sizeof *tb.tab) : NULL;   /* 1 MB */
+	if (!used || (px->on && !tb.tab)) {
+		free(used), free(tb.tab);
 		return -1;
+	}
 	for (g = 0; g < ngroups; g++) {
 		double n, w;
 		for (c = 0; group[c] != g; c++)
@@ -1304,28 +1372,31 @@ channel_templates(FILE *f, const Bolt *b, const Spec *s, const char *P, const in
 		for (i = 0; i < b->nseg; i++)
 			if (tn->bk[3 * i + g] >= 0)
 				in_use[tn->bk[3 * i + g]] = 1;
-		for (k = 0; k < PIXEL_BUCKETS; k++) {
-			if (!in_use[k])
-				continue;
+		tb.n = n, tb.xn = extent[g], tb.nk = 0;
+		for (k = 0; k < PIXEL_BUCKETS; k++)
+			if (in_use[k])
+				ks[tb.nk++] = k;
+		if (pixel_tables(&tb) < 0)
+			break;
+		for (j = 0; j < tb.nk; j++) {
+			double a, wb;
+			k = ks[j];
 			memset(used, 0, (size_t)nkey + 1);
 			for (i = 0; i < b->nseg; i++)
 				if (tn->bk[3 * i + g] == k)
 					used[cls[i]] = 1;
-			if (pixel_profile(&pp, n, k, extent[g]) < 0)
-				break;
-			tn->peak[g][k] = profile_table(pixel_density, &pp, &tab);
-			tn->cap[g][k] = pp.cap;
-			zprintf(f, "// the same convolved with boxes " NUM " and " NUM " wide, x from 0 to " NUM "\n", pp.a,
-			        pp.b, extent[g] + pixel_reach(k));
-			pixel_profile_free(&pp);
+			tn->peak[g][k] = tb.peak[j];
+			tn->cap[g][k] = tb.cap[j];
+			pixel_footprint(k, &a, &wb);
+			zprintf(f, "// the same convolved with boxes " NUM " and " NUM " wide, x from 0 to " NUM "\n", a, wb,
+			        extent[g] + pixel_reach(k));
 			snprintf(name, sizeof name, "_%db%d", g, k);
-			class_templates(f, P, name, &tab, w * (extent[g] + pixel_reach(k)), key, nkey, used);
+			class_templates(f, P, name, &tb.tab[j], w * (extent[g] + pixel_reach(k)), key, nkey, used);
 		}
-		if (k < PIXEL_BUCKETS)
-			break;
 		memset(used, 0, (size_t)nkey + 1);
 	}
 	free(used);
+	free(tb.tab);
 	return g < ngroups ? -1 : 0;
 }
 

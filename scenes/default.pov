@@ -21,7 +21,15 @@ global_settings { assumed_gamma 1.0 }
 background { rgb <0.002, 0.003, 0.008> }
 object { Zap_Bolt }
 Zap_Lights()
-Zap_Cloud_Base(Zap_Start[0].y - 80, Zap_Start[0], 240, <0.35, 0.35, 0.6>, Zap_Main_Intensity)
+// the cloud base: nothing stands between it and the bolt, so its own
+// copy of the lights casts no shadow rays (Zap_Shadowless)
+light_group {
+  #declare Zap_Shadowless = true;
+  Zap_Lights()
+  #declare Zap_Shadowless = false;
+  Zap_Cloud_Base(Zap_Start[0].y - 80, Zap_Start[0], 240, <0.35, 0.35, 0.6>, Zap_Main_Intensity)
+  global_lights off
+}
 #declare Dark = texture {
   pigment { rgb <0.08, 0.09, 0.07> }
   finish { ambient 0 emission 0 diffuse 0.8 }

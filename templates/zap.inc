@@ -77,12 +77,16 @@
 // 2 / (1 + (d / Fade)^2), the paper's 1/d^2 made finite at the channel.
 // The lights leave media alone unless Zap_Light_Media is on: the bolt's
 // own media only emits, and scattering media in a scene would multiply
-// the cost by the light count.
+// the cost by the light count. Zap_Shadowless true makes the lights
+// written next shadowless: for a surface nothing can shadow (a cloud base
+// in a light_group of its own) they light it the same without the N
+// shadow rays each (the default scene's trace: half).
 // Input:  A, B     the line's ends, e.g. <0, 10, 0>, <1, 0, 0>
 //         Colour   its whole light, e.g. rgb 0.3
 //         Fade     fade_distance, e.g. 15
 //         Spacing  the longest stretch one sample stands for, e.g. 3.84
 #ifndef (Zap_Light_Media) #declare Zap_Light_Media = off; #end
+#ifndef (Zap_Shadowless) #declare Zap_Shadowless = false; #end
 #macro Zap_Line_Light(A, B, Colour, Fade, Spacing)
   #local Zap_N = max(2, ceil(vlength(B - A) / Spacing));
   light_source { (A + B) / 2, Colour
@@ -92,6 +96,7 @@
     #end
     fade_distance Fade fade_power 2
     media_interaction Zap_Light_Media
+    #if (Zap_Shadowless) shadowless #end
   }
 #end
 
