@@ -1263,9 +1263,9 @@ channel_reach(const Spec *s)
 
 /* A channel group's prefiltered tables, one per bucket in use, the
  * inverse Abel transform of each footprint's convolved cross-section:
- * nearly all of zap bolt's time with a camera (1 s of the default
- * scene's 5), so they are worked out on every core, each whole on one,
- * and come out the same whatever the cores. */
+ * nearly all of zap bolt's time with a camera, so they are worked out on
+ * every core, each whole on one, and come out the same whatever the
+ * cores. */
 typedef struct {
 	double n, xn;
 	const int *k;

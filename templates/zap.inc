@@ -80,7 +80,7 @@
 // the cost by the light count. Zap_Shadowless true makes the lights
 // written next shadowless: for a surface nothing can shadow (a cloud base
 // in a light_group of its own) they light it the same without the N
-// shadow rays each (the default scene's trace: half).
+// shadow rays each.
 // Input:  A, B     the line's ends, e.g. <0, 10, 0>, <1, 0, 0>
 //         Colour   its whole light, e.g. rgb 0.3
 //         Fade     fade_distance, e.g. 15
