@@ -879,13 +879,6 @@ joint_weight(const Bolt *b, const int *idx, int c)
 	return (b->seg[idx[c]].life * b->seg[idx[c]].bright + b->seg[idx[c + 1]].life * b->seg[idx[c + 1]].bright) / 2;
 }
 
-/* The segment after i in its channel, or -1 at its tip. */
-static int
-next_in_channel(const Bolt *b, int i)
-{
-	return i + 1 < b->nseg && b->seg[i + 1].parent == i && b->seg[i + 1].channel == b->seg[i].channel ? i + 1 : -1;
-}
-
 /* A mass of a glow run's step: weight w at a point, or spread uniformly
  * over a length (its extent along the step) about it. */
 typedef struct {
@@ -1058,12 +1051,13 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 		double len = seglen(b, idx[i]), arc, sw;
 
 		/* glow_sum = channel: every run of a channel is one, of any
-		 * length, and its joints count once (no balls) */
+		 * length, even of one segment: its share of the channel's
+		 * balls (ball_run) */
 		for (j = i; j + 1 < n && (once || (len <= W / 2 && seglen(b, idx[j + 1]) <= W / 2)) &&
 		            b->seg[idx[j + 1]].parent == idx[j] && b->seg[idx[j + 1]].channel == g->channel;
 		     j++)
 			;
-		if (j == i && !(once && (g->pos > 0 || next_in_channel(b, idx[i]) >= 0))) {
+		if (j == i && !once) {
 			if (g->life * g->bright > 0) {
 				double hl = seg_frame(f, P, ne, g->a, g->b, ext, 1, -1);
 				e[ne].w = g->life * g->bright * norm * seg_copies(f, P, "_Glow", ne, hl, g->a, g->b, ext, &e[ne]);
