@@ -517,7 +517,6 @@ bolt_glow_balls(const Bolt *b, double W, GlowBalls *gb)
 	int c, i, k, n = 0;
 
 	memset(gb, 0, sizeof *gb);
-	gb->W = W;
 	gb->arc0 = malloc((size_t)b->nseg * sizeof *gb->arc0);
 	gb->first = malloc((size_t)b->nchan * sizeof *gb->first);
 	gb->count = malloc((size_t)b->nchan * sizeof *gb->count);

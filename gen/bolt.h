@@ -53,7 +53,6 @@ double bolt_gain(const Segment *g, const Spec *s);
  * mass[k] (in units of arc); arc0[i] is the arc from segment i's
  * channel's start to its start. */
 typedef struct {
-	double W;
 	double *arc0, *length;     /* per segment; per channel */
 	int *first, *count;        /* per channel */
 	double *arc, *mass;        /* per ball */
