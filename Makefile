@@ -20,9 +20,19 @@ POVFLAGS = +Q9 +A0.0 +AM1 +R3 -J -D +WT2
 # A bolt prefiltered to the camera's pixels (README, "Fast renders") needs
 # no anti-aliasing: one ray a pixel, a sixth of the time for the default.
 FASTFLAGS = +Q9 -A -J -D +WT2
+# A prefiltered bolt in a scene of objects: adaptive anti-aliasing for
+# their edges.
+OBJECTFLAGS = +Q9 +A0.1 +AM2 +R1 -J -D +WT2
+# The flags a render takes: FLAGSET, set per target, names one of these.
+FLAGSET = full
+FLAGS_full := $(POVFLAGS)
+FLAGS_fast = $(FASTFLAGS)
+FLAGS_objects = $(OBJECTFLAGS)
 WIDTH   = 640
 HEIGHT  = 480
-# FORMAT=exr writes build/default.exr (linear half float with alpha) instead.
+# FORMAT=exr writes build/default.exr instead: the bolt alone, linear half
+# float with alpha 0 around it, to lay over a photograph (README, "Your
+# own scene").
 FORMAT  = png
 
 # The names and numbers a user sets that reach a recipe's shell command are
@@ -122,7 +132,7 @@ build/light.inc: scenes/light.zap build/zap
 # render SCENE, OUTPUT, WIDTH, HEIGHT, LIBRARY-DIR[, MORE-OPTIONS]: POV-Ray
 # writes a temporary file that is renamed only when it succeeded; on
 # failure make stops with POV-Ray's own log and the scene that failed.
-render = $(POVENV) $(POVRAY) +I$(1) +O$(2).tmp$(suffix $(2)) +W$(3) +H$(4) $(POVFLAGS) \
+render = $(POVENV) $(POVRAY) +I$(1) +O$(2).tmp$(suffix $(2)) +W$(3) +H$(4) $(FLAGS_$(FLAGSET)) \
 	$(if $(filter .exr,$(suffix $(2))),+FE +UA,+FN) +L$(5) +Ltemplates $(6) \
 	>$(2).log 2>&1 || { cat $(2).log; rm -f $(2).tmp$(suffix $(2)); \
 	echo "zap: povray failed rendering $(1) to $(2)$(if $(7), (frame $(7)))"; exit 1; }; \
@@ -132,10 +142,15 @@ render = $(POVENV) $(POVRAY) +I$(1) +O$(2).tmp$(suffix $(2)) +W$(3) +H$(4) $(POV
 # kept when it already did, so what depends on it is remade on a change.
 write_changed = @mkdir -p $(dir $@); echo '$(1)' | cmp -s - $@ || echo '$(1)' >$@
 
-# The size the stills are rendered at, rewritten only when it changes, so
-# that a new WIDTH or HEIGHT renders each still again, and only then.
+# The size the stills are rendered at, and each set of POV-Ray's flags
+# (full, fast, objects), rewritten only when it changes, so that a new
+# WIDTH, HEIGHT or flags renders again the stills that use them, and only
+# those.
+$(call check_words,POVFLAGS FASTFLAGS OBJECTFLAGS)
 build/size: FORCE
 	$(call write_changed,$(WIDTH)x$(HEIGHT))
+build/flags/%: FORCE
+	$(call write_changed,$(FLAGS_$*))
 
 # The default scene (scenes/default.pov): its bolt (scenes/default.zap,
 # placement only, so the photographic defaults) prefiltered for the
@@ -145,15 +160,16 @@ build/default/%/default.inc: scenes/default.zap build/zap
 	@mkdir -p $(dir $@)
 	build/zap bolt scenes/default.zap $(DEFAULT_CAMERA) $(call size_options,$*) -o $@
 
-build/default.$(FORMAT): POVFLAGS = $(FASTFLAGS)
-build/default.$(FORMAT): scenes/default.pov build/default/$(WIDTH)x$(HEIGHT)/default.inc build/size $(TEMPLATES)
-	$(call render,scenes/default.pov,$@,$(WIDTH),$(HEIGHT),build/default/$(WIDTH)x$(HEIGHT))
+build/default.$(FORMAT): FLAGSET = fast
+build/default.$(FORMAT): scenes/default.pov build/default/$(WIDTH)x$(HEIGHT)/default.inc build/size build/flags/fast \
+		$(TEMPLATES)
+	$(call render,scenes/default.pov,$@,$(WIDTH),$(HEIGHT),build/default/$(WIDTH)x$(HEIGHT),$(if $(filter exr,$(FORMAT)),Declare=Zap_Bolt_Only=1))
 
 # A preview to iterate with: the default scene at 320x240 with half the
 # media samples.
 PREVIEW_SAMPLES = Declare=Zap_Channel_Samples=5 Declare=Zap_Glow_Samples=3
-build/preview.png: POVFLAGS = $(FASTFLAGS)
-build/preview.png: scenes/default.pov build/default/320x240/default.inc $(TEMPLATES)
+build/preview.png: FLAGSET = fast
+build/preview.png: scenes/default.pov build/default/320x240/default.inc build/flags/fast $(TEMPLATES)
 	$(call render,scenes/default.pov,$@,320,240,build/default/320x240,$(PREVIEW_SAMPLES))
 	@echo "zap: wrote $@"
 
@@ -164,8 +180,8 @@ build/figure4/%/light.inc: scenes/light.zap build/zap
 	@mkdir -p $(dir $@)
 	build/zap bolt scenes/light.zap --frame-view $(subst x,$(comma),$*),0.06 -o $@
 
-build/figure4.png: POVFLAGS = $(FASTFLAGS)
-build/figure4.png: scenes/figure4.pov build/figure4/$(WIDTH)x$(HEIGHT)/light.inc build/size $(TEMPLATES)
+build/figure4.png: FLAGSET = fast
+build/figure4.png: scenes/figure4.pov build/figure4/$(WIDTH)x$(HEIGHT)/light.inc build/size build/flags/fast $(TEMPLATES)
 	$(call render,scenes/figure4.pov,$@,$(WIDTH),$(HEIGHT),build/figure4/$(WIDTH)x$(HEIGHT))
 	@echo "zap: wrote $@"
 
@@ -184,8 +200,8 @@ build/look/drop/%/light.zap:
 	echo 'LIGHTNING(seed_point = POINT{0, $*, 0}, seed = 3, ground = 0)' >$@
 build/look/drop/%/light.inc: build/look/drop/%/light.zap build/zap
 	build/zap bolt $< --frame-view 200,360,0.06 -o $@
-build/look/%/bolt.png: POVFLAGS = $(FASTFLAGS)
-build/look/%/bolt.png: scenes/figure4.pov build/look/%/light.inc $(TEMPLATES)
+build/look/%/bolt.png: FLAGSET = fast
+build/look/%/bolt.png: scenes/figure4.pov build/look/%/light.inc build/flags/fast $(TEMPLATES)
 	$(call render,scenes/figure4.pov,$@,200,360,build/look/$*)
 build/look-seeds.png: $(LOOK_SEEDS:%=build/look/seed/%/bolt.png)
 	oiiotool $^ --mosaic 8x1 -o $@.tmp.png && mv $@.tmp.png $@
@@ -202,7 +218,7 @@ build/figure2/%/light.inc: scenes/figure2.zap build/zap
 	@mkdir -p $(dir $@)
 	build/zap bolt scenes/figure2.zap --seed $* -o $@
 
-build/figure2/%/skeleton.png: scenes/figure2.pov build/figure2/%/light.inc $(TEMPLATES)
+build/figure2/%/skeleton.png: scenes/figure2.pov build/figure2/%/light.inc build/flags/full $(TEMPLATES)
 	$(call render,scenes/figure2.pov,$@,200,480,build/figure2/$*)
 
 build/figure2.png: $(SEEDS:%=build/figure2/%/skeleton.png)
@@ -216,7 +232,7 @@ FIGURE5 = none blue red
 GLOW_none = 0
 GLOW_blue = 1
 GLOW_red = 2
-build/figure5/%.png: scenes/figure5.pov build/light.inc $(TEMPLATES)
+build/figure5/%.png: scenes/figure5.pov build/light.inc build/flags/full $(TEMPLATES)
 	@mkdir -p build/figure5
 	$(call render,scenes/figure5.pov,$@,160,320,build,Declare=Glow=$(GLOW_$*))
 
@@ -234,7 +250,6 @@ figure5: build/figure5.png
 # Height, 0>, Base under strike.zap's target: change both together.
 STRIKE_CAMERA  = --location 852,1060,3758 --look-at 832,1062.2,3800 --angle 50
 FIGURE6_CAMERA = --location 818,1057.8,3774 --look-at 829,1060.5,3800 --angle 56
-OBJECTFLAGS    = +Q9 +A0.1 +AM2 +R1 -J -D +WT2
 size_options   = --width $(word 1,$(subst x, ,$(1))) --height $(word 2,$(subst x, ,$(1)))
 build/strike/%/strike.inc: scenes/strike.zap build/zap
 	@mkdir -p $(dir $@)
@@ -249,13 +264,13 @@ build/figure8/%/light.inc: scenes/light.zap build/zap
 	@mkdir -p $(dir $@)
 	build/zap bolt scenes/light.zap $(FIGURE8_CAMERA) $(call size_options,$*) -o $@
 
-build/figure8.png: POVFLAGS = $(OBJECTFLAGS)
-build/figure8.png: scenes/figure8.pov build/figure8/$(WIDTH)x$(HEIGHT)/light.inc build/size $(TEMPLATES)
+build/figure8.png: FLAGSET = objects
+build/figure8.png: scenes/figure8.pov build/figure8/$(WIDTH)x$(HEIGHT)/light.inc build/size build/flags/objects $(TEMPLATES)
 	$(call render,scenes/figure8.pov,$@,$(WIDTH),$(HEIGHT),build/figure8/$(WIDTH)x$(HEIGHT))
 	@echo "zap: wrote $@"
 
-build/strike.png: POVFLAGS = $(OBJECTFLAGS)
-build/strike.png: scenes/strike.pov build/strike/$(WIDTH)x$(HEIGHT)/strike.inc build/size $(TEMPLATES)
+build/strike.png: FLAGSET = objects
+build/strike.png: scenes/strike.pov build/strike/$(WIDTH)x$(HEIGHT)/strike.inc build/size build/flags/objects $(TEMPLATES)
 	$(call render,scenes/strike.pov,$@,$(WIDTH),$(HEIGHT),build/strike/$(WIDTH)x$(HEIGHT))
 	@echo "zap: wrote $@"
 
@@ -269,7 +284,7 @@ build/%.inc: scenes/%.soft build/zap
 
 # Figure 7: two soft spheres blending, glowing; Figure 6's still: the
 # train at the frame the coach is struck.
-build/figure7.png: scenes/figure7.pov build/figure7.inc build/size $(TEMPLATES)
+build/figure7.png: scenes/figure7.pov build/figure7.inc build/size build/flags/full $(TEMPLATES)
 	$(call render,scenes/figure7.pov,$@,$(WIDTH),$(HEIGHT),build)
 	@echo "zap: wrote $@"
 
@@ -277,13 +292,13 @@ build/figure6/%/figure6.inc: scenes/figure6.zap build/zap
 	@mkdir -p $(dir $@)
 	build/zap bolt scenes/figure6.zap $(FIGURE6_CAMERA) $(call size_options,$*) -o $@
 
-build/figure6.png: POVFLAGS = $(OBJECTFLAGS)
-build/figure6.png: scenes/figure6.pov build/figure6/$(WIDTH)x$(HEIGHT)/figure6.inc build/coach.inc build/loco.inc build/size \
+build/figure6.png: FLAGSET = objects
+build/figure6.png: scenes/figure6.pov build/figure6/$(WIDTH)x$(HEIGHT)/figure6.inc build/coach.inc build/loco.inc build/size build/flags/objects \
 		$(TEMPLATES)
 	$(call render,scenes/figure6.pov,$@,$(WIDTH),$(HEIGHT),build/figure6/$(WIDTH)x$(HEIGHT),+Lbuild)
 	@echo "zap: wrote $@"
 
-build/negative.png: scenes/negative.pov build/negative.inc build/size $(TEMPLATES)
+build/negative.png: scenes/negative.pov build/negative.inc build/size build/flags/full $(TEMPLATES)
 	$(call render,scenes/negative.pov,$@,$(WIDTH),$(HEIGHT),build)
 	@echo "zap: wrote $@"
 
@@ -295,14 +310,20 @@ negative: build/negative.png
 # scenes/name.pov frame by frame, each frame its own target with its own
 # include from `zap bolt --frame N`, then the GIF, the MP4 and a contact
 # sheet. The scene's spec is scenes/$(SPEC_name).zap, else scenes/name.zap.
+# A scene of one's own: ANIM_POV=path/land.pov ANIM_SPEC=path/land.zap;
+# the outputs are named after ANIM_POV (build/anim/land/land.gif), and the
+# scene includes its frames with Zap_Include("land"), ANIM_SPEC's name.
 SCENE       = figure6
 SPEC_figure8 = light
-# what a scene needs besides its bolt's frames (found through +Lbuild)
+# what a shipped scene needs besides its bolt's frames (found through
+# +Lbuild)
 NEEDS_figure6 = build/coach.inc build/loco.inc
 ANIM_POV    = scenes/$(SCENE).pov
 ANIM_SPEC   = scenes/$(or $(SPEC_$(SCENE)),$(SCENE)).zap
 ANIM_INC    = $(basename $(notdir $(ANIM_SPEC)))
-ANIM_DIR    = build/anim/$(SCENE)
+ANIM_NAME   = $(basename $(notdir $(ANIM_POV)))
+ANIM_DIR    = build/anim/$(ANIM_NAME)
+ANIM_NEEDS  = $(if $(filter scenes/$(SCENE).pov,$(ANIM_POV)),$(NEEDS_$(SCENE)))
 ANIM_WIDTH  = 320
 ANIM_HEIGHT = 240
 # The frames' bolts are prefiltered for ANIM_CAMERA (zap bolt's camera
@@ -316,6 +337,7 @@ ANIM_CAMERA = $(if $(filter scenes/$(SCENE).pov,$(ANIM_POV)),$(CAMERA_$(SCENE)))
 $(call check_names,SCENE ANIM_POV ANIM_SPEC ANIM_DIR ANIM_WIDTH ANIM_HEIGHT)
 $(call check_words,ANIM_CAMERA)
 ANIM_VIEW = $(if $(strip $(ANIM_CAMERA)),$(strip $(ANIM_CAMERA)) --width $(ANIM_WIDTH) --height $(ANIM_HEIGHT))
+ANIM_FLAGSET := $(if $(ANIM_VIEW),objects,full)
 
 
 # The frame list, the frame rate and the contact sheet's frames (four of
@@ -336,26 +358,36 @@ $(ANIM_DIR)/frames.mk: $(ANIM_SPEC) build/zap
 		      for (k = 1; k <= 8; k++) if (s[k] >= 1 && s[k] <= n && s[k] > last) { printf " %s", f[s[k]]; last = s[k] } \
 		      print "" }' >$@.tmp && mv $@.tmp $@
 
-# The camera and size the frames were made for, rewritten only when they
-# change, so that a new view or size renders every frame again.
+# The camera, size and flags the frames were made for, rewritten only when
+# they change, so that a new view, size or flags renders every frame again.
 $(ANIM_DIR)/view: FORCE
-	$(call write_changed,$(ANIM_VIEW) $(ANIM_WIDTH)x$(ANIM_HEIGHT))
+	$(call write_changed,$(ANIM_VIEW) $(ANIM_WIDTH)x$(ANIM_HEIGHT) $(FLAGS_$(ANIM_FLAGSET)))
 
 $(ANIM_DIR)/$(ANIM_INC)-%.inc: $(ANIM_SPEC) $(ANIM_DIR)/view build/zap
 	build/zap bolt $(ANIM_SPEC) --frame $* $(ANIM_VIEW) -o $@
 
-$(ANIM_DIR)/frame-%.png: POVFLAGS := $(if $(ANIM_VIEW),$(OBJECTFLAGS),$(POVFLAGS))
-$(ANIM_DIR)/frame-%.png: $(ANIM_POV) $(ANIM_DIR)/$(ANIM_INC)-%.inc $(ANIM_DIR)/view $(NEEDS_$(SCENE)) $(TEMPLATES)
-	$(call render,$(ANIM_POV),$@,$(ANIM_WIDTH),$(ANIM_HEIGHT),$(ANIM_DIR),Declare=Zap_Frame=$* +Lbuild,$*)
+# Each frame prints its time and an estimate of the time left: this
+# frame's time for each frame not yet written, shared among make's jobs.
+ANIM_JOBS = $(or $(patsubst -j%,%,$(filter -j%,$(MAKEFLAGS))),1)
+progress = @awk -v t0="$$(cat $@.start)" -v t1="$$(date +%s.%N)" -v done="$$(ls $(ANIM_DIR) | grep -c '^frame-[0-9]*\.png$$')" \
+	-v n=$(words $(ANIM_FRAMES)) -v j=$(ANIM_JOBS) 'BEGIN { t = t1 - t0; left = t * (n - done) / j; \
+	printf "zap: frame %s in %.1f s, %d of %d done, about %d min %02d s left\n", "$*", t, done, n, left / 60, left % 60 }'; \
+	rm -f $@.start
+
+$(ANIM_DIR)/frame-%.png: FLAGSET := $(ANIM_FLAGSET)
+$(ANIM_DIR)/frame-%.png: $(ANIM_POV) $(ANIM_DIR)/$(ANIM_INC)-%.inc $(ANIM_DIR)/view $(ANIM_NEEDS) $(TEMPLATES)
+	@date +%s.%N >$@.start
+	$(call render,$(ANIM_POV),$@,$(ANIM_WIDTH),$(ANIM_HEIGHT),$(ANIM_DIR),Declare=Zap_Frame=$* +L$(dir $(ANIM_POV))$(if $(ANIM_NEEDS), +Lbuild),$*)
+	$(progress)
 
 ANIM_PNGS = $(ANIM_FRAMES:%=$(ANIM_DIR)/frame-%.png)
 
-$(ANIM_DIR)/$(SCENE).mp4: $(ANIM_PNGS)
+$(ANIM_DIR)/$(ANIM_NAME).mp4: $(ANIM_PNGS)
 	ffmpeg -nostdin -y -loglevel error -framerate $(ANIM_FPS) -start_number 1 -i $(ANIM_DIR)/frame-%03d.png \
 		-vf "pad=ceil(iw/2)*2:ceil(ih/2)*2" -c:v libx264 -pix_fmt yuv420p -movflags +faststart $@.tmp.mp4 && \
 		mv $@.tmp.mp4 $@
 
-$(ANIM_DIR)/$(SCENE).gif: $(ANIM_PNGS)
+$(ANIM_DIR)/$(ANIM_NAME).gif: $(ANIM_PNGS)
 	ffmpeg -nostdin -y -loglevel error -framerate $(ANIM_FPS) -start_number 1 -i $(ANIM_DIR)/frame-%03d.png \
 		-vf "split[a][b];[a]palettegen[p];[b][p]paletteuse" $@.tmp.gif && mv $@.tmp.gif $@
 
@@ -363,8 +395,8 @@ $(ANIM_DIR)/sheet.png: $(ANIM_PNGS)
 	oiiotool $(ANIM_SHEET:%=$(ANIM_DIR)/frame-%.png) \
 		--mosaic $(if $(filter 8,$(words $(ANIM_SHEET))),4x2,$(words $(ANIM_SHEET))x1) -o $@.tmp.png && mv $@.tmp.png $@
 
-anim: $(ANIM_DIR)/$(SCENE).gif $(ANIM_DIR)/$(SCENE).mp4 $(ANIM_DIR)/sheet.png
-	@echo "zap: wrote $(ANIM_DIR)/$(SCENE).gif, $(SCENE).mp4, sheet.png and $(words $(ANIM_FRAMES)) frames"
+anim: $(ANIM_DIR)/$(ANIM_NAME).gif $(ANIM_DIR)/$(ANIM_NAME).mp4 $(ANIM_DIR)/sheet.png
+	@echo "zap: wrote $(ANIM_DIR)/$(ANIM_NAME).gif, $(ANIM_NAME).mp4, sheet.png and $(words $(ANIM_FRAMES)) frames"
 
 # The frame includes alone, for POV-Ray's own loop (scenes/SCENE.ini).
 anim-includes: $(ANIM_FRAMES:%=$(ANIM_DIR)/$(ANIM_INC)-%.inc)

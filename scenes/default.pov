@@ -18,8 +18,15 @@ global_settings { assumed_gamma 1.0 }
     angle 52
   }
 #end
-background { rgb <0.002, 0.003, 0.008> }
 object { Zap_Bolt }
+// the rest of the scene, unless the bolt is rendered alone for
+// compositing (make FORMAT=exr declares Zap_Bolt_Only): then the
+// background is clear, alpha 0, and the bolt's light adds to what it is
+// laid over
+#if (Zap_Bolt_Only)
+background { rgbt <0, 0, 0, 1> }
+#else
+background { rgb <0.002, 0.003, 0.008> }
 Zap_Lights()
 // the cloud base: nothing stands between it and the bolt, so its own
 // copy of the lights casts no shadow rays (Zap_Shadowless)
@@ -58,3 +65,4 @@ union {
   texture { Dark }
   rotate y * 25 translate <-300, 0, -1050>
 }
+#end

@@ -100,6 +100,12 @@
   }
 #end
 
+// Compositing (README, "Your own scene"): true, a scene renders its bolt
+// alone over a transparent background, a layer to add over a photograph
+// (make FORMAT=exr declares it; scenes/default.pov and zap new's scenes
+// leave out everything else when it is).
+#ifndef (Zap_Bolt_Only) #declare Zap_Bolt_Only = false; #end
+
 // Animation (README, "Animation"). Zap_Frame is the frame being rendered:
 // make passes Declare=Zap_Frame=N; in POV-Ray's own animation loop
 // (+KFI/+KFF, the scenes' .ini files) it is frame_number; in a still, 0.

@@ -487,6 +487,30 @@ cd_=$(clipped "$T/default.png") cf=$(clipped "$T/figure4.png")
 awk -v d="$cd_" -v f="$cf" 'BEGIN { exit !(d <= 1 && f > 3) }' &&
 	ok "the default scene clips $cd_% of its pixels (at most 1%), Figure 4's still $cf%" ||
 	bad "the default scene clips at most 1% of its pixels" "default $cd_%, figure4 $cf%"
+# make FORMAT=exr: the bolt alone, alpha 0 everywhere, so the README's
+# oiiotool line lays it over a photograph by adding its light: the result
+# is the photograph where there is no bolt, the photograph plus the bolt
+# (both linear) where there is.
+C=$T/composite
+mkdir -p "$C"
+oiiotool --pattern constant:color=0.5,0.25,0.1 160x120 3 -d uint8 -o "$C/photo.png"
+if ${MAKE:-make} --no-print-directory FORMAT=exr WIDTH=160 HEIGHT=120 >"$C/make.log" 2>&1 &&
+	oiiotool build/default.exr "$C/photo.png" --colorconvert sRGB linear --ch R,G,B,A=1.0 --over --ch R,G,B \
+		--colorconvert linear sRGB -o "$C/over.png" &&
+	oiiotool build/default.exr --ch R,G,B "$C/photo.png" --colorconvert sRGB linear --add --colorconvert linear sRGB \
+		-o "$C/add.png"; then
+	alpha=$(oiiotool build/default.exr --ch A --printstats | awk '/Stats Max/ { print $3 }')
+	lit=$(oiiotool --dumpdata "$C/over.png" | awk '/Pixel/ && $6 > 26 + 20 { n++ } END { print n + 0 }')
+	if [ "$alpha" = 0.000000 ] && idiff -fail 0.004 "$C/add.png" "$C/over.png" >/dev/null 2>&1 &&
+		[ "$(oiiotool --dumpdata "$C/over.png" | sed -n 's/^ *Pixel (0, 0): \([0-9 ]*\) (.*/\1/p')" = "128 64 26" ] &&
+		[ "$lit" -ge 20 ]; then
+		ok "make FORMAT=exr: alpha 0, and laid over a photograph it adds its light ($lit pixels brighter by 20 of 255)"
+	else
+		bad "make FORMAT=exr: alpha 0, and laid over a photograph it adds its light" "alpha max $alpha, $lit pixels lit"
+	fi
+else
+	bad "make FORMAT=exr: alpha 0, and laid over a photograph it adds its light" "$(tail -5 "$C/make.log")"
+fi
 # glow_sum = channel, the default spec's: the glow of the channel, not of
 # each segment. Its glow alone, every segment halved (zap bolt --split 2),
 # stays within 2% in POV-Ray; with the paper's sum (glow_sum = segments)
@@ -993,6 +1017,35 @@ else
 	bad "make -j4 anim writes each include and frame once" "twice: $dups; $(tail -5 "$A/j4.log")"
 fi
 
+# A scene of one's own, away from scenes/: its outputs are named after it,
+# nothing a shipped scene needs is built, and each frame prints its time
+# and the time left.
+sed 's/^Zap_Include("tiny")/Zap_Include("land")/' tests/anim/tiny.pov >"$A/land.pov"
+cp tests/anim/tiny.zap "$A/land.zap"
+${MAKE:-make} --no-print-directory --no-silent anim ANIM_POV="$A/land.pov" ANIM_SPEC="$A/land.zap" \
+	ANIM_DIR="$A/land" ANIM_WIDTH=80 ANIM_HEIGHT=60 >"$A/land.log" 2>&1
+st=$?
+if [ $st -eq 0 ] && [ -s "$A/land/land.gif" ] && [ -s "$A/land/land.mp4" ] && ! grep -q 'coach\|loco\|figure6' "$A/land.log" &&
+	[ "$(grep -c '^zap: frame 00[1-6] in [0-9.]* s, [1-6] of 6 done, about [0-9]* min [0-9][0-9] s left$' "$A/land.log")" -eq 6 ] &&
+	grep -q '^zap: frame 006 in [0-9.]* s, 6 of 6 done, about 0 min 00 s left$' "$A/land.log"; then
+	ok "make anim ANIM_POV=elsewhere/land.pov writes land.gif and land.mp4, builds nothing of figure6's, and prints each frame's time and the time left"
+else
+	bad "make anim ANIM_POV=elsewhere/land.pov writes land.gif and land.mp4, builds nothing of figure6's, and prints each frame's time and the time left" \
+		"exit $st: $(grep -v '^GLIBC\|^	' "$A/land.log" | tail -8)"
+fi
+# New flags for POV-Ray render the frames again, and only then.
+flags="+Q9 +A0.0 +AM1 +R2 -J -D +WT2"
+anim "$A/out" POVFLAGS="$flags" >"$A/flags1.log" 2>&1
+anim "$A/out" POVFLAGS="$flags" >"$A/flags2.log" 2>&1
+anim "$A/out" >"$A/flags3.log" 2>&1
+if [ "$(renders "$A/flags1.log")" -eq 6 ] && grep -q -- "+W80 +H60 $flags " "$A/flags1.log" &&
+	[ "$(renders "$A/flags2.log")" -eq 0 ] && [ "$(renders "$A/flags3.log")" -eq 6 ]; then
+	ok "an animation is rendered again for new POVFLAGS, back to the old ones too, and only then"
+else
+	bad "an animation is rendered again for new POVFLAGS, back to the old ones too, and only then" \
+		"renders: $(renders "$A/flags1.log") $(renders "$A/flags2.log") $(renders "$A/flags3.log")"
+fi
+
 # A still is rendered again for a new size, and only then (build/size).
 got=""
 rm -f build/figure7.png
@@ -1002,6 +1055,16 @@ for size in 64x48 64x48 80x60 64x48; do
 done
 [ "$got" = " 11 01 11 11" ] && ok "make figure7 renders again for a new size, back to an old one too, and only then" ||
 	bad "make figure7 renders again for a new size, back to an old one too, and only then" "renders and sizes:$got"
+# ... and for new flags (build/flags/full), and only then; a still of
+# other flags (figure4's, build/flags/fast) is not rendered again.
+${MAKE:-make} --no-print-directory figure4 WIDTH=64 HEIGHT=48 >/dev/null 2>&1
+got=""
+for f in "+Q9 +A0.0 +AM1 +R2 -J -D +WT2" "+Q9 +A0.0 +AM1 +R2 -J -D +WT2" ""; do
+	${MAKE:-make} --no-print-directory --no-silent figure7 figure4 WIDTH=64 HEIGHT=48 ${f:+POVFLAGS="$f"} >"$T/flags.log" 2>&1
+	got="$got $(renders "$T/flags.log")"
+done
+[ "$got" = " 1 0 1" ] && ok "make figure7 renders again for new POVFLAGS, back to the old ones too, and only then; figure4 (FASTFLAGS) never" ||
+	bad "make figure7 renders again for new POVFLAGS, back to the old ones too, and only then; figure4 (FASTFLAGS) never" "renders:$got"
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
