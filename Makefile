@@ -34,25 +34,40 @@ HEIGHT  = 480
 # float with alpha 0 around it, to lay over a photograph (README, "Your
 # own scene").
 FORMAT  = png
+ZAP     = build/zap
+ZAPLIB  = templates
 
-# The names and numbers a user sets that reach a recipe's shell command are
-# one word of letters, digits and . _ - / + (README, "Files"): a make run
-# with any other stops at check_names, before any recipe or include. A
-# value from the command line or the environment is checked unexpanded.
-SAFE_CHARS = a b c d e f g h i j k l m n o p q r s t u v w x y z \
-	A B C D E F G H I J K L M N O P Q R S T U V W X Y Z 0 1 2 3 4 5 6 7 8 9 . _ - / +
-# unsafe TEXT,CHARS: what is left of TEXT once CHARS are taken out
-unsafe = $(if $(2),$(call unsafe,$(subst $(firstword $(2)),,$(1)),$(wordlist 2,$(words $(2)),$(2))),$(1))
-given = $(if $(filter file default,$(origin $(1))),$($(1)),$(value $(1)))
-check_names = $(foreach v,$(1),$(if $(or $(call unsafe,$(call given,$(v)),$(SAFE_CHARS)),$(filter-out 1,$(words $(call given,$(v))))),\
-	$(error zap: expected $(v) as one word of letters, digits and . _ - / +, found '$(call given,$(v))')))
-# check_words VARS: the same for a value of several such words and commas
-# (camera options); make splits words at newlines too, so none survives.
-check_words = $(foreach v,$(1),$(foreach w,$(call given,$(v)),$(if $(call unsafe,$(w),$(SAFE_CHARS) $(comma)),\
-	$(error zap: expected $(v) as words of letters, digits, commas and . _ - / +, found '$(call given,$(v))'))))
-$(call check_names,WIDTH HEIGHT FORMAT)
-
-comma := ,
+# Animation (README, "Animation"): make anim SCENE=name renders
+# scenes/name.pov frame by frame (templates/zap.mk has the rules); its
+# spec is scenes/$(SPEC_name).zap, else scenes/name.zap. A scene of one's
+# own: ANIM_POV=path/land.pov ANIM_SPEC=path/land.zap, the outputs named
+# after ANIM_POV (build/anim/land/land.gif).
+SCENE       = figure6
+SPEC_figure8 = light
+# what a shipped scene needs besides its bolt's frames (found through
+# +Lbuild)
+NEEDS_figure6 = build/coach.inc build/loco.inc
+ANIM_POV    = scenes/$(SCENE).pov
+ANIM_SPEC   = scenes/$(or $(SPEC_$(SCENE)),$(SCENE)).zap
+ANIM_DIR    = build/anim/$(basename $(notdir $(ANIM_POV)))
+shipped     = $(filter scenes/$(SCENE).pov,$(ANIM_POV))
+ANIM_NEEDS  = $(if $(shipped),$(NEEDS_$(SCENE)))
+ANIM_LIBS   = $(if $(ANIM_NEEDS),+Lbuild)
+ANIM_WIDTH  = 320
+ANIM_HEIGHT = 240
+# The frames' bolts are prefiltered for ANIM_CAMERA (zap bolt's camera
+# options: CAMERA_name when ANIM_POV is the shipped scenes/name.pov, or a
+# user's for their scene) and rendered with OBJECTFLAGS; empty, they are
+# drawn for any view.
+CAMERA_figure6 = $(FIGURE6_CAMERA)
+CAMERA_figure8 = $(FIGURE8_CAMERA)
+CAMERA_strike  = $(STRIKE_CAMERA)
+ANIM_CAMERA = $(if $(shipped),$(CAMERA_$(SCENE)))
+CHECK_NAMES = SCENE ANIM_POV ANIM_SPEC ANIM_DIR ANIM_WIDTH ANIM_HEIGHT WIDTH HEIGHT FORMAT ZAP ZAPLIB
+CHECK_WORDS = ANIM_CAMERA POVFLAGS FASTFLAGS OBJECTFLAGS
+# make alone makes all, though zap.mk's rules come first
+.DEFAULT_GOAL := all
+include templates/zap.mk
 
 SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/stats.c gen/pixel.c
 HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/media.h gen/stats.h gen/pixel.h gen/vec.h
@@ -129,28 +144,6 @@ build/directives: tests/directives.c | deps
 build/light.inc: scenes/light.zap build/zap
 	build/zap bolt scenes/light.zap -o $@
 
-# render SCENE, OUTPUT, WIDTH, HEIGHT, LIBRARY-DIR[, MORE-OPTIONS]: POV-Ray
-# writes a temporary file that is renamed only when it succeeded; on
-# failure make stops with POV-Ray's own log and the scene that failed.
-render = $(POVENV) $(POVRAY) +I$(1) +O$(2).tmp$(suffix $(2)) +W$(3) +H$(4) $(FLAGS_$(FLAGSET)) \
-	$(if $(filter .exr,$(suffix $(2))),+FE +UA,+FN) +L$(5) +Ltemplates $(6) \
-	>$(2).log 2>&1 || { cat $(2).log; rm -f $(2).tmp$(suffix $(2)); \
-	echo "zap: povray failed rendering $(1) to $(2)$(if $(7), (frame $(7)))"; exit 1; }; \
-	mv $(2).tmp$(suffix $(2)) $(2)
-
-# write_changed TEXT: the target holds TEXT (checked names only), its time
-# kept when it already did, so what depends on it is remade on a change.
-write_changed = @mkdir -p $(dir $@); echo '$(1)' | cmp -s - $@ || echo '$(1)' >$@
-
-# The size the stills are rendered at, and each set of POV-Ray's flags
-# (full, fast, objects), rewritten only when it changes, so that a new
-# WIDTH, HEIGHT or flags renders again the stills that use them, and only
-# those.
-$(call check_words,POVFLAGS FASTFLAGS OBJECTFLAGS)
-build/size: FORCE
-	$(call write_changed,$(WIDTH)x$(HEIGHT))
-build/flags/%: FORCE
-	$(call write_changed,$(FLAGS_$*))
 
 # The default scene (scenes/default.pov): its bolt (scenes/default.zap,
 # placement only, so the photographic defaults) prefiltered for the
@@ -250,7 +243,6 @@ figure5: build/figure5.png
 # Height, 0>, Base under strike.zap's target: change both together.
 STRIKE_CAMERA  = --location 852,1060,3758 --look-at 832,1062.2,3800 --angle 50
 FIGURE6_CAMERA = --location 818,1057.8,3774 --look-at 829,1060.5,3800 --angle 56
-size_options   = --width $(word 1,$(subst x, ,$(1))) --height $(word 2,$(subst x, ,$(1)))
 build/strike/%/strike.inc: scenes/strike.zap build/zap
 	@mkdir -p $(dir $@)
 	build/zap bolt scenes/strike.zap $(STRIKE_CAMERA) $(call size_options,$*) -o $@
@@ -306,100 +298,6 @@ figure6: build/figure6.png
 figure7: build/figure7.png
 negative: build/negative.png
 
-# Animation (README, "Animation"): make anim SCENE=name renders
-# scenes/name.pov frame by frame, each frame its own target with its own
-# include from `zap bolt --frame N`, then the GIF, the MP4 and a contact
-# sheet. The scene's spec is scenes/$(SPEC_name).zap, else scenes/name.zap.
-# A scene of one's own: ANIM_POV=path/land.pov ANIM_SPEC=path/land.zap;
-# the outputs are named after ANIM_POV (build/anim/land/land.gif), and the
-# scene includes its frames with Zap_Include("land"), ANIM_SPEC's name.
-SCENE       = figure6
-SPEC_figure8 = light
-# what a shipped scene needs besides its bolt's frames (found through
-# +Lbuild)
-NEEDS_figure6 = build/coach.inc build/loco.inc
-ANIM_POV    = scenes/$(SCENE).pov
-ANIM_SPEC   = scenes/$(or $(SPEC_$(SCENE)),$(SCENE)).zap
-ANIM_INC    = $(basename $(notdir $(ANIM_SPEC)))
-ANIM_NAME   = $(basename $(notdir $(ANIM_POV)))
-ANIM_DIR    = build/anim/$(ANIM_NAME)
-ANIM_NEEDS  = $(if $(filter scenes/$(SCENE).pov,$(ANIM_POV)),$(NEEDS_$(SCENE)))
-ANIM_WIDTH  = 320
-ANIM_HEIGHT = 240
-# The frames' bolts are prefiltered for ANIM_CAMERA (zap bolt's camera
-# options: CAMERA_name when ANIM_POV is the shipped scenes/name.pov, or a
-# user's for their scene) and rendered with OBJECTFLAGS; empty, they are
-# drawn for any view.
-CAMERA_figure6 = $(FIGURE6_CAMERA)
-CAMERA_figure8 = $(FIGURE8_CAMERA)
-CAMERA_strike  = $(STRIKE_CAMERA)
-ANIM_CAMERA = $(if $(filter scenes/$(SCENE).pov,$(ANIM_POV)),$(CAMERA_$(SCENE)))
-$(call check_names,SCENE ANIM_POV ANIM_SPEC ANIM_DIR ANIM_WIDTH ANIM_HEIGHT)
-$(call check_words,ANIM_CAMERA)
-ANIM_VIEW = $(if $(strip $(ANIM_CAMERA)),$(strip $(ANIM_CAMERA)) --width $(ANIM_WIDTH) --height $(ANIM_HEIGHT))
-ANIM_FLAGSET := $(if $(ANIM_VIEW),objects,full)
-
-
-# The frame list, the frame rate and the contact sheet's frames (four of
-# the leader's, up to the contact, then the trough after it and the next
-# three strokes), from the spec's timeline; make rebuilds this file first
-# and then reads it.
-ifneq ($(filter anim anim-includes $(ANIM_DIR)/%,$(MAKECMDGOALS)),)
--include $(ANIM_DIR)/frames.mk
-endif
-$(ANIM_DIR)/frames.mk: $(ANIM_SPEC) build/zap
-	@mkdir -p $(ANIM_DIR)
-	build/zap timeline $(ANIM_SPEC) | awk 'NR == 1 { c = $$3; p = $$5; fps = $$9 } /^#/ { next } \
-		{ f[++n] = sprintf("%03d", $$1) } \
-		END { printf "ANIM_FPS = %s\nANIM_FRAMES =", fps; for (i = 1; i <= n; i++) printf " %s", f[i]; \
-		      for (k = 1; k <= 4; k++) s[k] = int(k * c / 4 + 0.5); \
-		      s[5] = c + int(p / 2); s[6] = c + p; s[7] = c + 2 * p; s[8] = c + 3 * p; \
-		      printf "\nANIM_SHEET ="; \
-		      for (k = 1; k <= 8; k++) if (s[k] >= 1 && s[k] <= n && s[k] > last) { printf " %s", f[s[k]]; last = s[k] } \
-		      print "" }' >$@.tmp && mv $@.tmp $@
-
-# The camera, size and flags the frames were made for, rewritten only when
-# they change, so that a new view, size or flags renders every frame again.
-$(ANIM_DIR)/view: FORCE
-	$(call write_changed,$(ANIM_VIEW) $(ANIM_WIDTH)x$(ANIM_HEIGHT) $(FLAGS_$(ANIM_FLAGSET)))
-
-$(ANIM_DIR)/$(ANIM_INC)-%.inc: $(ANIM_SPEC) $(ANIM_DIR)/view build/zap
-	build/zap bolt $(ANIM_SPEC) --frame $* $(ANIM_VIEW) -o $@
-
-# Each frame prints its time and an estimate of the time left: this
-# frame's time for each frame not yet written, shared among make's jobs.
-ANIM_JOBS = $(or $(patsubst -j%,%,$(filter -j%,$(MAKEFLAGS))),1)
-progress = @awk -v t0="$$(cat $@.start)" -v t1="$$(date +%s.%N)" -v done="$$(ls $(ANIM_DIR) | grep -c '^frame-[0-9]*\.png$$')" \
-	-v n=$(words $(ANIM_FRAMES)) -v j=$(ANIM_JOBS) 'BEGIN { t = t1 - t0; left = t * (n - done) / j; \
-	printf "zap: frame %s in %.1f s, %d of %d done, about %d min %02d s left\n", "$*", t, done, n, left / 60, left % 60 }'; \
-	rm -f $@.start
-
-$(ANIM_DIR)/frame-%.png: FLAGSET := $(ANIM_FLAGSET)
-$(ANIM_DIR)/frame-%.png: $(ANIM_POV) $(ANIM_DIR)/$(ANIM_INC)-%.inc $(ANIM_DIR)/view $(ANIM_NEEDS) $(TEMPLATES)
-	@date +%s.%N >$@.start
-	$(call render,$(ANIM_POV),$@,$(ANIM_WIDTH),$(ANIM_HEIGHT),$(ANIM_DIR),Declare=Zap_Frame=$* +L$(dir $(ANIM_POV))$(if $(ANIM_NEEDS), +Lbuild),$*)
-	$(progress)
-
-ANIM_PNGS = $(ANIM_FRAMES:%=$(ANIM_DIR)/frame-%.png)
-
-$(ANIM_DIR)/$(ANIM_NAME).mp4: $(ANIM_PNGS)
-	ffmpeg -nostdin -y -loglevel error -framerate $(ANIM_FPS) -start_number 1 -i $(ANIM_DIR)/frame-%03d.png \
-		-vf "pad=ceil(iw/2)*2:ceil(ih/2)*2" -c:v libx264 -pix_fmt yuv420p -movflags +faststart $@.tmp.mp4 && \
-		mv $@.tmp.mp4 $@
-
-$(ANIM_DIR)/$(ANIM_NAME).gif: $(ANIM_PNGS)
-	ffmpeg -nostdin -y -loglevel error -framerate $(ANIM_FPS) -start_number 1 -i $(ANIM_DIR)/frame-%03d.png \
-		-vf "split[a][b];[a]palettegen[p];[b][p]paletteuse" $@.tmp.gif && mv $@.tmp.gif $@
-
-$(ANIM_DIR)/sheet.png: $(ANIM_PNGS)
-	oiiotool $(ANIM_SHEET:%=$(ANIM_DIR)/frame-%.png) \
-		--mosaic $(if $(filter 8,$(words $(ANIM_SHEET))),4x2,$(words $(ANIM_SHEET))x1) -o $@.tmp.png && mv $@.tmp.png $@
-
-anim: $(ANIM_DIR)/$(ANIM_NAME).gif $(ANIM_DIR)/$(ANIM_NAME).mp4 $(ANIM_DIR)/sheet.png
-	@echo "zap: wrote $(ANIM_DIR)/$(ANIM_NAME).gif, $(ANIM_NAME).mp4, sheet.png and $(words $(ANIM_FRAMES)) frames"
-
-# The frame includes alone, for POV-Ray's own loop (scenes/SCENE.ini).
-anim-includes: $(ANIM_FRAMES:%=$(ANIM_DIR)/$(ANIM_INC)-%.inc)
 
 # The pictures the README shows, rendered afresh.
 PICTURES = default figure2 figure4 figure5 figure8 strike look-seeds look-drops

@@ -311,7 +311,7 @@ touch $J/pwned" "FORMAT=png\`touch $J/pwned\`" "SCENE=\$(shell touch $J/pwned)" 
 	"ANIM_CAMERA=--angle 40;touch $J/pwned" "ANIM_CAMERA=--angle \$(shell touch $J/pwned)" "ANIM_CAMERA=--angle 40'x'"; do
 	make -n anim "$assign" >"$J/make.out" 2>&1
 	status=$?
-	[ $status -eq 2 ] && grep -q "^Makefile:[0-9]*: \*\*\* zap: expected [A-Z_]* as \(one word\|words\) of letters" "$J/make.out" &&
+	[ $status -eq 2 ] && grep -q "^templates/zap.mk:[0-9]*: \*\*\* zap: expected [A-Z_]* as \(one word\|words\) of letters" "$J/make.out" &&
 		[ ! -e "$J/pwned" ] && ok "make anim $(printf '%s' "$assign" | head -1 | cut -c1-40) is refused" ||
 		bad "make anim $(printf '%s' "$assign" | head -1 | cut -c1-40) is refused" "exit $status: $(cat "$J/make.out")"
 done
