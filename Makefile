@@ -69,8 +69,8 @@ CHECK_WORDS = ANIM_CAMERA POVFLAGS FASTFLAGS OBJECTFLAGS
 .DEFAULT_GOAL := all
 include templates/zap.mk
 
-SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/stats.c gen/pixel.c
-HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/media.h gen/stats.h gen/pixel.h gen/vec.h
+SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/stats.c gen/pixel.c gen/starter.c
+HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/media.h gen/stats.h gen/pixel.h gen/starter.h gen/vec.h
 LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/pixel.c gen/stats.c
 TEMPLATES = templates/zap.inc
 PACKAGES  = povray openimageio-tools ffmpeg
@@ -362,10 +362,17 @@ fuzz-spec fuzz-model: fuzz-%: build/fuzz/%
 		{ tail -40 build/fuzz/$*.log; echo "zap: the $* fuzzer found a failure (build/fuzz/$*-*)"; exit 1; }
 	@echo "zap: $* fuzzer: $$(grep -E '^#[0-9]+.*DONE' build/fuzz/$*.log | tail -1)"
 
+# Everything a folder made by `zap new` needs: zap, zap.inc and zap.mk, the
+# starter's templates, and the manual page.
+STARTER = templates/starter/Makefile templates/starter/scene.zap templates/starter/scene.pov templates/starter/scene.ini
+$(call check_names,PREFIX)
+$(call check_words,DESTDIR)
 install: build/zap
-	mkdir -p $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/zap
+	mkdir -p $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/zap/starter $(DESTDIR)$(PREFIX)/share/man/man1
 	cp build/zap $(DESTDIR)$(PREFIX)/bin/zap
-	cp $(TEMPLATES) $(DESTDIR)$(PREFIX)/share/zap/
+	cp $(TEMPLATES) templates/zap.mk $(DESTDIR)$(PREFIX)/share/zap/
+	cp $(STARTER) $(DESTDIR)$(PREFIX)/share/zap/starter/
+	cp gen/zap.1 $(DESTDIR)$(PREFIX)/share/man/man1/zap.1
 
 build/peak: tests/bench/peak.c | deps
 	@mkdir -p build

@@ -12,6 +12,7 @@
 #include "pov.h"
 #include "ref.h"
 #include "spec.h"
+#include "starter.h"
 #include "stats.h"
 #include "util.h"
 
@@ -23,7 +24,8 @@ static const char usage[] =
 	"       zap model MODEL.soft [-o FILE.inc] [--prefix NAME] [--bolt NAME]\n"
 	"       zap render SPEC -o FILE.pfm [--seed N] [--split N] [camera options | --frame-view W,H,MARGIN]\n"
 	"                  [--media] [--no-glow] [--no-channel] [--glow-colour R,G,B] [--pov-camera FILE]\n"
-	"       zap --help | --version\n";
+	"       zap new NAME [DIR]\n"
+	"       zap --help | --version | --library\n";
 
 static void
 help(void)
@@ -50,6 +52,10 @@ help(void)
 	      "          camera for POV-Ray; --frame-view W,H,MARGIN: Zap_Frame_Camera's;\n"
 	      "          --media: instead, the line integrals of the include's media\n"
 	      "          densities (brighter than eq. 1-3 on oblique rays)\n"
+	      "  new     a folder for a scene of one's own: NAME.zap, NAME.pov, NAME.ini\n"
+	      "          and a Makefile (make, make anim, make golden, make check) in DIR\n"
+	      "          (default .), none if any is there already\n"
+	      "  --library  print the folder of zap.inc and zap.mk (POV-Ray's +L)\n"
 	      "  --seed N       use seed N instead of the spec's (0 .. 2^53-1)\n"
 	      "  --prefix NAME  name everything the include declares NAME_... (default Zap)\n"
 	      "  --json         stats as JSON\n\n",
@@ -324,6 +330,18 @@ main(int argc, char **argv)
 	if (!strcmp(a.cmd, "--version")) {
 		puts("zap " ZAP_VERSION);
 		return ZAP_OK;
+	}
+	if (!strcmp(a.cmd, "--library")) {
+		char lib[4096];
+
+		if ((rc = starter_library(lib, sizeof lib)) == ZAP_OK)
+			puts(lib);
+		return rc;
+	}
+	if (!strcmp(a.cmd, "new")) {
+		if (argc < 3 || argc > 4 || argv[2][0] == '-' || (argc == 4 && argv[3][0] == '-'))
+			return usage_error("%s", "expected zap new NAME [DIR]");
+		return starter_new(argv[2], argc == 4 ? argv[3] : ".");
 	}
 	if (strcmp(a.cmd, "bolt") && strcmp(a.cmd, "stats") && strcmp(a.cmd, "render") &&
 	    strcmp(a.cmd, "timeline") && strcmp(a.cmd, "model"))

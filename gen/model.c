@@ -368,7 +368,8 @@ model_write(FILE *f, const Model *m, const char *P, const char *B)
 	pov_write_text(f, m->file, 0);
 	fputc('\n', f);
 	fprintf(f, "// Description: an implicit model of %d primitives and its glow (eq. (5)-(6));\n"
-	           "// every name below starts with %s_ (see the zap README, \"Glowing objects\").\n",
+	           "// every name below starts with %s_ (see the zap README, \"Glowing objects\").\n"
+	           "// It needs zap.inc: POV-Ray's +L with the folder zap --library prints.\n",
 	        m->n, P);
 	fprintf(f, "#ifndef (%s_Model_Inc_Temp)\n#declare %s_Model_Inc_Temp = version;\n#version 3.7;\n", P, P);
 	fprintf(f, "#include \"zap.inc\"\n\n");

@@ -203,7 +203,8 @@ pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P, int frame, 
 	pov_write_text(f, s->file, 0);
 	fprintf(f, ", seed %.0f\n", s->seed);
 	zprintf(f, "// Description: a lightning bolt of %d segments in %d channels; every\n"
-	           "// name below starts with %s_ (see the zap README, \"The include\").\n",
+	           "// name below starts with %s_ (see the zap README, \"The include\").\n"
+	           "// It needs zap.inc: POV-Ray's +L with the folder zap --library prints.\n",
 	        b->nseg, b->nchan, P);
 	/* read twice, the same include is skipped; another under the same
 	 * prefix would be skipped silently, so it stops the parse */

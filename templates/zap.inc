@@ -110,7 +110,9 @@
 // make passes Declare=Zap_Frame=N; in POV-Ray's own animation loop
 // (+KFI/+KFF, the scenes' .ini files) it is frame_number; in a still, 0.
 // Zap_Include("light") then includes light.inc in a still and frame N's
-// light-NNN.inc (from zap bolt --frame N) in an animation.
+// light-NNN.inc (from zap bolt --frame N) in an animation. make anim
+// names the frames' includes after the spec, so Name is the spec's name
+// without ".zap" (light.zap: "light").
 // Input:  Name  the include's name without ".inc", e.g. "light"
 #ifndef (Zap_Frame) #declare Zap_Frame = (clock_on ? frame_number : 0); #end
 #macro Zap_Include(Name)

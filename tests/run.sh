@@ -1046,6 +1046,70 @@ else
 		"renders: $(renders "$A/flags1.log") $(renders "$A/flags2.log") $(renders "$A/flags3.log")"
 fi
 
+echo "# a scene of one's own: make install, zap new, and its folder's make"
+# installed into a prefix of its own, used from a folder outside the
+# repository: only installed files
+O=$(mktemp -d /tmp/zap-own.XXXXXX)
+P=$O/prefix
+if ${MAKE:-make} --no-print-directory install PREFIX="$P" >"$O/install.log" 2>&1 &&
+	[ -x "$P/bin/zap" ] && [ -s "$P/share/zap/zap.inc" ] && [ -s "$P/share/zap/zap.mk" ] &&
+	[ -s "$P/share/zap/starter/Makefile" ] && [ -s "$P/share/man/man1/zap.1" ] &&
+	[ "$("$P/bin/zap" --library)" = "$(realpath "$P/share/zap")" ]; then
+	ok "make install PREFIX=... installs zap, zap.inc, zap.mk, the starter and the manual; zap --library names them"
+else
+	bad "make install PREFIX=... installs zap, zap.inc, zap.mk, the starter and the manual" "$(tail -5 "$O/install.log")"
+fi
+L=$O/land
+"$P/bin/zap" new land "$L" >"$O/new.log" 2>&1
+st=$?
+[ $st -eq 0 ] && [ "$(ls "$L" | tr '\n' ' ')" = "Makefile land.ini land.pov land.zap " ] &&
+	grep -q "^ZAP    = $(realpath "$P")/bin/zap$" "$L/Makefile" && grep -q '^Zap_Include("land")$' "$L/land.pov" &&
+	ok "zap new land DIR writes land.zap, land.pov, land.ini and a Makefile of the installed zap" ||
+	bad "zap new land DIR writes land.zap, land.pov, land.ini and a Makefile of the installed zap" "exit $st: $(cat "$O/new.log")"
+cp "$L/land.pov" "$O/land.pov.was"
+echo "// mine" >>"$L/land.pov"
+"$P/bin/zap" new land "$L" >"$O/new2.log" 2>&1
+st=$?
+"$P/bin/zap" new 'x;y' "$O/bad" >"$O/new3.log" 2>&1
+st3=$?
+[ $st -eq 1 ] && grep -q "land.zap is there already: zap new writes only a folder's new files, so nothing was written" "$O/new2.log" && tail -1 "$L/land.pov" | grep -q '^// mine$' &&
+	[ $st3 -eq 2 ] && grep -q "expected NAME as a letter" "$O/new3.log" && [ ! -e "$O/bad" ] &&
+	ok "zap new over a folder's own files writes nothing (exit 1), and a name that is not a word is refused (exit 2)" ||
+	bad "zap new over a folder's own files writes nothing (exit 1), and a name that is not a word is refused (exit 2)" \
+		"exit $st: $(cat "$O/new2.log"); exit $st3: $(cat "$O/new3.log")"
+cp "$O/land.pov.was" "$L/land.pov"
+# its make: the still, golden and check, and the animation
+own() { (cd "$L" && ${MAKE:-make} --no-print-directory WIDTH=96 HEIGHT=72 ANIM_WIDTH=64 ANIM_HEIGHT=48 "$@"); }
+if own >"$O/still.log" 2>&1 && [ "$(oiiotool --info "$L/build/land.png" | grep -c ' 96 x  *72,')" -eq 1 ] &&
+	grep -q "^zap: rendered build/land.png$" "$O/still.log" &&
+	grep -q "^// It needs zap.inc: POV-Ray's +L with the folder zap --library prints.$" "$L/build/still/96x72/land.inc"; then
+	bright=$(oiiotool --dumpdata "$L/build/land.png" | awk '/Pixel/ && $6 >= 200 { n++ } END { print n + 0 }')
+	[ "$bright" -ge 4 ] && ok "its make renders build/land.png at WIDTH x HEIGHT, the bolt in it ($bright bright pixels), its include saying it needs zap.inc" ||
+		bad "its make renders build/land.png at WIDTH x HEIGHT, the bolt in it" "$bright bright pixels"
+else
+	bad "its make renders build/land.png at WIDTH x HEIGHT, its include saying it needs zap.inc" "$(tail -5 "$O/still.log")"
+fi
+own golden >"$O/golden.log" 2>&1
+own check >"$O/check1.log" 2>&1
+st1=$?
+oiiotool "$L/build/land.png" --mulc 0.5 -o "$L/golden/land.png"
+own check >"$O/check2.log" 2>&1
+st2=$?
+[ $st1 -eq 0 ] && grep -q 'matches golden/land.png' "$O/check1.log" && [ $st2 -ne 0 ] &&
+	grep -q 'differs from golden/land.png' "$O/check2.log" && [ -s "$L/build/land-diff.png" ] &&
+	ok "make golden keeps the still; make check passes on it and fails on another, with a picture of the difference" ||
+	bad "make golden keeps the still; make check passes on it and fails on another" \
+		"exit $st1: $(tail -3 "$O/check1.log"); exit $st2: $(tail -3 "$O/check2.log")"
+frames=$("$P/bin/zap" timeline "$L/land.zap" | grep -vc '^#')
+if own anim -j2 >"$O/anim.log" 2>&1 && [ -s "$L/build/anim/land.gif" ] && [ -s "$L/build/anim/land.mp4" ] &&
+	[ "$(ls "$L/build/anim" | grep -c '^frame-[0-9]*\.png$')" -eq "$frames" ] &&
+	[ "$(grep -c '^zap: frame [0-9]* in ' "$O/anim.log")" -eq "$frames" ]; then
+	ok "its make anim renders the $frames frames, land.gif and land.mp4"
+else
+	bad "its make anim renders the frames, land.gif and land.mp4" "$(grep -v '^GLIBC' "$O/anim.log" | tail -5)"
+fi
+rm -rf "$O"
+
 # A still is rendered again for a new size, and only then (build/size).
 got=""
 rm -f build/figure7.png
