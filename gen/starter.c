@@ -39,7 +39,7 @@ int
 starter_library(char *buf, size_t n)
 {
 	static const char *const up[] = {"/../share/zap", "/../templates"};
-	char self[PATH_MAX], try[PATH_MAX + 32], inc[PATH_MAX + 16];
+	char self[PATH_MAX], try[PATH_MAX + 32], real[PATH_MAX], inc[PATH_MAX + 16];
 	size_t i;
 	int rc = self_path(self, sizeof self);
 
@@ -48,9 +48,11 @@ starter_library(char *buf, size_t n)
 	*strrchr(self, '/') = '\0';
 	for (i = 0; i < sizeof up / sizeof up[0]; i++) {
 		snprintf(try, sizeof try, "%s%s", self, up[i]);
-		if (realpath(try, buf) && strlen(buf) < n && snprintf(inc, sizeof inc, "%s/zap.inc", buf) > 0 &&
-		    access(inc, R_OK) == 0)
+		if (realpath(try, real) && strlen(real) < n && snprintf(inc, sizeof inc, "%s/zap.inc", real) > 0 &&
+		    access(inc, R_OK) == 0) {
+			memcpy(buf, real, strlen(real) + 1);
 			return ZAP_OK;
+		}
 	}
 	warnf("cannot find zap.inc in %s/../share/zap (make install puts it there)", self);
 	return ZAP_EIO;

@@ -391,7 +391,26 @@ done <<MESSAGES
 1 model $M/many.soft
 3 bolt tests/no-such.zap
 3 render scenes/light.zap -o $M/no/dir/x.pfm
+2 new
+2 new 9lives $M/new
+1 new tiny tests/anim
+3 new storm $M/no/such/dir
 MESSAGES
+# zap new and --library from a zap with nothing installed beside it, and
+# from one installed under a path that is not a word
+mkdir -p "$M/lone/bin" "$M/a b/bin" "$M/a b/share/zap"
+cp "$ZAP" "$M/lone/bin/zap" && cp "$ZAP" "$M/a b/bin/zap" && cp templates/zap.inc "$M/a b/share/zap/"
+"$M/lone/bin/zap" --library >/dev/null 2>"$M/lone.err"
+st1=$?
+"$M/a b/bin/zap" new storm "$M/new" >/dev/null 2>"$M/ab.err"
+st2=$?
+cat "$M/lone.err" "$M/ab.err" >>"$T/stderr"
+abs=$(realpath "$M")
+[ $st1 -eq 3 ] && grep -q "^zap: cannot find zap.inc in $abs/lone/bin/../share/zap (make install puts it there)$" "$M/lone.err" &&
+	[ $st2 -eq 3 ] && grep -q "^zap: expected zap's folders as letters, digits and \. _ - / +, found $abs/a b/bin/zap" "$M/ab.err" &&
+	[ ! -e "$M/new" ] && ok "a zap without its library, or installed under a path that is not a word, says so (exit 3) and writes nothing" ||
+	bad "a zap without its library, or installed under a path that is not a word, says so (exit 3) and writes nothing" \
+		"exit $st1: $(cat "$M/lone.err"); exit $st2: $(cat "$M/ab.err")"
 grep -q "^zap: $M/huge.zap:1:16777217: expected at most 16777216 bytes, found more" "$T/stderr" &&
 	grep -q "^zap: $M/nul.zap:2:7: expected a text file, found a NUL byte (byte 18)$" "$T/stderr" &&
 	ok "a too large file and a NUL byte are placed at their line and column" ||
@@ -412,10 +431,10 @@ rm -f "$T/big.inc"
 # pattern, matches a case file's message or a line the suite saw on
 # standard error. Left out: running out of memory past the first
 # allocation (one such failure is triggered above), and the rename and
-# fdopen failures that no test can force.
+# fdopen failures and an unreadable /proc/self/exe that no test can force.
 awk '/[^a-z_](warnf|locf|lex_error|usage_error)\(/ { want = 1 }
 	want && /"/ { s = $0; sub(/^[^"]*"/, "", s); sub(/".*/, "", s); print FILENAME ": " s; want = 0 }' gen/*.c |
-	grep -v ': out of memory\|cannot rename\|: %s$' | sort -u >"$M/formats"
+	grep -v ': out of memory\|cannot rename\|cannot find where zap is installed\|: %s$' | sort -u >"$M/formats"
 cat tests/spec/*.err tests/model/*.err "$T/stderr" >"$M/seen"
 missing=""
 while IFS= read -r line; do
