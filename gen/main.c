@@ -14,6 +14,7 @@
 #include "spec.h"
 #include "starter.h"
 #include "stats.h"
+#include "up.h"
 #include "util.h"
 
 static const char usage[] =
@@ -440,8 +441,9 @@ main(int argc, char **argv)
 		}
 		return ZAP_OK;
 	}
+	up_turn_bolt(&bolt, &spec);
 	if (a.frame_view.x > 0) {
-		pixel_frame(&a.px, &bolt, (int)a.frame_view.x, (int)a.frame_view.y, a.frame_view.z);
+		pixel_frame(&a.px, &bolt, (int)a.frame_view.x, (int)a.frame_view.y, a.frame_view.z, spec.up);
 		a.cam = a.px.cam;
 	}
 	if (!strcmp(a.cmd, "render")) {

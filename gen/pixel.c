@@ -3,6 +3,7 @@
 #include <stdlib.h>
 
 #include "pixel.h"
+#include "up.h"
 
 /* A pixel at most 1/8 of the channel's half-width (the channel 16
  * pixels wide or more) is left out; then buckets an eighth of an octave
@@ -17,17 +18,28 @@
 #define PIXEL_GRID 8192     /* F's and G's steps over exp(-x^n)'s extent */
 #define PIXEL_SIMPSON 512  /* intervals of the inverse Abel transform's rule */
 
+/* The box's extent along a unit axis a: its size d projected. */
+static double
+extent(Vec a, Vec d)
+{
+	return fabs(a.x) * d.x + fabs(a.y) * d.y + fabs(a.z) * d.z;
+}
+
 void
-pixel_frame(Pixel *px, const Bolt *b, int width, int height, double margin)
+pixel_frame(Pixel *px, const Bolt *b, int width, int height, double margin, Vec up)
 {
 	double t = tan(15 * PI / 180), aspect = (double)width / height, h;
-	Vec c = vec_scale(vec_add(b->lo, b->hi), 0.5), sz = vec_scale(vec_sub(b->hi, b->lo), 1 + 2 * margin);
+	Vec c = vec_scale(vec_add(b->lo, b->hi), 0.5), d = vec_scale(vec_sub(b->hi, b->lo), 1 + 2 * margin);
+	Turn u = up_turn(up);   /* the camera's right, up and forward */
+	Vec sz = vec(extent(u.x, d), extent(u.y, d), extent(u.z, d));
 
 	h = fmax(fmax(sz.y, sz.x / aspect), 1e-6);
 	ref_camera_default(&px->cam, width, height);
 	px->on = 1;
-	px->cam.location = vec_sub(c, vec(0, 0, h / 2 / t + sz.z / 2));
+	px->cam.location = vec_sub(c, vec_scale(u.z, h / 2 / t + sz.z / 2));
 	px->cam.look_at = c;
+	px->cam.right = vec_scale(u.x, aspect);
+	px->cam.up = px->cam.sky = u.y;
 	px->cam.angle = 2 * atan(t * aspect) * 180 / PI;
 }
 

@@ -26,7 +26,7 @@ typedef struct {
 
 /* Zap_Frame_Camera(Zap_Min, Zap_Max, width / height, margin) (zap.inc)
  * for b, at width x height pixels. */
-void pixel_frame(Pixel *px, const Bolt *b, int width, int height, double margin);
+void pixel_frame(Pixel *px, const Bolt *b, int width, int height, double margin, Vec up);
 
 /* The footprint's bucket for a channel of half-width hw along segment
  * a-b: -1 where the pixel is so small against the channel that it needs

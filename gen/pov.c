@@ -225,6 +225,8 @@ pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P, int frame, 
 	fmt_vec(buf, s->target);
 	zprintf(f, "#declare %s_Target = %s;\n", P, buf);
 	zprintf(f, "#declare %s_Ground = " NUM ";\n", P, s->ground);
+	fmt_vec(buf, s->up);
+	zprintf(f, "#declare %s_Up = %s;\n", P, buf);
 	fmt_vec(buf, s->m);
 	zprintf(f, "#declare %s_M = %s;\n", P, buf);
 	fmt_vec(buf, s->n);
@@ -234,7 +236,7 @@ pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P, int frame, 
 	zprintf(f, "#declare %s_Glow_Width = " NUM ";\n", P, s->glow_width);
 	fprintf(f, "#declare %s_Frames = %.0f;\n", P, s->frames);
 	zprintf(f, "#declare %s_Fps = " NUM ";\n", P, s->fps);
-	zprintf(f, "#declare %s_Frame = %d;\n", P, frame);
+	zprintf(f, "#declare %s_Bolt_Frame = %d;\n", P, frame);
 	fprintf(f, "#declare %s_Contact_Frame = %.0f;\n", P, s->leader_frames);
 	zprintf(f, "#declare %s_Main_Intensity = " NUM ";\n", P, frame ? anim_main(s, frame) : 1.0);
 	zprintf(f, "#declare %s_Branch_Intensity = " NUM ";\n", P, frame ? anim_branch(s, frame) : 1.0);

@@ -9,6 +9,7 @@
 
 #include "lex.h"
 #include "spec.h"
+#include "up.h"
 #include "util.h"
 
 #define MAX_SPEC_BYTES (16 << 20)
@@ -63,6 +64,7 @@ static const Field fields[] = {
 	F("landing", T_REAL, landing, 0, INF, 0, "branches this near the ground land; 0: the paper's"),
 	F("twist_scales", T_INT, twist_scales, 0, 12, 0, "coarser scales (x4 each) twisted too; 0: the paper's"),
 	F("flat", T_INT, flat, 0, 1, 0, "1: grow in the plane z = seed_point.z"),
+	F("up", T_VECTOR, up, -INF, INF, 0, "the scene's up; ground and heights along it"),
 };
 #define NFIELDS (int)(sizeof fields / sizeof fields[0])
 #define NPAPER 14
@@ -211,6 +213,7 @@ defaults(Spec *s)
 	s->later_strokes = 0.5;
 	s->lights = 16;
 	s->light_colour = vec(-1, -1, -1);   /* unset: the channel's colour */
+	s->up = vec(0, 1, 0);
 }
 
 /* The colour of the channel's light: eq. (1) integrated across the channel,
@@ -325,7 +328,7 @@ static int
 check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given)
 {
 	int sp = 0, tg = F_TARGET, lf = field_index(offsetof(Spec, leader_frames));
-	int ms = field_index(offsetof(Spec, max_segments));
+	int ms = field_index(offsetof(Spec, max_segments)), up = field_index(offsetof(Spec, up));
 
 	if (line[ms]) {
 		s->limit_line = line[ms];
@@ -339,6 +342,20 @@ check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 		return -1;
 	}
 
+	/* the points into zap's space, y up (up.h) */
+	if (line[up]) {
+		Turn t;
+
+		if (!(vec_len(s->up) > 0)) {
+			lex_error(lx, line[up], col[up], "expected up of a length above 0, found VECTOR{0, 0, 0}");
+			return -1;
+		}
+		s->up = vec_unit(s->up);
+		t = up_turn(s->up);
+		s->seed_point = up_undo(&t, s->seed_point);
+		if (target_given)
+			s->target = up_undo(&t, s->target);
+	}
 	if (!target_given)
 		s->target = vec(s->seed_point.x, s->ground, s->seed_point.z);
 	s->aim = target_given;

@@ -31,6 +31,7 @@ typedef struct {
 	double branch_probability;
 	/* named extensions */
 	Vec target;                      /* ground zero */
+	Vec up;                          /* the scene's up, unit; zap grows with y up */
 	int branching;                   /* BRANCH_RANDOM or BRANCH_CONTROLLED */
 	double branch_growth;
 	double max_depth;

@@ -233,17 +233,38 @@
 //         Margin     fraction added on every side, e.g. 0.08
 // Output: a perspective camera of 30 degrees
 #macro Zap_Frame_Camera(Lo, Hi, Aspect, Margin)
+  Zap_Frame_Camera_Up(Lo, Hi, y, Aspect, Margin)
+#end
+
+// The same for a scene whose up is Up (the spec's up, e.g. Zap_Up): the
+// camera is turned as zap turns the bolt, y to Up by the shortest
+// rotation (gen/up.c), so it looks along that turn of +z, and frames the
+// box's extent along the turned axes (zap bolt --frame-view's camera).
+#macro Zap_Frame_Camera_Up(Lo, Hi, Up, Aspect, Margin)
   #if (Aspect <= 0) #error "Zap_Frame_Camera: Aspect must be > 0" #end
+  #local Zap_U = vnormalize(Up);
+  #if (Zap_U.x = 0 & Zap_U.z = 0 & Zap_U.y > 0)
+    #local Zap_X = x; #local Zap_Z = z;
+  #elseif (Zap_U.y <= -1)
+    #local Zap_X = x; #local Zap_Z = -z;
+  #else
+    #local Zap_K = 1 / (1 + Zap_U.y);
+    #local Zap_X = <1 - Zap_U.x * Zap_U.x * Zap_K, -Zap_U.x, -Zap_U.x * Zap_U.z * Zap_K>;
+    #local Zap_Z = <-Zap_U.x * Zap_U.z * Zap_K, -Zap_U.z, 1 - Zap_U.z * Zap_U.z * Zap_K>;
+  #end
   #local Zap_C = (Lo + Hi) / 2;
   #local Zap_S = (Hi - Lo) * (1 + 2 * Margin);
-  #local Zap_H = max(Zap_S.y, Zap_S.x / Aspect, 1e-6);
+  #local Zap_SX = abs(Zap_X.x) * Zap_S.x + abs(Zap_X.y) * Zap_S.y + abs(Zap_X.z) * Zap_S.z;
+  #local Zap_SY = abs(Zap_U.x) * Zap_S.x + abs(Zap_U.y) * Zap_S.y + abs(Zap_U.z) * Zap_S.z;
+  #local Zap_SZ = abs(Zap_Z.x) * Zap_S.x + abs(Zap_Z.y) * Zap_S.y + abs(Zap_Z.z) * Zap_S.z;
+  #local Zap_H = max(Zap_SY, Zap_SX / Aspect, 1e-6);
   #local Zap_D = Zap_H / 2 / tan(radians(15)) * 1.0;
   camera {
     perspective
-    location Zap_C - z * (Zap_D + Zap_S.z / 2)
-    look_at Zap_C
-    right x * Aspect
-    up y
+    location Zap_C - Zap_Z * (Zap_D + Zap_SZ / 2)
+    direction Zap_Z
+    right Zap_X * Aspect
+    up Zap_U
     angle degrees(2 * atan(tan(radians(15)) * Aspect))
   }
 #end

@@ -161,7 +161,7 @@ $ZAP bolt scenes/light.zap --frame 8 -o "$T/f8.inc"
 count() { sed -n 's/^#declare Zap_Count = \(.*\);/\1/p' "$1"; }
 [ "$(count "$T/f30.inc")" = "$(count "$T/f8.inc")" ] && [ "$(count "$T/f30.inc")" -lt "$(count "$T/keep.orig")" ] &&
 	[ "$(awk '$1 == 8 || $1 == 30 { print $4 }' "$T/out" | sort -u)" = "$(count "$T/f8.inc")" ] &&
-	grep -q '^#declare Zap_Frame = 30;$' "$T/f30.inc" && grep -q '^#declare Zap_Main_Intensity = 0.02209708691;$' "$T/f30.inc" &&
+	grep -q '^#declare Zap_Bolt_Frame = 30;$' "$T/f30.inc" && grep -q '^#declare Zap_Main_Intensity = 0.02209708691;$' "$T/f30.inc" &&
 	ok "frame 30 holds the contact's segments ($(count "$T/f8.inc") of $(count "$T/keep.orig")) at the timeline's intensity" ||
 	bad "frame 30 holds the contact's segments at the timeline's intensity" "$(grep 'Zap_Frame\|Intensity\|Zap_Count' "$T/f30.inc" "$T/f8.inc")"
 expect "stats runs" 0 $ZAP stats scenes/light.zap
@@ -530,6 +530,45 @@ if ${MAKE:-make} --no-print-directory FORMAT=exr WIDTH=160 HEIGHT=120 >"$C/make.
 else
 	bad "make FORMAT=exr: alpha 0, and laid over a photograph it adds its light" "$(tail -5 "$C/make.log")"
 fi
+# up = VECTOR{0, 0, 1}: zap turns the bolt, its lights and the points it
+# exports as POV-Ray's rotate x * 90 turns a y-up scene into a z-up one
+# (tests/up/zup.zap is tests/up/yup.zap with its points turned by hand),
+# so the z-up scene renders the y-up one's image, lights, ground and ball
+# included; and Zap_Frame_Camera_Up frames it as --frame-view does.
+U=$T/up
+mkdir -p "$U/y" "$U/z"
+cp tests/up/up.pov "$U/y/" && cp tests/up/up.pov "$U/z/"
+upcmp=""
+for view in free frame; do
+	for s in y z; do
+		turn=$([ $s = z ] && echo 1 || echo 0)
+		if [ $view = free ]; then
+			$ZAP bolt tests/up/${s}up.zap -o "$U/$s/bolt.inc"
+			flags="+A0.0 +AM1 +R3"
+		else
+			$ZAP bolt tests/up/${s}up.zap --frame-view 96,72,0.06 -o "$U/$s/bolt.inc"
+			flags="-A"
+		fi
+		# shellcheck disable=SC2086
+		$POVRAY +I"$U/$s/up.pov" +O"$U/$view-$s.png" +W96 +H72 +Q9 $flags -J -D +WT2 +L"$U/$s" +Ltemplates \
+			Declare=Turn=$turn Declare=Frame=$([ $view = frame ] && echo 1 || echo 0) >"$U/$view-$s.log" 2>&1
+	done
+	idiff -fail 0.004 -failpercent 0.2 "$U/$view-y.png" "$U/$view-z.png" >"$U/$view.idiff" 2>&1
+	[ $? -le 1 ] || upcmp="$upcmp $view: $(grep 'pixels\|Max error' "$U/$view.idiff" | tr '\n' ' ')"
+done
+if [ -z "$upcmp" ] && grep -q '^#declare Zap_Up = <0,0,1>;$' "$U/z/bolt.inc" &&
+	grep -q '^#declare Zap_Target = <0.5,-0.2,0>;$' "$U/z/bolt.inc" && grep -q '^#declare Zap_Seed_Point = <0,0,3>;$' "$U/z/bolt.inc"; then
+	ok "up = z: the z-up scene renders the y-up scene's image, by hand and by Zap_Frame_Camera_Up; its points are the scene's"
+else
+	bad "up = z: the z-up scene renders the y-up scene's image, by hand and by Zap_Frame_Camera_Up" \
+		"$upcmp $(tail -3 "$U/free-z.log")"
+fi
+# A still's include leaves zap.inc's Zap_Frame as the scene set it.
+printf '#version 3.7;\n#declare Zap_Frame = 5;\n#include "zap.inc"\n#include "small.inc"\n#if (Zap_Frame != 5 | Zap_Bolt_Frame != 0) #error "Zap_Frame clobbered" #end\n' >"$U/frame.pov"
+cp tests/golden/small.inc "$U/"
+$POVRAY +I"$U/frame.pov" +O"$U/frame.png" +W8 +H8 -D +L"$U" +Ltemplates >"$U/frame.log" 2>&1 &&
+	ok "a still's include leaves Zap_Frame as the scene declared it (its own is Zap_Bolt_Frame)" ||
+	bad "a still's include leaves Zap_Frame as the scene declared it" "$(grep -A2 'Error' "$U/frame.log")"
 # glow_sum = channel, the default spec's: the glow of the channel, not of
 # each segment. Its glow alone, every segment halved (zap bolt --split 2),
 # stays within 2% in POV-Ray; with the paper's sum (glow_sum = segments)

@@ -19,13 +19,14 @@
 #declare Zap_Seed_Point = <0,3,0>;
 #declare Zap_Target = <0,0,0>;
 #declare Zap_Ground = 0;
+#declare Zap_Up = <0,1,0>;
 #declare Zap_M = <0.7,1,0.7>;
 #declare Zap_N = <10,10,4>;
 #declare Zap_G = rgb <0.1,0.05,0.07>;
 #declare Zap_Glow_Width = 0.5;
 #declare Zap_Frames = 30;
 #declare Zap_Fps = 30;
-#declare Zap_Frame = 0;
+#declare Zap_Bolt_Frame = 0;
 #declare Zap_Contact_Frame = 8;
 #declare Zap_Main_Intensity = 1;
 #declare Zap_Branch_Intensity = 1;
