@@ -19,6 +19,7 @@
 
 static const char usage[] =
 	"usage: zap bolt SPEC [-o FILE.inc] [--seed N] [--prefix NAME] [--frame N] [--split N]\n"
+	"                [--target X,Y,Z] [--seed-point X,Y,Z] [--ground H] [--scene-up X,Y,Z]\n"
 	"                [camera options | --frame-view W,H,MARGIN]\n"
 	"       zap stats SPEC [--seed N] [--json]\n"
 	"       zap timeline SPEC [--seed N]\n"
@@ -58,6 +59,8 @@ help(void)
 	      "          (default .), none if any is there already\n"
 	      "  --library  print the folder of zap.inc and zap.mk (POV-Ray's +L)\n"
 	      "  --seed N       use seed N instead of the spec's (0 .. 2^53-1)\n"
+	      "  --target X,Y,Z, --seed-point X,Y,Z, --ground H, --scene-up X,Y,Z\n"
+	      "                 the spec's target, seed_point, ground and up instead\n"
 	      "  --prefix NAME  name everything the include declares NAME_... (default Zap)\n"
 	      "  --json         stats as JSON\n\n",
 	      stdout);
@@ -134,6 +137,7 @@ typedef struct {
 	RefOptions ref;
 	Pixel px;
 	Vec frame_view;          /* --frame-view W,H,MARGIN; x 0: none */
+	SpecOverride over;       /* --target, --seed-point, --ground, --scene-up */
 	int cam_given;
 } Args;
 
@@ -175,6 +179,29 @@ parse_option(Args *a, const char *opt, const char *val)
 		if (!pov_prefix_ok(val))
 			return usage_error("expected --prefix as a capitalised POV-Ray name of at most 24 "
 			                   "letters, digits and '_', found '%s'", val);
+		return 0;
+	}
+	if (!model && (!strcmp(opt, "--target") || !strcmp(opt, "--seed-point") || !strcmp(opt, "--scene-up"))) {
+		SpecOverride *o = &a->over;
+		int target = opt[2] == 't', seed = opt[3] == 'e';
+
+		if (parse_vec(val, target ? &o->target : seed ? &o->seed_point : &o->up) < 0) {
+			char buf[200];
+			snprintf(buf, sizeof buf, "expected %s X,Y,Z (three numbers of magnitude at most 1e9), found '%.80s'",
+			         opt, val);
+			return usage_error("%s", buf);
+		}
+		*(target ? &o->has_target : seed ? &o->has_seed_point : &o->has_up) = 1;
+		return 0;
+	}
+	if (!model && !strcmp(opt, "--ground")) {
+		char *end;
+
+		errno = 0;
+		a->over.ground = strtod(val, &end);
+		if (*end || end == val || errno || !(fabs(a->over.ground) <= LEX_BIG))
+			return usage_error("expected --ground as a number of magnitude at most 1e9, found '%s'", val);
+		a->over.has_ground = 1;
 		return 0;
 	}
 	if (!strcmp(opt, "--frame-view") && (bolt || render)) {
@@ -380,7 +407,7 @@ main(int argc, char **argv)
 		a.prefix = strcmp(a.cmd, "model") ? "Zap" : "Model";
 	if (!strcmp(a.cmd, "model") || (!strcmp(a.cmd, "render") && is_soft(a.spec)))
 		return run_model(&a);
-	rc = spec_load(&spec, a.spec);
+	rc = spec_load(&spec, a.spec, &a.over);
 	if (rc != ZAP_OK)
 		return rc;
 	if (a.seed >= 0)

@@ -397,6 +397,27 @@ check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 int
 spec_parse(Spec *s, const char *file, const char *text)
 {
+	return spec_parse_with(s, file, text, NULL);
+}
+
+/* o's values in place of the spec's, each marked given at line -1, which
+ * messages show as the file without a position */
+static void
+override(Spec *s, const SpecOverride *o, int *line)
+{
+	if (o->has_target)
+		s->target = o->target, line[F_TARGET] = -1;
+	if (o->has_seed_point)
+		s->seed_point = o->seed_point, line[field_index(offsetof(Spec, seed_point))] = -1;
+	if (o->has_ground)
+		s->ground = o->ground, line[field_index(offsetof(Spec, ground))] = -1;
+	if (o->has_up)
+		s->up = o->up, line[field_index(offsetof(Spec, up))] = -1;
+}
+
+int
+spec_parse_with(Spec *s, const char *file, const char *text, const SpecOverride *o)
+{
 	Lexer lx = {file, text, 1, 1, {0}};
 	int line[NFIELDS] = {0}, col[NFIELDS] = {0};
 	int npos = 0, named = 0, i;
@@ -466,20 +487,22 @@ spec_parse(Spec *s, const char *file, const char *text)
 		         lex_found(&lx.tok));
 		return ZAP_EINPUT;
 	}
+	if (o)
+		override(s, o, line);
 	if (check_spec(&lx, s, line, col, line[F_TARGET] != 0) < 0)
 		return ZAP_EINPUT;
 	return ZAP_OK;
 }
 
 int
-spec_load(Spec *s, const char *path)
+spec_load(Spec *s, const char *path, const SpecOverride *o)
 {
 	char *text;
 	int rc = read_text(path, MAX_SPEC_BYTES, &text);
 
 	if (rc != ZAP_OK)
 		return rc;
-	rc = spec_parse(s, path, text);
+	rc = spec_parse_with(s, path, text, o);
 	free(text);
 	return rc;
 }

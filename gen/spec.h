@@ -62,8 +62,17 @@ typedef struct {
 /* Exit codes shared by the whole program. */
 enum { ZAP_OK = 0, ZAP_EINPUT = 1, ZAP_EUSAGE = 2, ZAP_EIO = 3 };
 
+/* Values from the command line (zap bolt --target X,Y,Z, ...), each as if
+ * the spec gave it, in place of the spec's own. */
+typedef struct {
+	int has_target, has_seed_point, has_ground, has_up;
+	Vec target, seed_point, up;
+	double ground;
+} SpecOverride;
+
 int spec_parse(Spec *s, const char *file, const char *text);
-int spec_load(Spec *s, const char *path);
+int spec_parse_with(Spec *s, const char *file, const char *text, const SpecOverride *o);
+int spec_load(Spec *s, const char *path, const SpecOverride *o);
 void spec_fields_help(void);
 Vec spec_channel_colour(const Spec *s);
 

@@ -393,6 +393,8 @@ done <<MESSAGES
 3 render scenes/light.zap -o $M/no/dir/x.pfm
 2 new
 2 new 9lives $M/new
+2 bolt scenes/light.zap --target 1,2
+2 bolt scenes/light.zap --ground x
 1 new tiny tests/anim
 3 new storm $M/no/such/dir
 MESSAGES
@@ -563,6 +565,14 @@ else
 	bad "up = z: the z-up scene renders the y-up scene's image, by hand and by Zap_Frame_Camera_Up" \
 		"$upcmp $(tail -3 "$U/free-z.log")"
 fi
+# --target, --seed-point, --ground and --scene-up give the include of the
+# spec that says the same (a scene's build step can aim a bolt).
+sed '/target = \|up = /d; s/POINT{0, 0, 3}, 42, 0,/POINT{9, 9, 9}, 42, 7,/' tests/up/zup.zap >"$U/bare.zap"
+$ZAP bolt tests/up/zup.zap -o "$U/zup.inc"
+$ZAP bolt "$U/bare.zap" --target 0.5,-0.2,0 --seed-point 0,0,3 --ground 0 --scene-up 0,0,2 -o "$U/over.inc" &&
+	[ "$(sed 1d "$U/over.inc")" = "$(sed 1d "$U/zup.inc")" ] && ! grep -q 'target\|up =' "$U/bare.zap" &&
+	ok "zap bolt --target --seed-point --ground --scene-up: the include of the spec with those fields" ||
+	bad "zap bolt --target --seed-point --ground --scene-up: the include of the spec with those fields" "$(diff "$U/over.inc" "$U/zup.inc" | head -5)"
 # A still's include leaves zap.inc's Zap_Frame as the scene set it.
 printf '#version 3.7;\n#declare Zap_Frame = 5;\n#include "zap.inc"\n#include "small.inc"\n#if (Zap_Frame != 5 | Zap_Bolt_Frame != 0) #error "Zap_Frame clobbered" #end\n' >"$U/frame.pov"
 cp tests/golden/small.inc "$U/"
