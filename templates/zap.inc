@@ -89,6 +89,21 @@
 #ifndef (Zap_Shadowless) #declare Zap_Shadowless = false; #end
 #macro Zap_Line_Light(A, B, Colour, Fade, Spacing)
   #local Zap_N = max(2, ceil(vlength(B - A) / Spacing));
+  #if (Zap_Light_Media & vlength(B - A) > 0)
+  // POV-Ray 3.7 lights media from an area_illumination light unfaded
+  // (a slab 2 units deep lit at 0.2 wherever it is): lighting media, the
+  // line is its N samples as N faded point lights instead, which light
+  // surfaces as the area light does
+  #local Zap_I = 0;
+  #while (Zap_I < Zap_N)
+    light_source { A + (B - A) * (Zap_I + 0.5) / Zap_N, Colour / Zap_N
+      fade_distance Fade fade_power 2
+      media_interaction on
+      #if (Zap_Shadowless) shadowless #end
+    }
+    #local Zap_I = Zap_I + 1;
+  #end
+  #else
   light_source { (A + B) / 2, Colour
     #if (vlength(B - A) > 0)
       area_light (B - A) * (Zap_N - 1) / Zap_N, <0, 0, 0>, Zap_N, 1
@@ -98,6 +113,7 @@
     media_interaction Zap_Light_Media
     #if (Zap_Shadowless) shadowless #end
   }
+  #end
 #end
 
 // Compositing (README, "Your own scene"): true, a scene renders its bolt

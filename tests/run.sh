@@ -579,6 +579,36 @@ cp tests/golden/small.inc "$U/"
 $POVRAY +I"$U/frame.pov" +O"$U/frame.png" +W8 +H8 -D +L"$U" +Ltemplates >"$U/frame.log" 2>&1 &&
 	ok "a still's include leaves Zap_Frame as the scene declared it (its own is Zap_Bolt_Frame)" ||
 	bad "a still's include leaves Zap_Frame as the scene declared it" "$(grep -A2 'Error' "$U/frame.log")"
+# Zap_Light_Media on: the line light's media light is its N samples' as
+# faded point lights (POV-Ray 3.7 leaves an area_illumination light
+# unfaded in media), against the single-scattering integral of those N
+# lights along each ray (no extinction; POV-Ray's isotropic scattering
+# adds sigma times the light, measured), within 1%; the wall it lights is
+# lit as with the lights off for media.
+LM=$T/lightmedia
+mkdir -p "$LM"
+for m in 0 1; do
+	$POVRAY +Itests/light/media.pov +O"$LM/m$m.exr" +FE +W64 +H64 -A -J -D +WT2 +Ltemplates Declare=Media=$m >"$LM/m$m.log" 2>&1
+	oiiotool --dumpdata "$LM/m$m.exr" >"$LM/m$m.txt"
+done
+far=$(awk 'FNR == 1 { f++ } /Pixel \(/ { gsub(/[(,):]/, " "); v[f, $2, $3] = $4 }
+	END { ax = -1; ay = 1; bx = 1; by = 1.5; N = 5
+		for (c = 16; c <= 48; c += 16) {
+			x = -2 + (c + 0.5) / 64 * 4; y = 2 - (38 + 0.5) / 64 * 4; s = 0; n = 2000
+			for (i = 0; i < n; i++) {
+				z = -1 + (i + 0.5) / n * 2
+				for (k = 0; k < N; k++) {
+					lx = ax + (bx - ax) * (k + 0.5) / N; ly = ay + (by - ay) * (k + 0.5) / N
+					s += 0.1 / N * 2 / (1 + (x - lx) ^ 2 + (y - ly) ^ 2 + z * z) * 2 / n
+				}
+			}
+			got = v[2, c, 38] - v[1, c, 38]
+			if (got < 0.99 * s || got > 1.01 * s) printf "pixel (%d, 38): %.5f against %.5f; ", c, got, s
+		}
+		if (v[1, 32, 10] != v[2, 32, 10] || v[1, 10, 50] != v[2, 10, 50] || !(v[1, 32, 10] > 0.1)) printf "the wall differs"
+	}' "$LM/m0.txt" "$LM/m1.txt")
+[ -z "$far" ] && [ -s "$LM/m1.txt" ] && ok "Zap_Light_Media on lights media as the line's N faded samples do, within 1%, and the wall as before" ||
+	bad "Zap_Light_Media on lights media as the line's N faded samples do, within 1%, and the wall as before" "$far $(tail -2 "$LM/m1.log")"
 # glow_sum = channel, the default spec's: the glow of the channel, not of
 # each segment. Its glow alone, every segment halved (zap bolt --split 2),
 # stays within 2% in POV-Ray; with the paper's sum (glow_sum = segments)
