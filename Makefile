@@ -107,9 +107,17 @@ need = command -v $(1) >/dev/null 2>&1 && exit 0; \
 	echo "zap: installing $(2)"; \
 	DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $(2)
 
-# make test also runs one generation under valgrind's memcheck.
+# need_file FILE,PACKAGE: the same for a package of data files
+need_file = [ -f $(1) ] && exit 0; \
+	if [ "$$(id -u)" != 0 ]; then echo "zap: missing $(1); run: sudo apt-get install -y $(2)"; exit 1; fi; \
+	echo "zap: installing $(2)"; \
+	DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $(2)
+
+# make test also runs one generation under valgrind's memcheck, and drops
+# a bolt into two of Debian's example scenes.
 deps-test: deps
 	@$(call need,valgrind,valgrind)
+	@$(call need_file,/usr/share/povray-3.7/scenes/advanced/landscape.pov,povray-examples)
 
 build/zap: gen/main.c $(SRC) $(HDR) | deps
 	@mkdir -p build

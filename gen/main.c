@@ -403,6 +403,7 @@ main(int argc, char **argv)
 		return usage_error("%s", "expected --frame-view or camera options, not both");
 	if (!a.right_given)
 		a.cam.right = vec((double)a.cam.width / a.cam.height, 0, 0);
+	ref_camera_handedness(&a.cam);
 	if (!a.prefix)
 		a.prefix = strcmp(a.cmd, "model") ? "Zap" : "Model";
 	if (!strcmp(a.cmd, "model") || (!strcmp(a.cmd, "render") && is_soft(a.spec)))

@@ -61,6 +61,14 @@ ref_camera_vectors(const Camera *c, Vec *dir, Vec *right, Vec *up)
 	*dir = vec_scale(vec_unit(vec_sub(c->look_at, c->location)), dl);
 	*right = vec_scale(vec_unit(vec_cross(c->sky, *dir)), rl);
 	*up = vec_scale(vec_unit(vec_cross(*dir, *right)), ul);
+	if (c->mirrored)
+		*right = vec_scale(*right, -1);
+}
+
+void
+ref_camera_handedness(Camera *c)
+{
+	c->mirrored = !(vec_dot(vec_cross(c->up, vec(0, 0, 1)), c->right) > 0);
 }
 
 void

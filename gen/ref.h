@@ -17,6 +17,7 @@ typedef struct {
 	Vec location, look_at, right, up, sky;
 	double angle;            /* degrees; 0: from the direction vector */
 	int width, height;
+	int mirrored;            /* right reversed: POV-Ray's handedness rule */
 } Camera;
 
 typedef struct {
@@ -28,6 +29,10 @@ typedef struct {
 void ref_camera_default(Camera *c, int width, int height);
 /* The camera's direction, right and up as POV-Ray's look_at makes them. */
 void ref_camera_vectors(const Camera *c, Vec *dir, Vec *right, Vec *up);
+/* POV-Ray's look_at reverses right unless (up x direction) . right > 0,
+ * with the direction before it (+z unless given): a camera given up z and
+ * right x, as a z-up scene's often is, is mirrored. Sets c->mirrored. */
+void ref_camera_handedness(Camera *c);
 /* The image as width x height RGB floats, top row first; NULL on failure. */
 float *ref_render(const Bolt *b, const Spec *s, const Camera *c, const RefOptions *o);
 /* The glow of an implicit model, eq. (5)-(6) with the model's m. */

@@ -35,6 +35,8 @@ expect() {
 render() {
 	$POVRAY +I"$1" +O"$2" +W"$3" +H"$4" $POVFLAGS +L"$5" +Ltemplates ${6:-} >"$2.log" 2>&1
 }
+# Debian's povray-examples, for a bolt dropped into scenes of others
+EXAMPLES=/usr/share/povray-3.7/scenes
 # The golden images, NAME:SCENE:W:H:OPTION, rendered with build/test as the
 # library directory (it holds light.inc, default.inc and strike.inc).
 GOLDEN_IMAGES="default:scenes/default.pov:160:120:
@@ -46,7 +48,9 @@ figure8:scenes/figure8.pov:96:72:
 strike:scenes/strike.pov:96:72:
 figure7:scenes/figure7.pov:96:72:
 figure6-006:scenes/figure6.pov:96:72:Declare=Zap_Frame=6
-figure6-008:scenes/figure6.pov:96:72:Declare=Zap_Frame=8"
+figure6-008:scenes/figure6.pov:96:72:Declare=Zap_Frame=8
+examples-landscape:tests/examples/landscape.pov:96:72:+L$EXAMPLES
+examples-fog:tests/examples/fog.pov:96:72:+L$EXAMPLES"
 
 # the models and Figure 6's frames 6 (before the contact) and 8 (at it)
 golden_includes() {
@@ -55,7 +59,9 @@ golden_includes() {
 		$ZAP model scenes/coach.soft --prefix Coach -o "$T/coach.inc" &&
 		$ZAP model scenes/loco.soft --prefix Loco -o "$T/loco.inc" &&
 		$ZAP bolt scenes/figure6.zap --frame 6 -o "$T/figure6-006.inc" &&
-		$ZAP bolt scenes/figure6.zap --frame 8 -o "$T/figure6-008.inc"
+		$ZAP bolt scenes/figure6.zap --frame 8 -o "$T/figure6-008.inc" &&
+		$ZAP bolt tests/examples/landscape.zap -o "$T/landscape.inc" &&
+		$ZAP bolt tests/examples/fog.zap -o "$T/fog.inc"
 }
 
 if [ "${1:-}" = --goldens ]; then
@@ -499,6 +505,33 @@ EOF
 		esac
 	else
 		bad "$name renders and matches its golden (idiff)" "$(tail -20 "$T/$name.png.log")"
+	fi
+done
+# A bolt dropped into two of Debian's example scenes (tests/examples: each
+# includes the scene as it is, then the bolt and its lights): a z-up
+# terrain (up = z in the spec) and a foggy one. Each adds no warning to
+# the scene's own, and the bolt is where its spec put it: the pixels of
+# its channel in zap render, through the scene's camera, are brightened
+# (the render less the scene's own) 5 times the rest of the image or more.
+for ex in "landscape advanced/landscape.pov --location 3,2.3,0.3 --look-at 0,0,0.1 --sky 0,0,1 --up 0,0,1 --angle 32" \
+	"fog interior/fog_std.pov --location 0,20,-100 --look-at 0,20,0 --angle 67.38"; do
+	set -- $ex
+	name=$1 scene=$2
+	shift 2
+	render "$EXAMPLES/$scene" "$T/$name-alone.png" 96 72 "$EXAMPLES" "" &&
+		$ZAP render "tests/examples/$name.zap" --width 96 --height 72 "$@" --no-glow -o "$T/$name-ref.pfm" &&
+		oiiotool --dumpdata "$T/examples-$name.png" >"$T/$name-with.txt" &&
+		oiiotool --dumpdata "$T/$name-alone.png" >"$T/$name-alone.txt" &&
+		oiiotool --dumpdata "$T/$name-ref.pfm" >"$T/$name-ref.txt"
+	new=$(grep -i 'warning' "$T/examples-$name.png.log" | grep -vxF -f "$T/$name-alone.png.log")
+	ratio=$(awk 'FNR == 1 { f++ } /Pixel \(/ { gsub(/[(,):]/, " "); v[f, $2, $3] = $4 + $5 + $6; if (f == 3 && v[f, $2, $3] > top) top = v[f, $2, $3] }
+		END { for (k in v) { split(k, i, SUBSEP); if (i[1] != 3) continue; d = v[1, i[2], i[3]] - v[2, i[2], i[3]]
+			if (v[3, i[2], i[3]] > 0.1 * top) { on += d; non++ } else { off += d; noff++ } }
+			printf "%.1f", (non && off > 0) ? (on / non) / (off / noff) : 0 }' "$T/$name-with.txt" "$T/$name-alone.txt" "$T/$name-ref.txt")
+	if [ -z "$new" ] && awk -v r="$ratio" 'BEGIN { exit !(r >= 5) }'; then
+		ok "a bolt in Debian's $scene: no warning of its own, its channel where the spec put it ($ratio times the rest)"
+	else
+		bad "a bolt in Debian's $scene: no warning of its own, its channel where the spec put it" "ratio $ratio; new warnings: $new"
 	fi
 done
 # The default scene is a photograph, not a saturated tube: at most 1% of
