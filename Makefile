@@ -25,7 +25,7 @@ FASTFLAGS = +Q9 -A -J -D +WT2
 OBJECTFLAGS = +Q9 +A0.1 +AM2 +R1 -J -D +WT2
 # The flags a render takes: FLAGSET, set per target, names one of these.
 FLAGSET = full
-FLAGS_full := $(POVFLAGS)
+FLAGS_full = $(POVFLAGS)
 FLAGS_fast = $(FASTFLAGS)
 FLAGS_objects = $(OBJECTFLAGS)
 WIDTH   = 640
@@ -376,8 +376,7 @@ fuzz-spec fuzz-model: fuzz-%: build/fuzz/%
 # Everything a folder made by `zap new` needs: zap, zap.inc and zap.mk, the
 # starter's templates, and the manual page.
 STARTER = templates/starter/Makefile templates/starter/scene.zap templates/starter/scene.pov templates/starter/scene.ini
-$(call check_names,PREFIX)
-$(call check_words,DESTDIR)
+$(call check_names,PREFIX $(if $(call given,DESTDIR),DESTDIR))
 install: build/zap
 	mkdir -p $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/zap/starter $(DESTDIR)$(PREFIX)/share/man/man1
 	cp build/zap $(DESTDIR)$(PREFIX)/bin/zap

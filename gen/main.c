@@ -183,7 +183,7 @@ parse_option(Args *a, const char *opt, const char *val)
 	}
 	if (!model && (!strcmp(opt, "--target") || !strcmp(opt, "--seed-point") || !strcmp(opt, "--scene-up"))) {
 		SpecOverride *o = &a->over;
-		int target = opt[2] == 't', seed = opt[3] == 'e';
+		int target = !strcmp(opt, "--target"), seed = !strcmp(opt, "--seed-point");
 
 		if (parse_vec(val, target ? &o->target : seed ? &o->seed_point : &o->up) < 0) {
 			char buf[200];

@@ -388,7 +388,7 @@ model_write(FILE *f, const Model *m, const char *P, const char *B)
 		        m->glow.x, m->glow.y, m->glow.z);
 	/* dark until the leader reaches ground zero, then the main channel's */
 	fprintf(f, "#ifndef (%s_Intensity)\n  #ifdef (%s_Main_Intensity)\n"
-	           "    #declare %s_Intensity = (%s_Frame > 0 & %s_Frame < %s_Contact_Frame ? 0 : %s_Main_Intensity);\n"
+	           "    #declare %s_Intensity = (%s_Bolt_Frame > 0 & %s_Bolt_Frame < %s_Contact_Frame ? 0 : %s_Main_Intensity);\n"
 	           "  #else\n    #declare %s_Intensity = 1;\n  #end\n#end\n",
 	        P, B, P, B, B, B, B, P);
 	fprintf(f, "#macro %s_Components()\n", P);

@@ -24,8 +24,8 @@ typedef struct {
  * image's nearer axis */
 #define PIXEL_BUCKETS 240
 
-/* Zap_Frame_Camera(Zap_Min, Zap_Max, width / height, margin) (zap.inc)
- * for b, at width x height pixels. */
+/* Zap_Frame_Camera_Up(Zap_Min, Zap_Max, up, width / height, margin)
+ * (zap.inc) for b, at width x height pixels. */
 void pixel_frame(Pixel *px, const Bolt *b, int width, int height, double margin, Vec up);
 
 /* The footprint's bucket for a channel of half-width hw along segment

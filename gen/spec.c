@@ -329,6 +329,7 @@ check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 {
 	int sp = 0, tg = F_TARGET, lf = field_index(offsetof(Spec, leader_frames));
 	int ms = field_index(offsetof(Spec, max_segments)), up = field_index(offsetof(Spec, up));
+	const char *h = line[up] ? "height along up" : "y";   /* zap's y is the height */
 
 	if (line[ms]) {
 		s->limit_line = line[ms];
@@ -360,8 +361,8 @@ check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 		s->target = vec(s->seed_point.x, s->ground, s->seed_point.z);
 	s->aim = target_given;
 	if (!(s->seed_point.y > s->ground)) {
-		lex_error(lx, line[sp], col[sp], "expected seed_point above the ground (y > %g), found y = %g",
-		         s->ground, s->seed_point.y);
+		lex_error(lx, line[sp], col[sp], "expected seed_point above the ground (%s > %g), found %s = %g",
+		         h, s->ground, h, s->seed_point.y);
 		return -1;
 	}
 	if (s->flat && s->target.z != s->seed_point.z) {
@@ -371,8 +372,8 @@ check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 	}
 	if (target_given && !(s->target.y >= s->ground && s->target.y < s->seed_point.y)) {
 		lex_error(lx, line[tg], col[tg],
-		         "expected target between the ground and seed_point (%g <= y < %g), found y = %g",
-		         s->ground, s->seed_point.y, s->target.y);
+		         "expected target between the ground and seed_point (%g <= %s < %g), found %s = %g",
+		         s->ground, h, s->seed_point.y, h, s->target.y);
 		return -1;
 	}
 	/* the paper's form, all fourteen values, is the paper's model */

@@ -28,7 +28,9 @@ self_path(char *buf, size_t n)
 	char link[PATH_MAX];
 	ssize_t len = readlink("/proc/self/exe", link, sizeof link - 1);
 
-	if (len < 0 || !realpath((link[len] = '\0', link), buf) || strlen(buf) >= n) {
+	if (len >= 0)
+		link[len] = '\0';
+	if (len < 0 || !realpath(link, buf) || strlen(buf) >= n) {
 		warnf("cannot find where zap is installed (/proc/self/exe):");
 		return ZAP_EIO;
 	}
@@ -96,14 +98,15 @@ starter_new(const char *name, const char *dir)
 	enum { NFILES = sizeof files / sizeof files[0] };
 	char lib[PATH_MAX], self[PATH_MAX], path[NFILES][PATH_MAX + 80];
 	char *text[NFILES] = {0};
-	int i, rc;
+	int i, rc, made = 0, written = 0;
 
-	if (!good_name(name)) {
-		fprintf(stderr, "zap: expected NAME as a letter, then up to 63 letters, digits, _ and -, found '%.80s'\n", name);
+	/* NAME.inc is the bolt's include: named zap, it would hide zap.inc */
+	if (!good_name(name) || !strcmp(name, "zap")) {
+		warnf("expected NAME as a letter, then up to 63 letters, digits, _ and -, but not zap, found '%.80s'", name);
 		return ZAP_EUSAGE;
 	}
 	if (strlen(dir) >= PATH_MAX) {
-		fprintf(stderr, "zap: expected DIR of under %d bytes, found %zu\n", PATH_MAX, strlen(dir));
+		warnf("expected DIR of under %d bytes, found %zu", PATH_MAX, strlen(dir));
 		return ZAP_EUSAGE;
 	}
 	if ((rc = starter_library(lib, sizeof lib)) != ZAP_OK || (rc = self_path(self, sizeof self)) != ZAP_OK)
@@ -113,11 +116,8 @@ starter_new(const char *name, const char *dir)
 		      "(make install PREFIX=... elsewhere)", self, lib);
 		return ZAP_EIO;
 	}
-	if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
-		warnf("cannot make the folder %s:", dir);
-		return ZAP_EIO;
-	}
-	for (i = 0; i < NFILES; i++) {
+	/* everything read and checked before the folder is touched */
+	for (i = 0; i < NFILES && rc == ZAP_OK; i++) {
 		char tmpl[PATH_MAX + 32];
 
 		if (files[i][1])
@@ -130,21 +130,35 @@ starter_new(const char *name, const char *dir)
 			break;
 		}
 		snprintf(tmpl, sizeof tmpl, "%s/starter/%s", lib, files[i][0]);
-		if ((rc = read_text(tmpl, 1 << 20, &text[i])) != ZAP_OK)
-			break;
+		rc = read_text(tmpl, 1 << 20, &text[i]);
 	}
-	for (i = 0; rc == ZAP_OK && i < NFILES; i++) {
+	if (rc == ZAP_OK) {
+		if (mkdir(dir, 0777) == 0)
+			made = 1;
+		else if (errno != EEXIST) {
+			warnf("cannot make the folder %s:", dir);
+			rc = ZAP_EIO;
+		}
+	}
+	for (i = 0; rc == ZAP_OK && i < NFILES; i++, written++) {
 		const char *const keys[][2] = {{"@NAME@", name}, {"@ZAP@", self}, {"@ZAPLIB@", lib}};
 		Out out;
 
 		if ((rc = out_open(&out, path[i])) != ZAP_OK)
 			break;
 		fill(out.f, text[i], keys, sizeof keys / sizeof keys[0]);
-		rc = out_close(&out);
+		if ((rc = out_close(&out)) != ZAP_OK)
+			break;
+	}
+	/* all four or none: a second try then finds none there */
+	for (i = 0; i < written && rc != ZAP_OK; i++)
+		unlink(path[i]);
+	if (made && rc != ZAP_OK)
+		rmdir(dir);
+	for (i = 0; i < NFILES; i++) {
 		if (rc == ZAP_OK)
 			printf("zap: wrote %s\n", path[i]);
-	}
-	for (i = 0; i < NFILES; i++)
 		free(text[i]);
+	}
 	return rc;
 }

@@ -20,7 +20,8 @@ up_turn(Vec u)
 		t.x = vec(1, 0, 0), t.y = vec(0, -1, 0), t.z = vec(0, 0, -1);
 		return t;
 	}
-	k = 1 / (1 + c);
+	/* 1 / (1 + c) cancels near c = -1: there 1 + c = (x^2 + z^2) / (1 - c) */
+	k = c >= 0 ? 1 / (1 + c) : (1 - c) / (u.x * u.x + u.z * u.z);
 	/* + 0.0: no -0 to print */
 	t.x = vec(1 - u.x * u.x * k, -u.x + 0.0, -u.x * u.z * k + 0.0);
 	t.y = u;
@@ -54,11 +55,7 @@ up_turn_bolt(Bolt *b, Spec *s)
 	}
 	for (i = 0; i < b->nchan; i++)
 		b->chan[i].dir = up_apply(&t, b->chan[i].dir);
-	b->lo = b->hi = b->nseg ? b->seg[0].a : vec(0, 0, 0);
-	for (i = 0; i < b->nseg; i++) {
-		b->lo = vec_min(b->lo, vec_min(b->seg[i].a, b->seg[i].b));
-		b->hi = vec_max(b->hi, vec_max(b->seg[i].a, b->seg[i].b));
-	}
+	bolt_bounds(b);
 	s->seed_point = up_apply(&t, s->seed_point);
 	s->target = up_apply(&t, s->target);
 }

@@ -252,19 +252,24 @@
   Zap_Frame_Camera_Up(Lo, Hi, y, Aspect, Margin)
 #end
 
-// The same for a scene whose up is Up (the spec's up, e.g. Zap_Up): the
-// camera is turned as zap turns the bolt, y to Up by the shortest
-// rotation (gen/up.c), so it looks along that turn of +z, and frames the
-// box's extent along the turned axes (zap bolt --frame-view's camera).
+// The same for a scene whose up is Up: the camera is turned as zap turns
+// the bolt, y to Up by the shortest rotation (gen/up.c), so it looks
+// along that turn of +z, and frames the box's extent along the turned
+// axes (zap bolt --frame-view's camera). It gives direction, right and up,
+// not look_at: look_at would mirror a camera whose up is along +z.
+// Input:  Lo, Hi, Aspect, Margin  as Zap_Frame_Camera's
+//         Up  the scene's up, e.g. Zap_Up
+// Output: a perspective camera of 30 degrees
 #macro Zap_Frame_Camera_Up(Lo, Hi, Up, Aspect, Margin)
   #if (Aspect <= 0) #error "Zap_Frame_Camera: Aspect must be > 0" #end
+  #if (vlength(Up) = 0) #error "Zap_Frame_Camera_Up: Up must not be 0" #end
   #local Zap_U = vnormalize(Up);
   #if (Zap_U.x = 0 & Zap_U.z = 0 & Zap_U.y > 0)
     #local Zap_X = x; #local Zap_Z = z;
   #elseif (Zap_U.y <= -1)
     #local Zap_X = x; #local Zap_Z = -z;
   #else
-    #local Zap_K = 1 / (1 + Zap_U.y);
+    #local Zap_K = (Zap_U.y >= 0 ? 1 / (1 + Zap_U.y) : (1 - Zap_U.y) / (Zap_U.x * Zap_U.x + Zap_U.z * Zap_U.z));
     #local Zap_X = <1 - Zap_U.x * Zap_U.x * Zap_K, -Zap_U.x, -Zap_U.x * Zap_U.z * Zap_K>;
     #local Zap_Z = <-Zap_U.x * Zap_U.z * Zap_K, -Zap_U.z, 1 - Zap_U.z * Zap_U.z * Zap_K>;
   #end

@@ -31,17 +31,26 @@ check_names = $(foreach v,$(1),$(if $(or $(call unsafe,$(call given,$(v)),$(SAFE
 # (camera options); make splits words at newlines too, so none survives.
 check_words = $(foreach v,$(1),$(foreach w,$(call given,$(v)),$(if $(call unsafe,$(w),$(SAFE_CHARS) $(comma)),\
 	$(error zap: expected $(v) as words of letters, digits, commas and . _ - / +, found '$(call given,$(v))'))))
+# a render's flags: the set FLAGSET names (set per target)
+FLAGSET = full
+# check_env VARS: words of those and '=' and ':' (an environment for POV-Ray)
+check_env = $(foreach v,$(1),$(foreach w,$(call given,$(v)),$(if $(call unsafe,$(w),$(SAFE_CHARS) $(comma) = :),\
+	$(error zap: expected $(v) as words of letters, digits and . _ - / + , = :, found '$(call given,$(v))'))))
 # The including Makefile lists the variables a user may set, by the names
 # the user knows them by, as CHECK_NAMES and CHECK_WORDS (all those above
 # that a recipe takes from them); they are checked here, before any rule.
-$(call check_names,$(CHECK_NAMES))
-$(call check_words,$(CHECK_WORDS))
+# The lists themselves must be the Makefile's: emptied from the command
+# line they would check nothing.
+$(foreach v,CHECK_NAMES CHECK_WORDS,$(if $(filter-out file,$(origin $(v))),\
+	$(error zap: expected $(v) as the Makefile sets it, found it set from the $(origin $(v)))))
+$(call check_names,$(CHECK_NAMES) POVRAY FLAGSET)
+$(call check_words,$(CHECK_WORDS) FLAGS_full FLAGS_fast FLAGS_objects ANIM_CAMERA ANIM_NEEDS ANIM_LIBS)
+$(call check_env,POVENV)
 
 # render SCENE, OUTPUT, WIDTH, HEIGHT, LIBRARY-DIR[, MORE-OPTIONS[, FRAME]]:
-# POV-Ray with the flags FLAGSET names (set per target; full by default)
+# POV-Ray with the flags FLAGSET names (full unless a target sets it)
 # writes a temporary file that is renamed only when it succeeded; on
 # failure make stops with POV-Ray's own log and the scene that failed.
-FLAGSET = full
 render = $(POVENV) $(POVRAY) +I$(1) +O$(2).tmp$(suffix $(2)) +W$(3) +H$(4) $(FLAGS_$(FLAGSET)) \
 	$(if $(filter .exr,$(suffix $(2))),+FE +UA,+FN) +L$(5) +L$(ZAPLIB) $(6) \
 	>$(2).log 2>&1 || { cat $(2).log; rm -f $(2).tmp$(suffix $(2)); \
@@ -82,19 +91,23 @@ ifneq ($(filter anim anim-includes $(ANIM_DIR)/%,$(MAKECMDGOALS)),)
 endif
 $(ANIM_DIR)/frames.mk: $(ANIM_SPEC) $(ZAP)
 	@mkdir -p $(ANIM_DIR)
-	$(ZAP) timeline $(ANIM_SPEC) | awk 'NR == 1 { c = $$3; p = $$5; fps = $$9 } /^#/ { next } \
+	$(ZAP) timeline $(ANIM_SPEC) >$@.timeline && awk 'NR == 1 { c = $$3; p = $$5; fps = $$9 } /^#/ { next } \
 		{ f[++n] = sprintf("%03d", $$1) } \
 		END { printf "ANIM_FPS = %s\nANIM_FRAMES =", fps; for (i = 1; i <= n; i++) printf " %s", f[i]; \
 		      for (k = 1; k <= 4; k++) s[k] = int(k * c / 4 + 0.5); \
 		      s[5] = c + int(p / 2); s[6] = c + p; s[7] = c + 2 * p; s[8] = c + 3 * p; \
 		      printf "\nANIM_SHEET ="; \
 		      for (k = 1; k <= 8; k++) if (s[k] >= 1 && s[k] <= n && s[k] > last) { printf " %s", f[s[k]]; last = s[k] } \
-		      print "" }' >$@.tmp && mv $@.tmp $@
+		      print "" }' $@.timeline >$@.tmp && mv $@.tmp $@; st=$$?; rm -f $@.timeline; exit $$st
 
-# The camera, size and flags the frames were made for, rewritten only when
-# they change, so that a new view, size or flags renders every frame again.
+# The camera and size the frames' includes were made for, and the flags
+# the frames were rendered with, each rewritten only when it changes, so
+# that a new view or size makes every frame again and new flags render
+# every frame again.
 $(ANIM_DIR)/view: FORCE
-	$(call write_changed,$(ANIM_VIEW) $(ANIM_WIDTH)x$(ANIM_HEIGHT) $(FLAGS_$(ANIM_FLAGSET)))
+	$(call write_changed,$(ANIM_VIEW) $(ANIM_WIDTH)x$(ANIM_HEIGHT))
+$(ANIM_DIR)/flags: FORCE
+	$(call write_changed,$(FLAGS_$(ANIM_FLAGSET)))
 
 $(ANIM_DIR)/$(ANIM_INC)-%.inc: $(ANIM_SPEC) $(ANIM_DIR)/view $(ZAP)
 	$(ZAP) bolt $(ANIM_SPEC) --frame $* $(ANIM_VIEW) -o $@
@@ -108,7 +121,8 @@ progress = @awk -v t0="$$(cat $@.start)" -v t1="$$(date +%s.%N)" -v done="$$(ls 
 	rm -f $@.start
 
 $(ANIM_DIR)/frame-%.png: FLAGSET = $(ANIM_FLAGSET)
-$(ANIM_DIR)/frame-%.png: $(ANIM_POV) $(ANIM_DIR)/$(ANIM_INC)-%.inc $(ANIM_DIR)/view $(ANIM_NEEDS) $(ZAPLIB)/zap.inc
+$(ANIM_DIR)/frame-%.png: $(ANIM_POV) $(ANIM_DIR)/$(ANIM_INC)-%.inc $(ANIM_DIR)/view $(ANIM_DIR)/flags $(ANIM_NEEDS) \
+		$(ZAPLIB)/zap.inc
 	@date +%s.%N >$@.start
 	$(call render,$(ANIM_POV),$@,$(ANIM_WIDTH),$(ANIM_HEIGHT),$(ANIM_DIR),Declare=Zap_Frame=$* +L$(dir $(ANIM_POV)) $(ANIM_LIBS),$*)
 	$(progress)

@@ -362,6 +362,7 @@ mkdir -p "$M"
 head -c 16777217 /dev/zero | tr '\0' ' ' >"$M/huge.zap"
 printf 'LIGHTNING(\n  w = \0)\n' >"$M/nul.zap"
 awk 'BEGIN { print "MODEL("; for (i = 0; i <= 10000; i++) printf "SPHERE(centre = POINT{%d, 0, 0}, radius = 1),\n", i; print ")" }' >"$M/many.soft"
+mkdir -p "$M/plant" && echo 'LIGHTNING()' >"$M/plant/planted.zap"
 # STATUS ARGUMENTS: zap's exit status and a first line "zap: ..."
 while read -r want args; do
 	sh -c "$ZAP $args" >/dev/null 2>"$M/err"
@@ -399,10 +400,12 @@ done <<MESSAGES
 3 render scenes/light.zap -o $M/no/dir/x.pfm
 2 new
 2 new 9lives $M/new
+2 new zap $M/new
 2 bolt scenes/light.zap --target 1,2
 2 bolt scenes/light.zap --ground x
-1 new tiny tests/anim
+1 new planted $M/plant
 3 new storm $M/no/such/dir
+2 new storm $M/$(printf '%04100d' 0)
 MESSAGES
 # zap new and --library from a zap with nothing installed beside it, and
 # from one installed under a path that is not a word
@@ -555,7 +558,7 @@ if ${MAKE:-make} --no-print-directory FORMAT=exr WIDTH=160 HEIGHT=120 >"$C/make.
 		-o "$C/add.png"; then
 	alpha=$(oiiotool build/default.exr --ch A --printstats | awk '/Stats Max/ { print $3 }')
 	lit=$(oiiotool --dumpdata "$C/over.png" | awk '/Pixel/ && $6 > 26 + 20 { n++ } END { print n + 0 }')
-	if [ "$alpha" = 0.000000 ] && idiff -fail 0.004 "$C/add.png" "$C/over.png" >/dev/null 2>&1 &&
+	if [ "$alpha" = 0.000000 ] && idiff -warn 0.004 -fail 0.004 "$C/add.png" "$C/over.png" >/dev/null 2>&1 &&
 		[ "$(oiiotool --dumpdata "$C/over.png" | sed -n 's/^ *Pixel (0, 0): \([0-9 ]*\) (.*/\1/p')" = "128 64 26" ] &&
 		[ "$lit" -ge 20 ]; then
 		ok "make FORMAT=exr: alpha 0, and laid over a photograph it adds its light ($lit pixels brighter by 20 of 255)"
@@ -591,6 +594,11 @@ for view in free frame; do
 	idiff -fail 0.004 -failpercent 0.2 "$U/$view-y.png" "$U/$view-z.png" >"$U/$view.idiff" 2>&1
 	[ $? -le 1 ] || upcmp="$upcmp $view: $(grep 'pixels\|Max error' "$U/$view.idiff" | tr '\n' ' ')"
 done
+# ... and the macro's camera is the one --frame-view prefiltered for
+$POVRAY +I"$U/z/up.pov" +O"$U/camera-z.png" +W96 +H72 +Q9 -A -J -D +WT2 +L"$U/z" +Ltemplates Declare=Turn=1 Declare=Frame=2 \
+	>"$U/camera-z.log" 2>&1
+idiff -fail 0.004 -failpercent 0.2 "$U/frame-z.png" "$U/camera-z.png" >"$U/camera.idiff" 2>&1
+[ $? -le 1 ] || upcmp="$upcmp Zap_Camera: $(grep 'pixels\|Max error' "$U/camera.idiff" | tr '\n' ' ')"
 if [ -z "$upcmp" ] && grep -q '^#declare Zap_Up = <0,0,1>;$' "$U/z/bolt.inc" &&
 	grep -q '^#declare Zap_Target = <0.5,-0.2,0>;$' "$U/z/bolt.inc" && grep -q '^#declare Zap_Seed_Point = <0,0,3>;$' "$U/z/bolt.inc"; then
 	ok "up = z: the z-up scene renders the y-up scene's image, by hand and by Zap_Frame_Camera_Up; its points are the scene's"
@@ -1193,7 +1201,7 @@ fi
 L=$O/land
 "$P/bin/zap" new land "$L" >"$O/new.log" 2>&1
 st=$?
-[ $st -eq 0 ] && [ "$(ls "$L" | tr '\n' ' ')" = "Makefile land.ini land.pov land.zap " ] &&
+[ $st -eq 0 ] && [ "$(LC_ALL=C ls "$L" | tr '\n' ' ')" = "Makefile land.ini land.pov land.zap " ] &&
 	grep -q "^ZAP    = $(realpath "$P")/bin/zap$" "$L/Makefile" && grep -q '^Zap_Include("land")$' "$L/land.pov" &&
 	ok "zap new land DIR writes land.zap, land.pov, land.ini and a Makefile of the installed zap" ||
 	bad "zap new land DIR writes land.zap, land.pov, land.ini and a Makefile of the installed zap" "exit $st: $(cat "$O/new.log")"
@@ -1231,6 +1239,13 @@ st2=$?
 	ok "make golden keeps the still; make check passes on it and fails on another, with a picture of the difference" ||
 	bad "make golden keeps the still; make check passes on it and fails on another" \
 		"exit $st1: $(tail -3 "$O/check1.log"); exit $st2: $(tail -3 "$O/check2.log")"
+# a new CAMERA makes the still's bolt again, for that camera, and only then
+cam2="--location -150,15,-700 --look-at 0,200,0 --angle 50"
+own CAMERA="$cam2" >"$O/cam1.log" 2>&1
+own CAMERA="$cam2" >"$O/cam2.log" 2>&1
+[ "$(grep -c "bolt land.zap $cam2 --width 96 --height 72 -o" "$O/cam1.log")" -eq 1 ] && ! grep -q 'bolt land.zap' "$O/cam2.log" &&
+	ok "its make makes the still's bolt again for a new CAMERA, and only then" ||
+	bad "its make makes the still's bolt again for a new CAMERA, and only then" "$(tail -3 "$O/cam1.log") / $(tail -3 "$O/cam2.log")"
 frames=$("$P/bin/zap" timeline "$L/land.zap" | grep -vc '^#')
 if own anim -j2 >"$O/anim.log" 2>&1 && [ -s "$L/build/anim/land.gif" ] && [ -s "$L/build/anim/land.mp4" ] &&
 	[ "$(ls "$L/build/anim" | grep -c '^frame-[0-9]*\.png$')" -eq "$frames" ] &&

@@ -33,8 +33,9 @@ ANIM_POV    = $(NAME).pov
 ANIM_SPEC   = $(NAME).zap
 ANIM_DIR    = build/anim
 ANIM_CAMERA = $(CAMERA)
-CHECK_NAMES = NAME ZAP ZAPLIB WIDTH HEIGHT FORMAT ANIM_WIDTH ANIM_HEIGHT ANIM_DIR FAIL FAILPERCENT HARDFAIL
-CHECK_WORDS = CAMERA FLAGS_objects FLAGS_full FLAGS_fast
+CHECK_NAMES = NAME ZAP ZAPLIB WIDTH HEIGHT FORMAT ANIM_POV ANIM_SPEC ANIM_WIDTH ANIM_HEIGHT ANIM_DIR FAIL FAILPERCENT \
+	HARDFAIL
+CHECK_WORDS = CAMERA ANIM_CAMERA FLAGS_objects FLAGS_full FLAGS_fast
 .DEFAULT_GOAL := all
 include $(ZAPLIB)/zap.mk
 .PHONY: all golden check clean
@@ -42,8 +43,11 @@ include $(ZAPLIB)/zap.mk
 all: build/$(NAME).$(FORMAT)
 	@echo "zap: rendered build/$(NAME).$(FORMAT)"
 
-# the still's bolt, prefiltered for CAMERA at the still's size
-build/still/%/$(NAME).inc: $(NAME).zap $(ZAP)
+# the still's bolt, prefiltered for CAMERA at the still's size, made again
+# for a new CAMERA (build/camera holds the last)
+build/camera: FORCE
+	$(call write_changed,$(CAMERA))
+build/still/%/$(NAME).inc: $(NAME).zap $(ZAP) build/camera
 	@mkdir -p $(dir $@)
 	$(ZAP) bolt $(NAME).zap $(CAMERA) $(call size_options,$*) -o $@
 
@@ -57,6 +61,7 @@ golden: build/$(NAME).png
 	@echo "zap: golden/$(NAME).png is the golden image now: look at it"
 
 check: build/$(NAME).png
+	@[ -f golden/$(NAME).png ] || { echo "zap: no golden/$(NAME).png to check against: make golden first"; exit 1; }
 	@st=0; idiff -fail $(FAIL) -failpercent $(FAILPERCENT) -hardfail $(HARDFAIL) golden/$(NAME).png build/$(NAME).png \
 		>build/check.log 2>&1 || st=$$?; \
 	if [ $$st -gt 1 ]; then cat build/check.log; \

@@ -3,7 +3,8 @@
 //   a ground and a ball they light, seen from the front. With Turn=1 the
 //   camera and the objects are turned by rotate x * 90, the scene of a
 //   z-up world; zap turns a bolt with up = z the same way itself.
-//   Frame=1: the camera is Zap_Frame_Camera_Up's.
+//   Frame=1: the camera is Zap_Frame_Camera_Up's; 2: the include's
+//   Zap_Camera, from zap bolt --frame-view.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 #include "zap.inc"
@@ -11,7 +12,9 @@ global_settings { assumed_gamma 1.0 }
 #ifndef (Turn) #declare Turn = 0; #end
 #ifndef (Frame) #declare Frame = 0; #end
 
-#if (Frame)
+#if (Frame = 2)
+  camera { Zap_Camera }
+#elseif (Frame)
   Zap_Frame_Camera_Up(Zap_Min, Zap_Max, Zap_Up, image_width / image_height, 0.06)
 #else
   camera {
