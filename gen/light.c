@@ -116,7 +116,7 @@ light_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 	        P, P, c.x, c.y, c.z);
 	zprintf(f, "#ifndef (%s_Light_Spacing) #declare %s_Light_Spacing = " NUM "; #end\n", P, P,
 	        s->glow_width);
-	zprintf(f, "#declare %s_Fade_Distance = " NUM ";\n", P, s->fade_distance);
+	zprintf(f, "#declare %s_Fade_Distance = " NUM " * %s_Place_Scale;\n", P, s->fade_distance, P);
 	for (i = 0; i < n; i++)
 		written += L[i].power > 0;
 	zprintf(f, "#declare %s_Light_Count = %d;\n", P, written);
@@ -125,9 +125,9 @@ light_write(FILE *f, const Bolt *b, const Spec *s, const char *P)
 		Vec a = b->seg[L[i].first].a, e = b->seg[L[i].last].b;
 		if (L[i].power <= 0)
 			continue;
-		zprintf(f, "Zap_Line_Light(<" NUM "," NUM "," NUM ">,<" NUM "," NUM "," NUM ">,%s_Light_Color*" NUM
-		           ",%s_Fade_Distance,%s_Light_Spacing)\n",
-		        a.x, a.y, a.z, e.x, e.y, e.z, P, L[i].power / (LIGHT_LINE_GAIN * s->fade_distance), P, P);
+		zprintf(f, "Zap_Line_Light(%s_Place_F(" NUM "," NUM "," NUM "),%s_Place_F(" NUM "," NUM "," NUM "),%s_Light_Color*"
+		           NUM ",%s_Fade_Distance,%s_Light_Spacing*%s_Place_Scale)\n",
+		        P, a.x, a.y, a.z, P, e.x, e.y, e.z, P, L[i].power / (LIGHT_LINE_GAIN * s->fade_distance), P, P, P);
 	}
 	zprintf(f, "#end\n");
 	zprintf(f, "#macro %s_Light_Group(Zap_Object, Zap_Global)\n"

@@ -190,7 +190,7 @@ write_skeleton(FILE *f, const Bolt *b, const char *P)
 			zprintf(f, "Zap_Skeleton_Range(%s_Start, %s_End, %s_W, %d, %d)\n", P, P, P, from, i);
 		from = i + 1;
 	}
-	zprintf(f, "texture{Zap_Skeleton_Texture} no_shadow\n} #end\n");
+	zprintf(f, "texture{Zap_Skeleton_Texture} no_shadow transform{%s_Place}\n} #end\n", P);
 }
 
 int
@@ -214,6 +214,11 @@ pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P, int frame, 
 	zprintf(f, "#declare %s_Bolt_Inc_Temp = version;\n#version 3.7;\n", P);
 	fprintf(f, "#declare %s_Bolt_Id = \"%016llx\";\n", P, id);
 	zprintf(f, "#include \"zap.inc\"\n\n");
+	/* placed by the scene's P_Place, if it declares one (zap.inc) */
+	zprintf(f, "#declare %s_Placed = (defined(%s_Place) ? true : false);\n"
+	           "#ifndef (%s_Place) #declare %s_Place = transform { } #end\n"
+	           "#declare %s_Place_F = function { transform { %s_Place } }\n"
+	           "#declare %s_Place_Scale = Zap_Scale_Of(%s_Place_F);\n", P, P, P, P, P, P, P, P);
 	zprintf(f, "#declare %s_Count = %d;\n", P, b->nseg);
 	fprintf(f, "#declare %s_Seed = %.0f;\n", P, s->seed);
 	fmt_vec(buf, b->lo);
@@ -227,6 +232,18 @@ pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P, int frame, 
 	zprintf(f, "#declare %s_Ground = " NUM ";\n", P, s->ground);
 	fmt_vec(buf, s->up);
 	zprintf(f, "#declare %s_Up = %s;\n", P, buf);
+	/* a placed bolt's points in the scene; its box is its placed corners' */
+	zprintf(f, "#if (%s_Placed)\n", P);
+	zprintf(f, "  #local Zap_L = Zap_Place_Corner(%s_Min, %s_Max, %s_Place_F, 0);\n", P, P, P);
+	zprintf(f, "  #declare %s_Max = Zap_Place_Corner(%s_Min, %s_Max, %s_Place_F, 1);\n", P, P, P, P);
+	zprintf(f, "  #declare %s_Min = Zap_L;\n", P);
+	zprintf(f, "  #declare %s_Seed_Point = %s_Place_F(%s_Seed_Point.x, %s_Seed_Point.y, %s_Seed_Point.z);\n", P, P, P, P, P);
+	zprintf(f, "  #declare %s_Target = %s_Place_F(%s_Target.x, %s_Target.y, %s_Target.z);\n", P, P, P, P, P);
+	zprintf(f, "  #local Zap_L = %s_Up * %s_Ground;\n", P, P);
+	zprintf(f, "  #local Zap_L = %s_Place_F(Zap_L.x, Zap_L.y, Zap_L.z);\n", P);
+	zprintf(f, "  #declare %s_Up = vnormalize(%s_Place_F(%s_Up.x, %s_Up.y, %s_Up.z) - %s_Place_F(0, 0, 0));\n", P, P, P,
+	        P, P, P);
+	zprintf(f, "  #declare %s_Ground = vdot(%s_Up, Zap_L);\n#end\n", P, P);
 	fmt_vec(buf, s->m);
 	zprintf(f, "#declare %s_M = %s;\n", P, buf);
 	fmt_vec(buf, s->n);
@@ -252,6 +269,8 @@ pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P, int frame, 
 		zprintf(f, "#if (image_width != %d | image_height != %d)\n#warning \"zap: this bolt is prefiltered for "
 		           "%dx%d pixels: render it at that size, or with anti-aliasing\"\n#end\n",
 		        px->cam.width, px->cam.height, px->cam.width, px->cam.height);
+		zprintf(f, "#if (%s_Placed)\n#warning \"zap: this bolt is prefiltered for a camera where zap grew it, and "
+		           "placed elsewhere: give zap bolt that camera taken back through the placement\"\n#end\n", P);
 	}
 	fputc('\n', f);
 	write_array(f, b, s, P, "End", A_END);

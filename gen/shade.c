@@ -855,7 +855,7 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 	}
 	zprintf(f, "merge{\n");
 	write_capsules(f, P, pt, e, in, n, turn);
-	zprintf(f, "interior{media{%s_Channel_Sampling emission %s_Channel_Color*<", P, P);
+	zprintf(f, "interior{media{%s_Channel_Sampling emission %s_Channel_Emission*<", P, P);
 	for (c = 0; c < 3; c++)
 		zprintf(f, "%s" NUM, c ? "," : "", group[c] == g ? peak / wc * sl.total : 0.0);
 	zprintf(f, ">\n");
@@ -1168,7 +1168,7 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 	zprintf(f, "}\n");
 	if (write_slabs(f, P, e, ne, ext / 2, &sl) < 0)
 		return -1;
-	zprintf(f, "object{%s_Glow_Container\ninterior{media{%s_Glow_Sampling emission %s_Glow_Color*" NUM "\n", P, P, P,
+	zprintf(f, "object{%s_Glow_Container\ninterior{media{%s_Glow_Sampling emission %s_Glow_Emission*" NUM "\n", P, P, P,
 	           sl.total);
 	write_density(f, P, &sl);
 	zprintf(f, "}}}\n");
@@ -1443,6 +1443,9 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P, const Pixel *p
 	zprintf(f, "#ifndef (%s_Channel_Color) #declare %s_Channel_Color = rgb %s; #end\n", P, P, buf);
 	fmt_vec(buf, s->glow_colour);
 	zprintf(f, "#ifndef (%s_Glow_Color) #declare %s_Glow_Color = rgb %s; #end\n", P, P, buf);
+	/* a path through a placed container is P_Place_Scale times as long */
+	zprintf(f, "#declare %s_Channel_Emission = %s_Channel_Color / %s_Place_Scale;\n"
+	           "#declare %s_Glow_Emission = %s_Glow_Color / %s_Place_Scale;\n", P, P, P, P, P, P);
 	if (channel_templates(f, b, s, P, group, ngroups, key, nkey, cls, extent, peak, px, tn) < 0) {
 		warnf("out of memory writing the shading");
 		rc = -1;
@@ -1478,11 +1481,12 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P, const Pixel *p
 	per = (int)ceil(2 * sqrt(log(1 / SHADE_EPS)) * s->glow_width / seclen);
 	per = per < 1 ? 1 : per;
 	nglow = (nsec + per - 1) / per;
-	zprintf(f, "Zap_Container()\n}\n#declare %s_Glow = %s{\n", P, nglow > 1 ? "union" : "object");
+	zprintf(f, "transform{%s_Place} Zap_Container()\n}\n#declare %s_Glow = %s{\n", P, P, nglow > 1 ? "union" : "object");
 	by_section(section, b->nseg, per, idx, at);
 	for (sec = 0; sec < nglow && rc == 0; sec++)
 		rc = write_glow(f, b, s, P, idx + at[sec], at[sec + 1] - at[sec], sec, e, in, pt, ends, gs);
-	zprintf(f, "Zap_Container()\n}\n#declare %s_Bolt = union{object{%s_Channel} object{%s_Glow}}\n", P, P, P);
+	zprintf(f, "transform{%s_Place} Zap_Container()\n}\n#declare %s_Bolt = union{object{%s_Channel} object{%s_Glow}}\n",
+	        P, P, P, P);
 	free(section);
 	free(idx);
 	if (gs)

@@ -116,6 +116,39 @@
   #end
 #end
 
+// Placement (README, "Your own scene"): a scene may declare, before a
+// bolt's include, P_Place = transform { ... } of rotations, translations
+// and one scale for all axes (P the include's prefix). The include then
+// places its bolt, skeleton, lights and exported points by it; its media's
+// emission is divided by the scale, since a ray's path through a scaled
+// container is that many times longer, and the lights' fade and spacing
+// are multiplied by it. P_Start[] and P_End[] stay as zap wrote them.
+// Input:  F  the placement as a function, e.g. function { transform { Zap_Place } }
+// Output: the scale, or an #error for one that differs between axes
+#macro Zap_Scale_Of(F)
+  #local Zap_O = F(0, 0, 0);
+  #local Zap_SX = vlength(F(1, 0, 0) - Zap_O);
+  #local Zap_SY = vlength(F(0, 1, 0) - Zap_O);
+  #local Zap_SZ = vlength(F(0, 0, 1) - Zap_O);
+  #if (abs(Zap_SX - Zap_SY) > 1e-9 * Zap_SX | abs(Zap_SX - Zap_SZ) > 1e-9 * Zap_SX)
+    #error "zap: a bolt's placement must scale every axis alike"
+  #end
+  Zap_SX
+#end
+// The box of the corners of Lo-Hi placed by the function F, Lo or Hi side.
+#macro Zap_Place_Corner(Lo, Hi, F, Top)
+  #local Zap_B = F(Lo.x, Lo.y, Lo.z);
+  #local Zap_I = 1;
+  #while (Zap_I < 8)
+    #local Zap_P = F(select(mod(Zap_I, 2) - 0.5, Lo.x, Hi.x), select(mod(div(Zap_I, 2), 2) - 0.5, Lo.y, Hi.y),
+                     select(div(Zap_I, 4) - 0.5, Lo.z, Hi.z));
+    #local Zap_B = (Top ? <max(Zap_B.x, Zap_P.x), max(Zap_B.y, Zap_P.y), max(Zap_B.z, Zap_P.z)>
+                        : <min(Zap_B.x, Zap_P.x), min(Zap_B.y, Zap_P.y), min(Zap_B.z, Zap_P.z)>);
+    #local Zap_I = Zap_I + 1;
+  #end
+  Zap_B
+#end
+
 // Compositing (README, "Your own scene"): true, a scene renders its bolt
 // alone over a transparent background, a layer to add over a photograph
 // (make FORMAT=exr declares it; scenes/default.pov and zap new's scenes

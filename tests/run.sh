@@ -614,6 +614,28 @@ $ZAP bolt "$U/bare.zap" --target 0.5,-0.2,0 --seed-point 0,0,3 --ground 0 --scen
 	[ "$(sed 1d "$U/over.inc")" = "$(sed 1d "$U/zup.inc")" ] && ! grep -q 'target\|up =' "$U/bare.zap" &&
 	ok "zap bolt --target --seed-point --ground --scene-up: the include of the spec with those fields" ||
 	bad "zap bolt --target --seed-point --ground --scene-up: the include of the spec with those fields" "$(diff "$U/over.inc" "$U/zup.inc" | head -5)"
+# Zap_Place: a bolt placed by scale 3 translate <5, 0, 2> renders as the
+# same bolt written at that scale and place (a placement-only spec grows
+# the same bolt at any drop), lights included: its emission divided by
+# the scale, its lights' fade multiplied, its points the scene's. A scale
+# that differs between axes stops the parse.
+PL=$T/place
+mkdir -p "$PL/unit" "$PL/scaled"
+for v in unit scaled; do
+	cp tests/place/place.pov "$PL/$v/"
+	$ZAP bolt tests/place/$v.zap -o "$PL/$v/bolt.inc"
+	$POVRAY +I"$PL/$v/place.pov" +O"$PL/$v.png" +W128 +H96 $POVFLAGS +L"$PL/$v" +Ltemplates \
+		Declare=Placed=$([ $v = unit ] && echo 1 || echo 0) >"$PL/$v.log" 2>&1
+done
+$POVRAY +I"$PL/unit/place.pov" +O"$PL/skew.png" +W16 +H12 -D +L"$PL/unit" +Ltemplates Declare=Placed=2 >"$PL/skew.log" 2>&1
+st=$?
+idiff -fail 0.01 -failpercent 0.3 -warn 0.01 -warnpercent 0.3 "$PL/scaled.png" "$PL/unit.png" >"$PL/idiff.out" 2>&1
+if [ $? -le 1 ] && [ $st -ne 0 ] && grep -q "a bolt's placement must scale every axis alike" "$PL/skew.log"; then
+	ok "Zap_Place scale 3 translate <5, 0, 2> renders as the spec written there; a skewed scale is refused"
+else
+	bad "Zap_Place scale 3 translate <5, 0, 2> renders as the spec written there; a skewed scale is refused" \
+		"$(grep 'pixels\|Max error' "$PL/idiff.out" | tr '\n' ' ') $(grep -A2 'Error' "$PL/unit.log" "$PL/skew.log" | head -6)"
+fi
 # A still's include leaves zap.inc's Zap_Frame as the scene set it.
 printf '#version 3.7;\n#declare Zap_Frame = 5;\n#include "zap.inc"\n#include "small.inc"\n#if (Zap_Frame != 5 | Zap_Bolt_Frame != 0) #error "Zap_Frame clobbered" #end\n' >"$U/frame.pov"
 cp tests/golden/small.inc "$U/"

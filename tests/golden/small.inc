@@ -12,6 +12,10 @@
 #declare Zap_Bolt_Id = "e26dd2896e22fdfe";
 #include "zap.inc"
 
+#declare Zap_Placed = (defined(Zap_Place) ? true : false);
+#ifndef (Zap_Place) #declare Zap_Place = transform { } #end
+#declare Zap_Place_F = function { transform { Zap_Place } }
+#declare Zap_Place_Scale = Zap_Scale_Of(Zap_Place_F);
 #declare Zap_Count = 27;
 #declare Zap_Seed = 42;
 #declare Zap_Min = <-0.511883661,0,-0.03464126608>;
@@ -20,6 +24,17 @@
 #declare Zap_Target = <0,0,0>;
 #declare Zap_Ground = 0;
 #declare Zap_Up = <0,1,0>;
+#if (Zap_Placed)
+  #local Zap_L = Zap_Place_Corner(Zap_Min, Zap_Max, Zap_Place_F, 0);
+  #declare Zap_Max = Zap_Place_Corner(Zap_Min, Zap_Max, Zap_Place_F, 1);
+  #declare Zap_Min = Zap_L;
+  #declare Zap_Seed_Point = Zap_Place_F(Zap_Seed_Point.x, Zap_Seed_Point.y, Zap_Seed_Point.z);
+  #declare Zap_Target = Zap_Place_F(Zap_Target.x, Zap_Target.y, Zap_Target.z);
+  #local Zap_L = Zap_Up * Zap_Ground;
+  #local Zap_L = Zap_Place_F(Zap_L.x, Zap_L.y, Zap_L.z);
+  #declare Zap_Up = vnormalize(Zap_Place_F(Zap_Up.x, Zap_Up.y, Zap_Up.z) - Zap_Place_F(0, 0, 0));
+  #declare Zap_Ground = vdot(Zap_Up, Zap_L);
+#end
 #declare Zap_M = <0.7,1,0.7>;
 #declare Zap_N = <10,10,4>;
 #declare Zap_G = rgb <0.1,0.05,0.07>;
@@ -268,11 +283,13 @@ Zap_Seed_W,
 
 #macro Zap_Skeleton() union {
 Zap_Skeleton_Range(Zap_Start, Zap_End, Zap_W, 0, 27)
-texture{Zap_Skeleton_Texture} no_shadow
+texture{Zap_Skeleton_Texture} no_shadow transform{Zap_Place}
 } #end
 
 #ifndef (Zap_Channel_Color) #declare Zap_Channel_Color = rgb <0.7,1,0.7>; #end
 #ifndef (Zap_Glow_Color) #declare Zap_Glow_Color = rgb <0.1,0.05,0.07>; #end
+#declare Zap_Channel_Emission = Zap_Channel_Color / Zap_Place_Scale;
+#declare Zap_Glow_Emission = Zap_Glow_Color / Zap_Place_Scale;
 // inverse Abel transform of exp(-x^10), x from 0 to 1.248612183
 #declare Zap_Prof_0 = density{function{0}density_map{
 [0 rgb 0.4929162577][0.02734375 rgb 0.4932656391][0.0546875 rgb 0.4943188238][0.08203125 rgb 0.49609119]
@@ -447,7 +464,7 @@ texture{Zap_Skeleton_Texture} no_shadow
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[0],Zap_End[0],0.06677076179}sphere{Zap_Start[0],0.06677076179}sphere{Zap_End[0],0.06677076179}
-interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<13.80173915,13.80173915,0>
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<13.80173915,13.80173915,0>
 density{function{floor(min(max((y-2.676675224)/0.3857553855,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_E_0 = density{Zap_C_1_4 transform Zap_T_0}
@@ -455,7 +472,7 @@ density{function{floor(min(max((y-2.676675224)/0.3857553855,0),0.99999)*1)/128}d
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[0],Zap_End[0],0.1408281145}sphere{Zap_Start[0],0.1408281145}sphere{Zap_End[0],0.1408281145}
-interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,6.336564128>
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<0,0,6.336564128>
 density{function{floor(min(max((y-2.599739168)/0.5396274969,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_T_0 = transform{scale<1,0.9995704874,1> rotate<9.380252692,0,-155.3648289> translate Zap_Start[1]}
@@ -464,7 +481,7 @@ density{function{floor(min(max((y-2.599739168)/0.5396274969,0),0.99999)*1)/128}d
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[1],Zap_End[1],0.0674384694}sphere{Zap_Start[1],0.0674384694}sphere{Zap_End[1],0.0674384694}
-interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<13.80173915,13.80173915,0>
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<13.80173915,13.80173915,0>
 density{function{floor(min(max((y-2.435002935)/0.3665335069,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_E_0 = density{Zap_C_1_5 transform Zap_T_0}
@@ -472,7 +489,7 @@ density{function{floor(min(max((y-2.435002935)/0.3665335069,0),0.99999)*1)/128}d
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[1],Zap_End[1],0.1422363957}sphere{Zap_Start[1],0.1422363957}sphere{Zap_End[1],0.1422363957}
-interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,6.336564128>
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<0,0,6.336564128>
 density{function{floor(min(max((y-2.358066879)/0.5204056183,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_T_0 = transform{scale<1,0.9992447817,1> rotate<23.95539381,0,-162.2671887> translate Zap_Start[2]}
@@ -491,7 +508,7 @@ merge{
 cylinder{Zap_Start[2],Zap_End[2],0.062901078}sphere{Zap_Start[2],0.062901078}sphere{Zap_End[2],0.062901078}
 cylinder{Zap_Start[11],Zap_End[11],0.03072693036}sphere{Zap_Start[11],0.03072693036}sphere{Zap_End[11],0.03072693036}
 cylinder{Zap_Start[12],Zap_End[12],0.02837580466}sphere{Zap_End[12],0.02837580466}
-interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<75.8985071,75.8985071,0>
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<75.8985071,75.8985071,0>
 density{function{floor(min(max((y-1.891855315)/0.668008838,0),0.99999)*3)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2]}}}}}
 #local Zap_E_0 = density{Zap_C_1_3 transform Zap_T_0}
@@ -507,7 +524,7 @@ merge{
 cylinder{Zap_Start[2],Zap_End[2],0.1436587596}sphere{Zap_Start[2],0.1436587596}sphere{Zap_End[2],0.1436587596}
 cylinder{Zap_Start[11],Zap_End[11],0.06480704356}sphere{Zap_Start[11],0.06480704356}sphere{Zap_End[11],0.06480704356}
 cylinder{Zap_Start[12],Zap_End[12],0.06480704356}sphere{Zap_End[12],0.06480704356}
-interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,34.84602573>
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<0,0,34.84602573>
 density{function{floor(min(max((y-1.858510421)/0.7782897882,0),0.99999)*3)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2]}}}}}
 #local Zap_T_0 = transform{scale<1,1.000656254,1> rotate<28.53353635,0,-162.3250653> translate Zap_Start[3]}
@@ -541,7 +558,7 @@ cylinder{Zap_Start[14],Zap_End[14],0.02865956271}sphere{Zap_End[14],0.0286595627
 cylinder{Zap_Start[15],Zap_End[15],0.02646662533}sphere{Zap_End[15],0.02646662533}
 cylinder{Zap_Start[21],Zap_End[21],0.03103419966}sphere{Zap_Start[21],0.03103419966}sphere{Zap_End[21],0.03103419966}
 cylinder{Zap_Start[22],Zap_End[22],0.02865956271}sphere{Zap_End[22],0.02865956271}
-interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<168.4635412,168.4635412,0>
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<168.4635412,168.4635412,0>
 density{function{floor(min(max((y-1.57464)/0.7788844954,0),0.99999)*6)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5]}}}}}
 #local Zap_E_0 = density{Zap_C_1_6 transform Zap_T_0}
@@ -569,7 +586,7 @@ cylinder{Zap_Start[14],Zap_End[14],0.065455114}sphere{Zap_End[14],0.065455114}
 cylinder{Zap_Start[15],Zap_End[15],0.0604466996}sphere{Zap_End[15],0.0604466996}
 cylinder{Zap_Start[21],Zap_End[21],0.065455114}sphere{Zap_Start[21],0.065455114}sphere{Zap_End[21],0.065455114}
 cylinder{Zap_Start[22],Zap_End[22],0.065455114}sphere{Zap_End[22],0.065455114}
-interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,77.34387824>
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<0,0,77.34387824>
 density{function{floor(min(max((y-1.54233719)/0.8881233604,0),0.99999)*6)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5]}}}}}
 #local Zap_T_0 = transform{scale<1,0.9990183276,1> rotate<-10.8936888,0,-164.9523087> translate Zap_Start[4]}
@@ -578,7 +595,7 @@ density{function{floor(min(max((y-1.54233719)/0.8881233604,0),0.99999)*6)/128}de
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[4],Zap_End[4],0.06416538966}sphere{Zap_Start[4],0.06416538966}sphere{Zap_End[4],0.06416538966}
-interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<13.80173915,13.80173915,0>
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<13.80173915,13.80173915,0>
 density{function{floor(min(max((y-1.591584944)/0.5011886918,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_E_0 = density{Zap_C_1_12 transform Zap_T_0}
@@ -586,7 +603,7 @@ density{function{floor(min(max((y-1.591584944)/0.5011886918,0),0.99999)*1)/128}d
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[4],Zap_End[4],0.1465463007}sphere{Zap_Start[4],0.1465463007}sphere{Zap_End[4],0.1465463007}
-interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,6.336564128>
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<0,0,6.336564128>
 density{function{floor(min(max((y-1.514648889)/0.6550608031,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_T_0 = transform{scale<1,1.000109214,1> rotate<-13.97877638,0,167.7923301> translate Zap_Start[5]}
@@ -635,7 +652,7 @@ cylinder{Zap_Start[23],Zap_End[23],0.03712147958}sphere{Zap_Start[23],0.03712147
 cylinder{Zap_Start[24],Zap_End[24],0.03428106359}sphere{Zap_End[24],0.03428106359}
 cylinder{Zap_Start[25],Zap_End[25],0.03428106359}sphere{Zap_Start[25],0.03428106359}sphere{Zap_End[25],0.03428106359}
 cylinder{Zap_Start[26],Zap_End[26],0.03165798707}sphere{Zap_End[26],0.03165798707}
-interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<218.4783238,218.4783238,0>
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<218.4783238,218.4783238,0>
 density{function{floor(min(max((y--0.03162572459)/1.748071887,0),0.99999)*9)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5][0.046875 Zap_Slab_6][0.0546875 Zap_Slab_7]
 [0.0625 Zap_Slab_8]}}}}}
@@ -676,7 +693,7 @@ cylinder{Zap_Start[23],Zap_End[23],0.07829396938}sphere{Zap_Start[23],0.07829396
 cylinder{Zap_Start[24],Zap_End[24],0.07829396938}sphere{Zap_End[24],0.07829396938}
 cylinder{Zap_Start[25],Zap_End[25],0.07829396938}sphere{Zap_Start[25],0.07829396938}sphere{Zap_End[25],0.07829396938}
 cylinder{Zap_Start[26],Zap_End[26],0.07230316714}sphere{Zap_End[26],0.07230316714}
-interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,100.3063378>
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<0,0,100.3063378>
 density{function{floor(min(max((y--0.07059953154)/1.86398175,0),0.99999)*9)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5][0.046875 Zap_Slab_6][0.0546875 Zap_Slab_7]
 [0.0625 Zap_Slab_8]}}}}}
@@ -686,7 +703,7 @@ density{function{floor(min(max((y--0.07059953154)/1.86398175,0),0.99999)*9)/128}
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[6],Zap_End[6],0.065455114}sphere{Zap_Start[6],0.065455114}sphere{Zap_End[6],0.065455114}
-interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<13.80173915,13.80173915,0>
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<13.80173915,13.80173915,0>
 density{function{floor(min(max((y-0.9672474335)/0.3992567619,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_E_0 = density{Zap_C_1_7 transform Zap_T_0}
@@ -694,7 +711,7 @@ density{function{floor(min(max((y-0.9672474335)/0.3992567619,0),0.99999)*1)/128}
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[6],Zap_End[6],0.1494918814}sphere{Zap_Start[6],0.1494918814}sphere{Zap_End[6],0.1494918814}
-interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,6.336564128>
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<0,0,6.336564128>
 density{function{floor(min(max((y-0.8903113778)/0.5531288732,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_T_0 = transform{scale<1,1.00032836,1> rotate<17.57623459,0,-161.3720081> translate Zap_Start[7]}
@@ -703,7 +720,7 @@ density{function{floor(min(max((y-0.8903113778)/0.5531288732,0),0.99999)*1)/128}
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[7],Zap_End[7],0.06610966514}sphere{Zap_Start[7],0.06610966514}sphere{Zap_End[7],0.06610966514}
-interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<13.80173915,13.80173915,0>
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<13.80173915,13.80173915,0>
 density{function{floor(min(max((y-0.664348894)/0.4277597577,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_E_0 = density{Zap_C_1_9 transform Zap_T_0}
@@ -711,7 +728,7 @@ density{function{floor(min(max((y-0.664348894)/0.4277597577,0),0.99999)*1)/128}d
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[7],Zap_End[7],0.1394337768}sphere{Zap_Start[7],0.1394337768}sphere{Zap_End[7],0.1394337768}
-interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,6.336564128>
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<0,0,6.336564128>
 density{function{floor(min(max((y-0.5874128384)/0.581631869,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_T_0 = transform{scale<1,0.9998133712,1> rotate<-17.24596695,0,171.023584> translate Zap_Start[8]}
@@ -720,7 +737,7 @@ density{function{floor(min(max((y-0.5874128384)/0.581631869,0),0.99999)*1)/128}d
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[8],Zap_End[8],0.06677076179}sphere{Zap_Start[8],0.06677076179}sphere{Zap_End[8],0.06677076179}
-interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<13.80173915,13.80173915,0>
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<13.80173915,13.80173915,0>
 density{function{floor(min(max((y-0.3286826504)/0.4605274619,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_E_0 = density{Zap_C_1_10 transform Zap_T_0}
@@ -728,7 +745,7 @@ density{function{floor(min(max((y-0.3286826504)/0.4605274619,0),0.99999)*1)/128}
 [1 Zap_E_0][0 rgb 0]}}
 merge{
 cylinder{Zap_Start[8],Zap_End[8],0.1408281145}sphere{Zap_Start[8],0.1408281145}sphere{Zap_End[8],0.1408281145}
-interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,6.336564128>
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<0,0,6.336564128>
 density{function{floor(min(max((y-0.2517465947)/0.6143995732,0),0.99999)*1)/128}density_map{
 [0 Zap_Slab_0]}}}}}
 #local Zap_T_0 = transform{scale<1,1.000098393,1> rotate<-6.418981612,0,-170.5066867> translate Zap_Start[9]}
@@ -747,7 +764,7 @@ merge{
 cylinder{Zap_Start[9],Zap_End[9],0.0674384694}sphere{Zap_Start[9],0.0674384694}sphere{Zap_End[9],0.0674384694}
 cylinder{Zap_Start[10],Zap_End[10],0.0674384694}sphere{Zap_End[10],0.0674384694}
 cylinder{Zap_Start[20],Zap_End[20],0.0329434283}sphere{Zap_Start[20],0.0329434283}sphere{Zap_End[20],0.0329434283}
-interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<54.44891012,54.44891012,0>
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<54.44891012,54.44891012,0>
 density{function{floor(min(max((y--0.06243060913)/0.5159744778,0),0.99999)*3)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2]}}}}}
 #local Zap_E_0 = density{Zap_C_1_8 transform Zap_T_0}
@@ -763,10 +780,10 @@ merge{
 cylinder{Zap_Start[9],Zap_End[9],0.1422363957}sphere{Zap_Start[9],0.1422363957}sphere{Zap_End[9],0.1422363957}
 cylinder{Zap_Start[10],Zap_End[10],0.1422363957}sphere{Zap_End[10],0.1422363957}
 cylinder{Zap_Start[20],Zap_End[20],0.07523896566}sphere{Zap_Start[20],0.07523896566}sphere{Zap_End[20],0.07523896566}
-interior{media{Zap_Channel_Sampling emission Zap_Channel_Color*<0,0,24.99822718>
+interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<0,0,24.99822718>
 density{function{floor(min(max((y--0.1393666648)/0.6698465891,0),0.99999)*3)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2]}}}}}
-Zap_Container()
+transform{Zap_Place} Zap_Container()
 }
 #declare Zap_Glow = object{
 #local Zap_T_0 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<0,0,-180> translate<0,2.869552916,0>}
@@ -868,11 +885,11 @@ cylinder{Zap_Start[25],Zap_End[26],1.612226078}sphere{Zap_End[26],1.612226078}
 #local Zap_Slab_7 = density{average density_map{
 [3.385137501 Zap_E_0][3.385137501 Zap_E_1][3.385137501 Zap_E_2][3.385137501 Zap_E_3][0.7045761912 Zap_E_11][32.44900039 rgb 0]}}
 object{Zap_Glow_Container
-interior{media{Zap_Glow_Sampling emission Zap_Glow_Color*46.69412659
+interior{media{Zap_Glow_Sampling emission Zap_Glow_Emission*46.69412659
 density{function{floor(min(max((y--1.517427129)/6.034854259,0),0.99999)*8)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5][0.046875 Zap_Slab_6][0.0546875 Zap_Slab_7]
 }}}}}
-Zap_Container()
+transform{Zap_Place} Zap_Container()
 }
 #declare Zap_Bolt = union{object{Zap_Channel} object{Zap_Glow}}
 
@@ -880,25 +897,25 @@ Zap_Container()
 // illuminance Zap_Light_Color at Zap_Fade_Distance from a long main channel.
 #ifndef (Zap_Light_Color) #declare Zap_Light_Color = rgb <2.623974432,3.748534902,4>; #end
 #ifndef (Zap_Light_Spacing) #declare Zap_Light_Spacing = 0.5; #end
-#declare Zap_Fade_Distance = 2;
+#declare Zap_Fade_Distance = 2 * Zap_Place_Scale;
 #declare Zap_Light_Count = 16;
 #macro Zap_Lights()
-Zap_Line_Light(<0,3,0>,<0,2.739105833,0>,Zap_Light_Color*0.05232742323,Zap_Fade_Distance,Zap_Light_Spacing)
-Zap_Line_Light(<0,2.739105833,0>,<0.1108257104,2.497433544,0.04392065683>,Zap_Light_Color*0.0540485073,Zap_Fade_Distance,Zap_Light_Spacing)
-Zap_Line_Light(<0.1108257104,2.497433544,0.04392065683>,<0.1768073178,2.291093886,0.1401696309>,Zap_Light_Color*0.04754534359,Zap_Fade_Distance,Zap_Light_Spacing)
-Zap_Line_Light(<0.1768073178,2.291093886,0.1401696309>,<0.2598978598,2.030343027,0.2889675711>,Zap_Light_Color*0.06247857903,Zap_Fade_Distance,Zap_Light_Spacing)
-Zap_Line_Light(<0.2598978598,2.030343027,0.2889675711>,<0.3610703107,1.654015554,0.2139696367>,Zap_Light_Color*0.07959425314,Zap_Fade_Distance,Zap_Light_Spacing)
-Zap_Line_Light(<0.3610703107,1.654015554,0.2139696367>,<0.2853611434,1.304073586,0.1248415769>,Zap_Light_Color*0.07400311287,Zap_Fade_Distance,Zap_Light_Spacing)
-Zap_Line_Light(<0.2853611434,1.304073586,0.1248415769>,<0.3998791804,1.029678043,0.02565685435>,Zap_Light_Color*0.06286660339,Zap_Fade_Distance,Zap_Light_Spacing)
-Zap_Line_Light(<0.3998791804,1.029678043,0.02565685435>,<0.5019805694,0.7267795032,0.1269079644>,Zap_Light_Color*0.06725034364,Zap_Fade_Distance,Zap_Light_Spacing)
-Zap_Line_Light(<0.5019805694,0.7267795032,0.1269079644>,<0.4489578827,0.3911132595,0.02141471752>,Zap_Light_Color*0.07136783341,Zap_Fade_Distance,Zap_Light_Spacing)
-Zap_Line_Light(<0.4489578827,0.3911132595,0.02141471752>,<0.500910631,0.08043314627,-0.01402319258>,Zap_Light_Color*0.06966854608,Zap_Fade_Distance,Zap_Light_Spacing)
-Zap_Line_Light(<0.500910631,0.08043314627,-0.01402319258>,<0.4790330129,0,-0.03464126608>,Zap_Light_Color*0.01722240337,Zap_Fade_Distance,Zap_Light_Spacing)
-Zap_Line_Light(<0.1768073178,2.291093886,0.1401696309>,<0.5770969861,1.918913397,0.385580378>,Zap_Light_Color*0.02539205777,Zap_Fade_Distance,Zap_Light_Spacing)
-Zap_Line_Light(<0.2598978598,2.030343027,0.2889675711>,<0.6521566906,1.60085247,0.6587809525>,Zap_Light_Color*0.03578404584,Zap_Fade_Distance,Zap_Light_Spacing)
-Zap_Line_Light(<0.2853611434,1.304073586,0.1248415769>,<0.2531841794,0.9622157866,0.2510725773>,Zap_Light_Color*0.025615112,Zap_Fade_Distance,Zap_Light_Spacing)
-Zap_Line_Light(<0.2531841794,0.9622157866,0.2510725773>,<-0.0007643487066,0.3802702595,0.2230435244>,Zap_Light_Color*0.06054801048,Zap_Fade_Distance,Zap_Light_Spacing)
-Zap_Line_Light(<-0.0007643487066,0.3802702595,0.2230435244>,<-0.06115104956,0.1074552119,0.2319199704>,Zap_Light_Color*0.016782394,Zap_Fade_Distance,Zap_Light_Spacing)
+Zap_Line_Light(Zap_Place_F(0,3,0),Zap_Place_F(0,2.739105833,0),Zap_Light_Color*0.05232742323,Zap_Fade_Distance,Zap_Light_Spacing*Zap_Place_Scale)
+Zap_Line_Light(Zap_Place_F(0,2.739105833,0),Zap_Place_F(0.1108257104,2.497433544,0.04392065683),Zap_Light_Color*0.0540485073,Zap_Fade_Distance,Zap_Light_Spacing*Zap_Place_Scale)
+Zap_Line_Light(Zap_Place_F(0.1108257104,2.497433544,0.04392065683),Zap_Place_F(0.1768073178,2.291093886,0.1401696309),Zap_Light_Color*0.04754534359,Zap_Fade_Distance,Zap_Light_Spacing*Zap_Place_Scale)
+Zap_Line_Light(Zap_Place_F(0.1768073178,2.291093886,0.1401696309),Zap_Place_F(0.2598978598,2.030343027,0.2889675711),Zap_Light_Color*0.06247857903,Zap_Fade_Distance,Zap_Light_Spacing*Zap_Place_Scale)
+Zap_Line_Light(Zap_Place_F(0.2598978598,2.030343027,0.2889675711),Zap_Place_F(0.3610703107,1.654015554,0.2139696367),Zap_Light_Color*0.07959425314,Zap_Fade_Distance,Zap_Light_Spacing*Zap_Place_Scale)
+Zap_Line_Light(Zap_Place_F(0.3610703107,1.654015554,0.2139696367),Zap_Place_F(0.2853611434,1.304073586,0.1248415769),Zap_Light_Color*0.07400311287,Zap_Fade_Distance,Zap_Light_Spacing*Zap_Place_Scale)
+Zap_Line_Light(Zap_Place_F(0.2853611434,1.304073586,0.1248415769),Zap_Place_F(0.3998791804,1.029678043,0.02565685435),Zap_Light_Color*0.06286660339,Zap_Fade_Distance,Zap_Light_Spacing*Zap_Place_Scale)
+Zap_Line_Light(Zap_Place_F(0.3998791804,1.029678043,0.02565685435),Zap_Place_F(0.5019805694,0.7267795032,0.1269079644),Zap_Light_Color*0.06725034364,Zap_Fade_Distance,Zap_Light_Spacing*Zap_Place_Scale)
+Zap_Line_Light(Zap_Place_F(0.5019805694,0.7267795032,0.1269079644),Zap_Place_F(0.4489578827,0.3911132595,0.02141471752),Zap_Light_Color*0.07136783341,Zap_Fade_Distance,Zap_Light_Spacing*Zap_Place_Scale)
+Zap_Line_Light(Zap_Place_F(0.4489578827,0.3911132595,0.02141471752),Zap_Place_F(0.500910631,0.08043314627,-0.01402319258),Zap_Light_Color*0.06966854608,Zap_Fade_Distance,Zap_Light_Spacing*Zap_Place_Scale)
+Zap_Line_Light(Zap_Place_F(0.500910631,0.08043314627,-0.01402319258),Zap_Place_F(0.4790330129,0,-0.03464126608),Zap_Light_Color*0.01722240337,Zap_Fade_Distance,Zap_Light_Spacing*Zap_Place_Scale)
+Zap_Line_Light(Zap_Place_F(0.1768073178,2.291093886,0.1401696309),Zap_Place_F(0.5770969861,1.918913397,0.385580378),Zap_Light_Color*0.02539205777,Zap_Fade_Distance,Zap_Light_Spacing*Zap_Place_Scale)
+Zap_Line_Light(Zap_Place_F(0.2598978598,2.030343027,0.2889675711),Zap_Place_F(0.6521566906,1.60085247,0.6587809525),Zap_Light_Color*0.03578404584,Zap_Fade_Distance,Zap_Light_Spacing*Zap_Place_Scale)
+Zap_Line_Light(Zap_Place_F(0.2853611434,1.304073586,0.1248415769),Zap_Place_F(0.2531841794,0.9622157866,0.2510725773),Zap_Light_Color*0.025615112,Zap_Fade_Distance,Zap_Light_Spacing*Zap_Place_Scale)
+Zap_Line_Light(Zap_Place_F(0.2531841794,0.9622157866,0.2510725773),Zap_Place_F(-0.0007643487066,0.3802702595,0.2230435244),Zap_Light_Color*0.06054801048,Zap_Fade_Distance,Zap_Light_Spacing*Zap_Place_Scale)
+Zap_Line_Light(Zap_Place_F(-0.0007643487066,0.3802702595,0.2230435244),Zap_Place_F(-0.06115104956,0.1074552119,0.2319199704),Zap_Light_Color*0.016782394,Zap_Fade_Distance,Zap_Light_Spacing*Zap_Place_Scale)
 #end
 #macro Zap_Light_Group(Zap_Object, Zap_Global)
   light_group { Zap_Lights() object { Zap_Object } global_lights Zap_Global }
