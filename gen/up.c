@@ -1,6 +1,13 @@
 /* The scene's up; see up.h. */
 #include "up.h"
 
+/* up along +y: no turn at all, so that a y-up bolt's numbers stay exact */
+static int
+is_y(Vec u)
+{
+	return u.x == 0 && u.z == 0 && u.y > 0;
+}
+
 /* The shortest rotation taking y to the unit vector u, by Rodrigues'
  * formula I + K + K^2 / (1 + c) with K the cross matrix of y x u =
  * (u.z, 0, -u.x) and c = u.y: no trigonometry, so an up along an axis
@@ -12,7 +19,7 @@ up_turn(Vec u)
 	double c = u.y, k;
 	Turn t;
 
-	if (u.x == 0 && u.z == 0 && c > 0) {
+	if (is_y(u)) {
 		t.x = vec(1, 0, 0), t.y = vec(0, 1, 0), t.z = vec(0, 0, 1);
 		return t;
 	}
@@ -47,7 +54,7 @@ up_turn_bolt(Bolt *b, Spec *s)
 	Turn t = up_turn(s->up);
 	int i;
 
-	if (s->up.x == 0 && s->up.z == 0 && s->up.y > 0)
+	if (is_y(s->up))
 		return;
 	for (i = 0; i < b->nseg; i++) {
 		b->seg[i].a = up_apply(&t, b->seg[i].a);
