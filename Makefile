@@ -6,7 +6,7 @@ CC      = cc
 CFLAGS  = -std=c11 -Wall -Wextra -Wpedantic -Werror -ffp-contract=off -O2
 SANFLAGS = -std=c11 -Wall -Wextra -Wpedantic -Werror -ffp-contract=off -O1 -g \
            -fsanitize=address,undefined -fno-sanitize-recover=all
-LDLIBS  = -lm -pthread
+LDLIBS  = -lm -pthread -lpng
 PREFIX  = /usr/local
 POVRAY  = povray
 # POV-Ray's malloc with huge pages from one arena: its parser otherwise
@@ -69,9 +69,9 @@ CHECK_WORDS = ANIM_CAMERA POVFLAGS FASTFLAGS OBJECTFLAGS
 .DEFAULT_GOAL := all
 include templates/zap.mk
 
-SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/stats.c gen/pixel.c gen/starter.c gen/up.c
-HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/media.h gen/stats.h gen/pixel.h gen/starter.h gen/up.h gen/vec.h
-LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/pixel.c gen/stats.c gen/up.c
+SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/stats.c gen/pixel.c gen/starter.c gen/up.c gen/terrain.c
+HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/media.h gen/stats.h gen/pixel.h gen/starter.h gen/up.h gen/terrain.h gen/vec.h
+LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/pixel.c gen/stats.c gen/up.c gen/terrain.c
 TEMPLATES = templates/zap.inc
 PACKAGES  = povray openimageio-tools ffmpeg
 SEEDS = 1 2 3 4 5 6 7 8
@@ -88,6 +88,7 @@ all: build/default.$(FORMAT)
 deps:
 	@missing=""; \
 	command -v $(CC) >/dev/null 2>&1 || missing="$$missing gcc libc6-dev"; \
+	[ -f /usr/include/png.h ] || missing="$$missing libpng-dev"; \
 	command -v $(POVRAY) >/dev/null 2>&1 || missing="$$missing povray"; \
 	{ command -v idiff && command -v oiiotool; } >/dev/null 2>&1 || missing="$$missing openimageio-tools"; \
 	command -v ffmpeg >/dev/null 2>&1 || missing="$$missing ffmpeg"; \

@@ -23,7 +23,35 @@ typedef struct {
 	Pending *q;
 	int nq, capq, headq;
 	int failed;        /* 0, or the exit code */
+	Vec miss;          /* aim()'s shear: where the main channel's end moves */
+	double drop;
 } Grow;
+
+/* p where aim() will put it, and back: the terrain is met where the
+ * sheared bolt will stand (the shear moves x and z only) */
+static Vec
+aimed(const Grow *g, Vec p)
+{
+	return vec_add(p, vec_scale(g->miss, (g->s->seed_point.y - p.y) / g->drop));
+}
+
+static Vec
+unaimed(const Grow *g, Vec q)
+{
+	return vec_sub(q, vec_scale(g->miss, (g->s->seed_point.y - q.y) / g->drop));
+}
+
+/* The ground's height under p: the plane, or the terrain above it. */
+static double
+ground_under(const Grow *g, Vec p)
+{
+	Vec q = aimed(g, p);
+	double y;
+
+	if (g->s->has_terrain && terrain_below(&g->s->terrain, q.x, q.z, &y) && y > g->s->ground)
+		return y;
+	return g->s->ground;
+}
 
 /* Room for need items, doubling, but never past most (> 0). */
 static int
@@ -76,9 +104,9 @@ bolt_branch_p(const Spec *s, double y)
 
 /* A branch may leave a point no lower than landing above the ground. */
 static int
-may_branch(const Spec *s, Vec p)
+may_branch(const Grow *g, Vec p)
 {
-	return p.y - s->ground >= s->landing;
+	return p.y - ground_under(g, p) >= g->s->landing;
 }
 
 /* A flat bolt turns only in the plane z = const: its one perpendicular. */
@@ -170,14 +198,15 @@ limit_reached(Grow *g, int level)
 	return 1;
 }
 
-/* Append a segment from a along dir; clip it to the plane y = floor and
- * return 1 if it reaches it. */
+/* Append a segment from a along dir; clip it to the plane y = floor, or
+ * with on_terrain to the terrain, and return 1 if it reaches either. */
 static int
-add_segment(Grow *g, Segment *proto, Vec a, Vec dir, double len, double floor_y)
+add_segment(Grow *g, Segment *proto, Vec a, Vec dir, double len, double floor_y, int on_terrain)
 {
 	Bolt *b = g->b;
 	Segment *sg;
 	int hit = 0;
+	double u;
 
 	if (grow_array((void **)&b->seg, &b->capseg, b->nseg + 1, (int)g->s->max_segments, sizeof *b->seg) < 0) {
 		warnf("out of memory at %d segments", b->nseg);
@@ -188,7 +217,12 @@ add_segment(Grow *g, Segment *proto, Vec a, Vec dir, double len, double floor_y)
 	*sg = *proto;
 	sg->a = a;
 	sg->b = vec_add(a, vec_scale(dir, len));
-	if (sg->b.y <= floor_y) {
+	if (on_terrain && g->s->has_terrain &&
+	    terrain_hit(&g->s->terrain, aimed(g, a), aimed(g, sg->b), &u) &&
+	    (sg->b.y > floor_y || u < (a.y - floor_y) / (a.y - sg->b.y))) {
+		sg->b = vec_add(a, vec_scale(vec_sub(sg->b, a), u));
+		hit = 1;
+	} else if (sg->b.y <= floor_y) {
 		double t = (a.y - floor_y) / (a.y - sg->b.y);
 		sg->b = vec_add(a, vec_scale(vec_sub(sg->b, a), t));
 		sg->b.y = floor_y;
@@ -257,7 +291,9 @@ grow_main(Grow *g)
 			return;
 		if (proto.pos > 0)
 			d = walk_step(&wk, &r, s);
-		hit = add_segment(g, &proto, a, d, len, s->target.y);
+		/* aimed, the main channel ends where its shear puts it on the
+		 * target; otherwise on the terrain, or the plane beyond it */
+		hit = add_segment(g, &proto, a, d, len, s->has_terrain && !s->aim ? s->ground : s->target.y, !s->aim);
 		if (hit < 0)
 			return;
 		a = g->b->seg[g->b->nseg - 1].b;
@@ -312,7 +348,7 @@ branch_main(Grow *g)
 	if (s->branching == BRANCH_RANDOM) {
 		for (i = 0; i < eligible; i++)
 			if (rng_uniform(&r) < bolt_branch_p(s, g->b->seg[c->first + i].b.y) &&
-			    may_branch(s, g->b->seg[c->first + i].b))
+			    may_branch(g, g->b->seg[c->first + i].b))
 				queue_branch(g, c->first + i, 1);
 		return;
 	}
@@ -325,7 +361,7 @@ branch_main(Grow *g)
 	for (i = 0; i < eligible; i++) {
 		double p = bolt_branch_p(s, g->b->seg[c->first + i].b.y);
 		double u = 1.0 - rng_uniform(&r);
-		if (p > 0 && may_branch(s, g->b->seg[c->first + i].b)) {
+		if (p > 0 && may_branch(g, g->b->seg[c->first + i].b)) {
 			pk[npos].key = log(u) / p;
 			pk[npos].seg = c->first + i;
 			npos++;
@@ -390,12 +426,15 @@ grow_branch(Grow *g, const Pending *pd)
 			proto.w = vec_scale(proto.w, 0.95);
 			proto.life *= 0.95;
 		}
-		hit = add_segment(g, &proto, a, d, len, s->ground);
+		hit = add_segment(g, &proto, a, d, len, s->ground, 1);
 		if (hit < 0)
 			return;
-		if (!hit && !may_branch(s, g->b->seg[g->b->nseg - 1].b)) {
-			/* landing: a branch this near the ground reaches it here */
-			g->b->seg[g->b->nseg - 1].b.y = s->ground;
+		if (!hit && !may_branch(g, g->b->seg[g->b->nseg - 1].b)) {
+			/* landing: a branch this near the ground reaches it here,
+			 * straight down where the bolt will stand */
+			Vec q = aimed(g, g->b->seg[g->b->nseg - 1].b);
+			q.y = ground_under(g, g->b->seg[g->b->nseg - 1].b);
+			g->b->seg[g->b->nseg - 1].b = unaimed(g, q);
 			hit = 1;
 		}
 		a = g->b->seg[g->b->nseg - 1].b;
@@ -408,7 +447,7 @@ grow_branch(Grow *g, const Pending *pd)
 		return;
 	/* a channel's last segment does not branch: it is a tip */
 	for (j = g->b->chan[ch].first; j < g->b->nseg - 1; j++)
-		if (rng_uniform(&rb) < bolt_branch_p(s, g->b->seg[j].b.y) && may_branch(s, g->b->seg[j].b))
+		if (rng_uniform(&rb) < bolt_branch_p(s, g->b->seg[j].b.y) && may_branch(g, g->b->seg[j].b))
 			queue_branch(g, j, pd->level + 1);
 }
 
@@ -428,28 +467,50 @@ bolt_bounds(Bolt *b)
  * to the height fallen from the seed point, until the main channel's end
  * lies on the target. The branches move with the points they leave from. */
 static void
-aim(Bolt *b, const Spec *s)
+aim(Bolt *b, const Grow *g)
 {
-	const Segment *last = &b->seg[b->chan[0].count - 1];
-	Vec miss = vec_sub(s->target, last->b);
-	double drop = s->seed_point.y - s->target.y;
 	int i;
 
-	miss.y = 0;
 	for (i = 0; i < b->nseg; i++) {
-		Segment *g = &b->seg[i];
-		g->a = vec_add(g->a, vec_scale(miss, (s->seed_point.y - g->a.y) / drop));
-		g->b = vec_add(g->b, vec_scale(miss, (s->seed_point.y - g->b.y) / drop));
+		b->seg[i].a = aimed(g, b->seg[i].a);
+		b->seg[i].b = aimed(g, b->seg[i].b);
+	}
+}
+
+/* Aimed at a target on a terrain, the main channel ends where it first
+ * meets the terrain, sheared: short of the target when a slope or a ridge
+ * stands in its way. */
+static void
+stop_main(Grow *g)
+{
+	Bolt *b = g->b;
+	int i, n = b->chan[0].count;
+	double u;
+
+	for (i = 0; i < n; i++) {
+		Segment *sg = &b->seg[i];
+		if (terrain_hit(&g->s->terrain, aimed(g, sg->a), aimed(g, sg->b), &u) && !(i == n - 1 && u > 1 - 1e-9)) {
+			sg->b = vec_add(sg->a, vec_scale(vec_sub(sg->b, sg->a), u));
+			b->nseg = b->chan[0].count = i + 1;
+			return;
+		}
 	}
 }
 
 int
 bolt_grow(Bolt *b, const Spec *s)
 {
-	Grow g = {b, s, NULL, 0, 0, 0, 0};
+	Grow g = {b, s, NULL, 0, 0, 0, 0, {0, 0, 0}, 1};
 
 	memset(b, 0, sizeof *b);
 	grow_main(&g);
+	if (!g.failed && s->aim) {
+		g.miss = vec_sub(s->target, b->seg[b->chan[0].count - 1].b);
+		g.miss.y = 0;
+		g.drop = s->seed_point.y - s->target.y;
+		if (s->has_terrain)
+			stop_main(&g);
+	}
 	if (!g.failed)
 		branch_main(&g);
 	while (!g.failed && g.headq < g.nq) {
@@ -462,7 +523,7 @@ bolt_grow(Bolt *b, const Spec *s)
 		return g.failed;
 	}
 	if (s->aim)
-		aim(b, s);
+		aim(b, &g);
 	bolt_bounds(b);
 	return ZAP_OK;
 }

@@ -15,6 +15,7 @@ const char *const lex_ctor_names[] = {
 	[T_COLOUR] = "COLOUR{r, g, b}", [T_NORMAL] = "NORMAL{mean, sd}",
 	[T_UNIFORM] = "UNIFORM{lo, hi}", [T_DISC] = "DISC_UNIFORM{lo, hi}",
 	[T_REAL] = "a number", [T_INT] = "an integer", [T_WORD] = "a word",
+	[T_STRING] = "a \"file name\"", [T_TRANSFORM] = "TRANSFORM{scale VECTOR{...}, ...}",
 };
 
 void
@@ -130,6 +131,12 @@ lex_next(Lexer *lx)
 		 * numbers the user did not write */
 		if (errno == ERANGE || !isfinite(t->num))
 			t->kind = TK_BAD;
+	} else if (*lx->p == '"') {
+		/* a string: one line of printable characters, no quote inside */
+		for (n = 1; (unsigned char)lx->p[n] >= ' ' && lx->p[n] != '"' && lx->p[n] != 127; n++)
+			;
+		t->kind = lx->p[n] == '"' ? TK_STRING : TK_BAD;
+		n += lx->p[n] == '"';
 	} else if (strchr("(){},=", *lx->p)) {
 		n = 1;
 		t->kind = TK_PUNCT;
@@ -218,7 +225,88 @@ ctor_matches(int type, const Token *t)
 	return 0;
 }
 
-/* value := NUMBER | WORD | CTOR '{' NUMBER (',' NUMBER)* '}' */
+/* One step of a TRANSFORM, POV-Ray's: rotate about x, then y, then z, in
+ * degrees (matrices.cpp's Compute_Rotation_Transform). */
+static Affine
+step(const char *kind, Vec v)
+{
+	Affine a = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 0}}, r;
+	double ang[3] = {v.x, v.y, v.z};
+	int i;
+
+	if (*kind == 's') {
+		a.x.x = v.x, a.y.y = v.y, a.z.z = v.z;
+		return a;
+	}
+	if (*kind == 't') {
+		a.o = v;
+		return a;
+	}
+	for (i = 0; i < 3; i++) {
+		double c = cos(ang[i] * PI / 180), s = sin(ang[i] * PI / 180);
+		Affine k = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 0}};
+		if (i == 0)
+			k.y = vec(0, c, s), k.z = vec(0, -s, c);
+		else if (i == 1)
+			k.x = vec(c, 0, -s), k.z = vec(s, 0, c);
+		else
+			k.x = vec(c, s, 0), k.y = vec(-s, c, 0);
+		r = affine_then(&a, &k);
+		a = r;
+	}
+	return a;
+}
+
+/* TRANSFORM '{' [KIND VECTOR{x, y, z} (',' KIND VECTOR{x, y, z})*] '}',
+ * KIND scale, rotate or translate, applied in order */
+static int
+lex_transform(Lexer *lx, const Field *f, Value *v)
+{
+	static const Field part = {"a step of TRANSFORM", T_VECTOR, 0, -INF, INF, 0, "", NULL};
+	Affine id = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 0}};
+
+	v->xf = id;
+	if (!lex_is_word(&lx->tok, "TRANSFORM")) {
+		lex_error(lx, lx->tok.line, lx->tok.col, "expected %s for %s, found %s", lex_ctor_names[T_TRANSFORM],
+		         f->name, lex_found(&lx->tok));
+		return -1;
+	}
+	lex_next(lx);
+	if (expect_in(lx, f, '{', "'{'") < 0)
+		return -1;
+	while (!lex_is_punct(&lx->tok, '}')) {
+		Token kind = lx->tok;
+		Value s;
+		double xyz[3];
+		Affine a;
+		if (!lex_is_word(&kind, "scale") && !lex_is_word(&kind, "rotate") && !lex_is_word(&kind, "translate")) {
+			lex_error(lx, kind.line, kind.col, "expected scale, rotate or translate in %s, found %s",
+			         f->name, lex_found(&kind));
+			return -1;
+		}
+		lex_next(lx);
+		if (lex_value(lx, &part, &s) < 0 || lex_store(lx, &part, &s, xyz) < 0)
+			return -1;
+		if (*kind.p == 's' && (s.v[0] == 0 || s.v[1] == 0 || s.v[2] == 0)) {
+			lex_error(lx, kind.line, kind.col, "expected a scale without a 0 in %s, found VECTOR{%g, %g, %g}",
+			         f->name, s.v[0], s.v[1], s.v[2]);
+			return -1;
+		}
+		a = step(kind.p, vec(xyz[0], xyz[1], xyz[2]));
+		v->xf = affine_then(&v->xf, &a);
+		if (lex_is_punct(&lx->tok, ','))
+			lex_next(lx);
+		else if (!lex_is_punct(&lx->tok, '}')) {
+			lex_error(lx, lx->tok.line, lx->tok.col, "expected ',' or '}' in %s, found %s", f->name,
+			         lex_found(&lx->tok));
+			return -1;
+		}
+	}
+	lex_next(lx);
+	return 0;
+}
+
+/* value := NUMBER | WORD | STRING | TRANSFORM | CTOR '{' NUMBER (',' NUMBER)* '}' */
 int
 lex_value(Lexer *lx, const Field *f, Value *v)
 {
@@ -228,6 +316,23 @@ lex_value(Lexer *lx, const Field *f, Value *v)
 	memset(v, 0, sizeof *v);
 	if (f->type == T_REAL || f->type == T_INT)
 		return lex_number(lx, f, v, what);
+	if (f->type == T_TRANSFORM)
+		return lex_transform(lx, f, v);
+	if (f->type == T_STRING) {
+		if (lx->tok.kind != TK_STRING) {
+			lex_error(lx, lx->tok.line, lx->tok.col, "expected %s for %s, found %s%s", what, f->name,
+			         lex_found(&lx->tok), *lx->tok.p == '"' ? " (a string ends on its line)" : "");
+			return -1;
+		}
+		if (lx->tok.len - 2 < 1 || lx->tok.len - 2 >= LEX_STRING_MAX) {
+			lex_error(lx, lx->tok.line, lx->tok.col, "expected %s of 1 to %d characters, found %d",
+			         f->name, LEX_STRING_MAX - 1, lx->tok.len - 2);
+			return -1;
+		}
+		v->word = lx->tok;
+		lex_next(lx);
+		return 0;
+	}
 	if (f->type == T_WORD) {
 		if (lx->tok.kind != TK_IDENT) {
 			lex_error(lx, lx->tok.line, lx->tok.col, "expected %s %s, found %s", f->name, f->what,
@@ -286,6 +391,14 @@ lex_store(Lexer *lx, const Field *f, const Value *v, void *base)
 	char *dst = (char *)base + f->off;
 	int i;
 
+	if (f->type == T_STRING) {
+		snprintf(dst, LEX_STRING_MAX, "%.*s", v->word.len - 2, v->word.p + 1);
+		return 0;
+	}
+	if (f->type == T_TRANSFORM) {
+		memcpy(dst, &v->xf, sizeof v->xf);
+		return 0;
+	}
 	if (f->type == T_WORD) {
 		const char *const *w = f->words;
 		for (i = 0; w[i]; i++)

@@ -9,7 +9,9 @@
 #include <math.h>
 #include <stddef.h>
 
-enum { TK_EOF, TK_IDENT, TK_NUM, TK_PUNCT, TK_BAD };
+#include "vec.h"
+
+enum { TK_EOF, TK_IDENT, TK_NUM, TK_PUNCT, TK_STRING, TK_BAD };
 
 typedef struct {
 	int kind;
@@ -32,10 +34,13 @@ typedef struct {
 	double v[3];
 	Token num[3];        /* each number as written, for messages */
 	int n;
-	Token word;
+	Token word;          /* T_WORD's word, T_STRING's string with its quotes */
+	Affine xf;           /* T_TRANSFORM's steps, composed */
 } Value;
 
-enum { T_POINT, T_VECTOR, T_COLOUR, T_NORMAL, T_UNIFORM, T_DISC, T_REAL, T_INT, T_WORD };
+enum { T_POINT, T_VECTOR, T_COLOUR, T_NORMAL, T_UNIFORM, T_DISC, T_REAL, T_INT, T_WORD, T_STRING, T_TRANSFORM };
+/* a T_STRING holds at most this many bytes, its end included */
+#define LEX_STRING_MAX 1024
 enum { LO_OPEN = 1, HI_OPEN = 2 };
 
 typedef struct {

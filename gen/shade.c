@@ -1394,6 +1394,19 @@ channel_templates(FILE *f, const Bolt *b, const Spec *s, const char *P, const in
 	return g < ngroups ? -1 : 0;
 }
 
+/* Samples per interval across a channel container: 10 up to n = 10, 1.5 n
+ * beyond, at most 60 (n = 40 is all but a step already). Seen up the
+ * channel, rays graze the sharp rim of the densities for long stretches,
+ * and 10 samples drew rings there for n from 10.7 (make verify;
+ * tests/verify/regressions). */
+static int
+channel_samples(Vec n)
+{
+	double hi = fmax(n.x, fmax(n.y, n.z));
+
+	return hi <= 10 ? 10 : hi >= 40 ? 60 : (int)ceil(1.5 * hi);
+}
+
 int
 shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P, const Pixel *px)
 {
@@ -1464,7 +1477,8 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P, const Pixel *p
 	 * calls were a fifth to a quarter of a 1,000-segment include's parse
 	 * time (4% of its instructions). The container's settings go on the
 	 * unions, whose pieces take them (hollow, no_shadow, the texture). */
-	zprintf(f, "#local %s_Channel_Sampling = media{Zap_Channel_Media()}\n", P);
+	zprintf(f, "#declare %s_Channel_Samples = %d;\n", P, channel_samples(s->n));
+	zprintf(f, "#local %s_Channel_Sampling = media{Zap_Channel_Media(%s_Channel_Samples)}\n", P, P);
 	zprintf(f, "#local %s_Glow_Sampling = media{Zap_Glow_Media()}\n", P);
 	zprintf(f, "#declare %s_Channel = %s{\n", P, nsec * ngroups > 1 ? "union" : "object");
 	by_section(section, b->nseg, 1, idx, at);

@@ -65,6 +65,8 @@ static const Field fields[] = {
 	F("twist_scales", T_INT, twist_scales, 0, 12, 0, "coarser scales (x4 each) twisted too; 0: the paper's"),
 	F("flat", T_INT, flat, 0, 1, 0, "1: grow in the plane z = seed_point.z"),
 	F("up", T_VECTOR, up, -INF, INF, 0, "the scene's up; ground and heights along it"),
+	F("terrain", T_STRING, terrain_file, 0, 0, 0, "a height_field's PNG, beside the spec: the ground"),
+	F("terrain_transform", T_TRANSFORM, terrain_transform, 0, 0, 0, "the height_field's scale, rotate, translate"),
 };
 #define NFIELDS (int)(sizeof fields / sizeof fields[0])
 #define NPAPER 14
@@ -184,6 +186,7 @@ static void
 defaults(Spec *s)
 {
 	memset(s, 0, sizeof *s);
+	s->terrain_transform = (Affine){{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 0}};
 	s->seed_point = vec(830.0, 1150.0, 3800.0);
 	s->seed = 2;
 	s->ground = 1055.0;
@@ -323,6 +326,46 @@ check_main_length(Lexer *lx, Spec *s, const int *line, const int *col)
 	return -1;
 }
 
+/* The terrain, read and placed in zap's space (y up), a file name relative
+ * to the spec's folder; ground zero on it, a given target's height its. */
+static int
+load_terrain(Lexer *lx, Spec *s, const int *line, const int *col, int target_given)
+{
+	int tf = field_index(offsetof(Spec, terrain_file)), sp = 0;
+	const char *slash = strrchr(s->file, '/'), *why;
+	char path[2 * LEX_STRING_MAX];
+	Turn t = up_turn(s->up);
+	Affine undo = {{t.x.x, t.y.x, t.z.x}, {t.x.y, t.y.y, t.z.y}, {t.x.z, t.y.z, t.z.z}, {0, 0, 0}};
+	Affine place = affine_then(&s->terrain_transform, &undo);
+	double y;
+
+	if (s->terrain_file[0] != '/' && slash)
+		snprintf(path, sizeof path, "%.*s/%s", (int)(slash - s->file), s->file, s->terrain_file);
+	else
+		snprintf(path, sizeof path, "%s", s->terrain_file);
+	if (terrain_load(&s->terrain, path, &place, &why) < 0) {
+		lex_error(lx, line[tf], col[tf], "expected terrain a grey or palette PNG, found \"%s\", which %s",
+		         path, why);
+		return -1;
+	}
+	s->has_terrain = 1;
+	if (terrain_below(&s->terrain, s->seed_point.x, s->seed_point.z, &y) && !(s->seed_point.y > y)) {
+		lex_error(lx, line[sp], col[sp], "expected seed_point above the terrain (%g there), found %g",
+		         y, s->seed_point.y);
+		return -1;
+	}
+	if (!terrain_below(&s->terrain, s->target.x, s->target.z, &y)) {
+		if (target_given) {
+			lex_error(lx, line[F_TARGET], col[F_TARGET],
+			         "expected target over the terrain, found it beyond the terrain's edge");
+			return -1;
+		}
+		return 0;
+	}
+	s->target.y = target_given ? y : fmax(y, s->ground);
+	return 0;
+}
+
 /* Relations between fields, checked once all are known. */
 static int
 check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given)
@@ -360,6 +403,8 @@ check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 	if (!target_given)
 		s->target = vec(s->seed_point.x, s->ground, s->seed_point.z);
 	s->aim = target_given;
+	if (line[field_index(offsetof(Spec, terrain_file))] && load_terrain(lx, s, line, col, target_given) < 0)
+		return -1;
 	if (!(s->seed_point.y > s->ground)) {
 		lex_error(lx, line[sp], col[sp], "expected seed_point above the ground (%s > %g), found %s = %g",
 		         h, s->ground, h, s->seed_point.y);

@@ -5,6 +5,8 @@
 #ifndef ZAP_SPEC_H
 #define ZAP_SPEC_H
 
+#include "lex.h"
+#include "terrain.h"
 #include "vec.h"
 
 enum { BRANCH_RANDOM, BRANCH_CONTROLLED };
@@ -55,6 +57,10 @@ typedef struct {
 	double twist_scales;             /* coarser scales the twist rule also acts at */
 	double flat;                     /* 1: the bolt lies in the plane z = seed_point.z */
 	int aim;                         /* target given: the main channel ends there */
+	char terrain_file[LEX_STRING_MAX];  /* as written; "" for none */
+	Affine terrain_transform;        /* the height_field's, in the scene */
+	int has_terrain;                 /* terrain below read, in zap's space */
+	Terrain terrain;
 	const char *file;                /* for messages */
 	int limit_line, limit_col;       /* max_segments, or LIGHTNING if not given */
 } Spec;

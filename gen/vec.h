@@ -46,4 +46,50 @@ vec_angle(Vec a, Vec b)
 	return atan2(vec_len(vec_cross(a, b)), vec_dot(a, b));
 }
 
+/* An affine map p -> x p.x + y p.y + z p.z + o (a POV-Ray transform). */
+typedef struct {
+	Vec x, y, z, o;
+} Affine;
+
+static inline Vec
+affine_apply(const Affine *a, Vec p)
+{
+	return vec_add(vec_add(vec_add(vec_scale(a->x, p.x), vec_scale(a->y, p.y)), vec_scale(a->z, p.z)), a->o);
+}
+
+/* first, then then */
+static inline Affine
+affine_then(const Affine *first, const Affine *then)
+{
+	Affine r;
+	Vec o = {0, 0, 0};
+	Affine lin = *then;
+
+	lin.o = o;
+	r.x = affine_apply(&lin, first->x);
+	r.y = affine_apply(&lin, first->y);
+	r.z = affine_apply(&lin, first->z);
+	r.o = affine_apply(then, first->o);
+	return r;
+}
+
+static inline int
+affine_invert(const Affine *a, Affine *inv)
+{
+	Vec cx = vec_cross(a->y, a->z), cy = vec_cross(a->z, a->x), cz = vec_cross(a->x, a->y);
+	double det = vec_dot(a->x, cx);
+	Affine r;
+
+	if (!(fabs(det) > 1e-300))
+		return -1;
+	/* the inverse's rows are the cross products over det */
+	r.x = vec(cx.x / det, cy.x / det, cz.x / det);
+	r.y = vec(cx.y / det, cy.y / det, cz.y / det);
+	r.z = vec(cx.z / det, cy.z / det, cz.z / det);
+	r.o = vec(0, 0, 0);
+	r.o = vec_scale(affine_apply(&r, a->o), -1);
+	*inv = r;
+	return 0;
+}
+
 #endif

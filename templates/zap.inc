@@ -41,17 +41,23 @@
 // jitter samples evenly and is exact for these smooth densities. POV-Ray
 // samples the stretch of a ray between two surfaces with the settings of
 // the media there that has the most intervals, so the channel's 2
-// intervals of Zap_Channel_Samples govern wherever a channel is: 2 x 10
-// samples reproduce the sharp n = 10 profile to about 3e-4. Where only
-// glow is, its Zap_Glow_Samples (in 1 interval) govern: the glow is a
-// Gaussian W wide, smooth on the scale of a sample.
-#ifndef (Zap_Channel_Samples) #declare Zap_Channel_Samples = 10; #end
+// intervals of samples govern wherever a channel is: each include passes
+// its own count (P_Channel_Samples: 10, or 1.5 n for n above 10, as the
+// sharper rim needs), and a scene's Zap_Channel_Samples, if declared,
+// overrides every bolt's. Where only glow is, its Zap_Glow_Samples (in 1
+// interval) govern: the glow is a Gaussian W wide, smooth on the scale of
+// a sample.
 #ifndef (Zap_Glow_Samples) #declare Zap_Glow_Samples = 6; #end
-#if (Zap_Channel_Samples < 1 | Zap_Glow_Samples < 1)
-  #error "zap.inc: Zap_Channel_Samples and Zap_Glow_Samples must be >= 1"
+#if (Zap_Glow_Samples < 1)
+  #error "zap.inc: Zap_Glow_Samples must be >= 1"
 #end
-#if (Zap_Channel_Samples < 5)
-  #warning "zap.inc: Zap_Channel_Samples below 5 undersamples the channel's rim"
+#ifdef (Zap_Channel_Samples)
+  #if (Zap_Channel_Samples < 1)
+    #error "zap.inc: Zap_Channel_Samples must be >= 1"
+  #end
+  #if (Zap_Channel_Samples < 5)
+    #warning "zap.inc: Zap_Channel_Samples below 5 undersamples the channel's rim"
+  #end
 #end
 // The confidence changes nothing seen: it only sets the thresholds for the
 // extra samples that "samples N" (as many at most as at least) never takes.
@@ -62,8 +68,9 @@
 // (its pigment is clear anyway); without it every crossing traced every
 // light's shadow rays.
 #macro Zap_Container() hollow no_shadow pigment { rgbt 1 } finish { ambient 0 diffuse 0 specular 0 phong 0 } #end
-#macro Zap_Channel_Media()
-  method 2 intervals 2 samples Zap_Channel_Samples jitter 0 confidence 0.999999999999
+#macro Zap_Channel_Media(Samples)
+  method 2 intervals 2 samples #ifdef (Zap_Channel_Samples) Zap_Channel_Samples #else Samples #end
+  jitter 0 confidence 0.999999999999
 #end
 #macro Zap_Glow_Media()
   method 2 intervals 1 samples Zap_Glow_Samples jitter 0 confidence 0.999999999999

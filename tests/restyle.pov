@@ -13,7 +13,7 @@ global_settings { assumed_gamma 1.0 }
     #macro Zap_Container() hollow no_shadow pigment { rgbt 1 } no_image #end
   #break
   #case (2)
-    #macro Zap_Channel_Media() method 2 intervals 2 samples 5 jitter 0 density { rgb 0 } #end
+    #macro Zap_Channel_Media(Samples) method 2 intervals 2 samples 5 jitter 0 density { rgb 0 } #end
   #break
   #case (3)
     #macro Zap_Glow_Media() method 2 intervals 1 samples 3 jitter 0 density { rgb 0 } #end

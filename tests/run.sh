@@ -636,6 +636,53 @@ else
 	bad "Zap_Place scale 3 translate <5, 0, 2> renders as the spec written there; a skewed scale is refused" \
 		"$(grep 'pixels\|Max error' "$PL/idiff.out" | tr '\n' ' ') $(grep -A2 'Error' "$PL/unit.log" "$PL/skew.log" | head -6)"
 fi
+# terrain: a bolt grown onto a height_field (POV-Ray's fract003.png, a
+# palette PNG, turned 10 degrees) never dips below it, and its main channel
+# ends on it, as POV-Ray's own height_field has it (tests/terrain/check.pov
+# traces it): seeds 1-50; aimed at a target on a slope, seeds 1-10; z-up;
+# and the 16- and 8-bit grey hill of tests/spec/terrain-valid.zap.
+TR=$T/terrain
+mkdir -p "$TR"
+cp /usr/share/povray-3.7/include/fract003.png tests/spec/hill.png tests/terrain/check.pov "$TR/"
+oiiotool tests/spec/hill.png -d uint8 -o "$TR/hill8.png"
+trbad=""
+terrain_check() { # NAME SPEC DECLARE
+	$ZAP bolt "$2" -o "$TR/bolt.inc" 2>"$TR/zap.err" &&
+		$POVRAY +I"$TR/check.pov" +O"$TR/x.png" +W1 +H1 -D +L"$TR" +Ltemplates $3 >"$TR/pov.log" 2>&1
+	said=$(sed -n 's/^terrain: //p' "$TR/pov.log")
+	case $said in
+	"0 below, main end off by 0.00000"*) ;;
+	*) trbad="$trbad
+$1: ${said:-$(cat "$TR/zap.err") $(grep -A2 Error "$TR/pov.log")}" ;;
+	esac
+}
+for k in $(seq 1 50); do
+	sed "s/seed = 1,/seed = $k,/" tests/terrain/terrain.zap >"$TR/s.zap"
+	terrain_check "seed $k" "$TR/s.zap" ""
+	if [ $k -le 10 ]; then
+		sed "s/seed = 1,/seed = $k, target = POINT{120, 0, 60},/" tests/terrain/terrain.zap >"$TR/s.zap"
+		terrain_check "seed $k aimed" "$TR/s.zap" ""
+	fi
+done
+sed 's/POINT{0, 160, 0}/POINT{0, 0, 160}/; s/ground = -100,/ground = -100, up = VECTOR{0, 0, 1},/
+	s/rotate VECTOR{0, 10, 0}}/rotate VECTOR{0, 10, 0}, rotate VECTOR{90, 0, 0}}/' tests/terrain/terrain.zap >"$TR/z.zap"
+terrain_check "z-up" "$TR/z.zap" Declare=Zup=1
+cp tests/spec/terrain-valid.zap "$TR/h16.zap"
+terrain_check "16-bit grey" "$TR/h16.zap" Declare=Hill=16
+sed 's/"hill.png"/"hill8.png"/' tests/spec/terrain-valid.zap >"$TR/h8.zap"
+terrain_check "8-bit grey" "$TR/h8.zap" Declare=Hill=8
+# and a bolt grown without the terrain does dip below it
+sed '/terrain\|rotate VECTOR/d' tests/terrain/terrain.zap >"$TR/flat.zap"
+before=$trbad
+terrain_check "flat" "$TR/flat.zap" ""
+if [ "$trbad" = "$before" ]; then
+	trbad="$trbad
+the check passes a bolt grown without the terrain"
+else
+	trbad=$before
+fi
+[ -z "$trbad" ] && ok "terrain: 64 bolts stay above POV-Ray's height_field and end on it (palette, grey 8 and 16 bits, z-up, aimed)" ||
+	bad "terrain: bolts stay above POV-Ray's height_field and end on it" "$trbad"
 # A still's include leaves zap.inc's Zap_Frame as the scene set it.
 printf '#version 3.7;\n#declare Zap_Frame = 5;\n#include "zap.inc"\n#include "small.inc"\n#if (Zap_Frame != 5 | Zap_Bolt_Frame != 0) #error "Zap_Frame clobbered" #end\n' >"$U/frame.pov"
 cp tests/golden/small.inc "$U/"

@@ -1,0 +1,1 @@
+LIGHTNING(seed_point = POINT{0.5, 0.5, 0.5}, terrain = "hill.png", terrain_transform = TRANSFORM{scale VECTOR{1, 2, 1}})
