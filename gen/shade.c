@@ -1477,8 +1477,8 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P, const Pixel *p
 	 * calls were a fifth to a quarter of a 1,000-segment include's parse
 	 * time (4% of its instructions). The container's settings go on the
 	 * unions, whose pieces take them (hollow, no_shadow, the texture). */
-	zprintf(f, "#declare %s_Channel_Samples = %d;\n", P, channel_samples(s->n));
-	zprintf(f, "#local %s_Channel_Sampling = media{Zap_Channel_Media(%s_Channel_Samples)}\n", P, P);
+	zprintf(f, "#declare %s_Channel_Samples_Needed = %d;\n", P, channel_samples(s->n));
+	zprintf(f, "#local %s_Channel_Sampling = media{Zap_Channel_Media(%s_Channel_Samples_Needed)}\n", P, P);
 	zprintf(f, "#local %s_Glow_Sampling = media{Zap_Glow_Media()}\n", P);
 	zprintf(f, "#declare %s_Channel = %s{\n", P, nsec * ngroups > 1 ? "union" : "object");
 	by_section(section, b->nseg, 1, idx, at);

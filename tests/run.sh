@@ -875,8 +875,10 @@ awk -v r="$ratio" 'BEGIN { exit !(r > 1.40 && r < 1.43) }' &&
 # The randomized comparison (tests/verify.sh): cases 1-20 and every case
 # that make verify once found failing, each seen side on, oblique
 # (orthographic and perspective), up the channel and from inside the glow.
-for range in "1 20" $(grep -v '^#' tests/verify/regressions | sed 's/$/:1/'); do
-	ZAP=$ZAP POVRAY=$POVRAY sh tests/verify.sh $(echo "$range" | tr ':' ' ') >"$S/verify.out" 2>&1
+# A regression's line is its case and, if only some, its cameras.
+for range in 1:20: $(grep -v '^#' tests/verify/regressions | awk '{ k = $1; $1 = ""; sub(/^ /, ""); gsub(/ /, ","); print k ":1:" $0 }'); do
+	first=${range%%:*} rest=${range#*:}
+	KINDS=$(echo "${rest#*:}" | tr ',' ' ') ZAP=$ZAP POVRAY=$POVRAY sh tests/verify.sh "$first" "${rest%%:*}" >"$S/verify.out" 2>&1
 	grep -q '^[0-9]* passed, [0-9]* failed$' "$S/verify.out" || bad "tests/verify.sh $range runs to its end" "$(tail -5 "$S/verify.out")"
 	grep '^ok - \|^FAIL - ' "$S/verify.out" | sed 's/^ok - /ok - verify /; s/^FAIL - /FAIL - verify /'
 	pass=$((pass + $(grep -c '^ok - ' "$S/verify.out")))

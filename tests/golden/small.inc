@@ -455,8 +455,8 @@ texture{Zap_Skeleton_Texture} no_shadow transform{Zap_Place}
 [0.958984375 rgb 0.9846250352][0.96484375 rgb 0.9886809184][0.970703125 rgb 0.9921258661][0.9765625 rgb 0.9949533861]
 [0.982421875 rgb 0.9971581383][0.98828125 rgb 0.9987359518][0.994140625 rgb 0.999683838][1 rgb 1]
 }}
-#declare Zap_Channel_Samples = 10;
-#local Zap_Channel_Sampling = media{Zap_Channel_Media(Zap_Channel_Samples)}
+#declare Zap_Channel_Samples_Needed = 10;
+#local Zap_Channel_Sampling = media{Zap_Channel_Media(Zap_Channel_Samples_Needed)}
 #local Zap_Glow_Sampling = media{Zap_Glow_Media()}
 #declare Zap_Channel = union{
 #local Zap_T_0 = transform{scale<1,0.9991774279,1> rotate<0,0,-180> translate Zap_Start[0]}
