@@ -310,13 +310,17 @@ negative: build/negative.png
 
 # The pictures the README shows, rendered afresh.
 PICTURES = default figure2 figure4 figure5 figure8 strike look-seeds look-drops
-# (and own.png: the starter of Your own scene, `zap new` in build/own)
+# (and own.png: the starter of Your own scene, `zap new` in build/own;
+# terrain.png: tests/examples/sunset.pov, a bolt grown onto its islands)
 pictures: $(PICTURES:%=build/%.png) build/figure7.png build/negative.png
 	mkdir -p scenes/pictures
 	cp $(PICTURES:%=build/%.png) scenes/pictures/
 	oiiotool build/figure7.png build/negative.png --mosaic 2x1 -o scenes/pictures/figure7-negative.png
 	rm -rf build/own && build/zap new storm build/own && $(MAKE) -C build/own
 	cp build/own/build/storm.png scenes/pictures/own.png
+	build/zap bolt tests/examples/sunset.zap -o build/sunset.inc
+	$(POVRAY) +Itests/examples/sunset.pov +Oscenes/pictures/terrain.png +W640 +H480 $(FLAGS_full) \
+		+Lbuild +L/usr/share/povray-3.7/scenes +Ltemplates
 	$(MAKE) anim SCENE=figure8
 	cp build/anim/figure8/sheet.png scenes/pictures/anim-figure8.png
 	cp build/anim/figure8/figure8.gif scenes/pictures/anim-figure8.gif

@@ -430,11 +430,16 @@ grow_branch(Grow *g, const Pending *pd)
 		if (hit < 0)
 			return;
 		if (!hit && !may_branch(g, g->b->seg[g->b->nseg - 1].b)) {
-			/* landing: a branch this near the ground reaches it here,
-			 * straight down where the bolt will stand */
-			Vec q = aimed(g, g->b->seg[g->b->nseg - 1].b);
-			q.y = ground_under(g, g->b->seg[g->b->nseg - 1].b);
-			g->b->seg[g->b->nseg - 1].b = unaimed(g, q);
+			/* landing: a branch this near the ground reaches it here;
+			 * on a terrain, straight down where the bolt will stand */
+			Segment *sg = &g->b->seg[g->b->nseg - 1];
+			if (s->has_terrain) {
+				Vec q = aimed(g, sg->b);
+				q.y = ground_under(g, sg->b);
+				sg->b = unaimed(g, q);
+			} else {
+				sg->b.y = s->ground;
+			}
 			hit = 1;
 		}
 		a = g->b->seg[g->b->nseg - 1].b;

@@ -419,9 +419,11 @@ main(int argc, char **argv)
 		char buf[160];
 		snprintf(buf, sizeof buf, "expected --frame from 1 to %.0f (the frames of %.80s), found %.0f",
 		         spec.frames, a.spec, a.frame);
+		spec_free(&spec);
 		return usage_error("%s", buf);
 	}
 	rc = bolt_grow(&bolt, &spec);
+	spec_free(&spec);   /* the terrain: the bolt stands on it now */
 	if (rc != ZAP_OK)
 		return rc;
 	if (!strcmp(a.cmd, "bolt"))

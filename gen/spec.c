@@ -535,9 +535,19 @@ spec_parse_with(Spec *s, const char *file, const char *text, const SpecOverride 
 	}
 	if (o)
 		override(s, o, line);
-	if (check_spec(&lx, s, line, col, line[F_TARGET] != 0) < 0)
+	if (check_spec(&lx, s, line, col, line[F_TARGET] != 0) < 0) {
+		spec_free(s);
 		return ZAP_EINPUT;
+	}
 	return ZAP_OK;
+}
+
+void
+spec_free(Spec *s)
+{
+	if (s->has_terrain)
+		terrain_free(&s->terrain);
+	s->has_terrain = 0;
 }
 
 int

@@ -79,6 +79,9 @@ typedef struct {
 int spec_parse(Spec *s, const char *file, const char *text);
 int spec_parse_with(Spec *s, const char *file, const char *text, const SpecOverride *o);
 int spec_load(Spec *s, const char *path, const SpecOverride *o);
+/* What a parsed spec holds beyond itself (its terrain); growing a bolt
+ * needs it, writing one does not. */
+void spec_free(Spec *s);
 void spec_fields_help(void);
 Vec spec_channel_colour(const Spec *s);
 

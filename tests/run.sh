@@ -50,7 +50,8 @@ figure7:scenes/figure7.pov:96:72:
 figure6-006:scenes/figure6.pov:96:72:Declare=Zap_Frame=6
 figure6-008:scenes/figure6.pov:96:72:Declare=Zap_Frame=8
 examples-landscape:tests/examples/landscape.pov:96:72:+L$EXAMPLES
-examples-fog:tests/examples/fog.pov:96:72:+L$EXAMPLES"
+examples-fog:tests/examples/fog.pov:96:72:+L$EXAMPLES
+examples-sunset:tests/examples/sunset.pov:96:72:+L$EXAMPLES"
 
 # the models and Figure 6's frames 6 (before the contact) and 8 (at it)
 golden_includes() {
@@ -61,7 +62,8 @@ golden_includes() {
 		$ZAP bolt scenes/figure6.zap --frame 6 -o "$T/figure6-006.inc" &&
 		$ZAP bolt scenes/figure6.zap --frame 8 -o "$T/figure6-008.inc" &&
 		$ZAP bolt tests/examples/landscape.zap -o "$T/landscape.inc" &&
-		$ZAP bolt tests/examples/fog.zap -o "$T/fog.inc"
+		$ZAP bolt tests/examples/fog.zap -o "$T/fog.inc" &&
+		$ZAP bolt tests/examples/sunset.zap -o "$T/sunset.inc"
 }
 
 if [ "${1:-}" = --goldens ]; then
@@ -510,14 +512,16 @@ EOF
 		bad "$name renders and matches its golden (idiff)" "$(tail -20 "$T/$name.png.log")"
 	fi
 done
-# A bolt dropped into two of Debian's example scenes (tests/examples: each
-# includes the scene as it is, then the bolt and its lights): a z-up
-# terrain (up = z in the spec) and a foggy one. Each adds no warning to
+# A bolt dropped into three of Debian's example scenes (tests/examples:
+# each includes the scene as it is, then the bolt and its lights): a z-up
+# terrain (up = z in the spec), a foggy one, and islands of a height_field
+# the bolt is grown onto (terrain in the spec). Each adds no warning to
 # the scene's own, and the bolt is where its spec put it: the pixels of
 # its channel in zap render, through the scene's camera, are brightened
 # (the render less the scene's own) 5 times the rest of the image or more.
 for ex in "landscape advanced/landscape.pov --location 3,2.3,0.3 --look-at 0,0,0.1 --sky 0,0,1 --up 0,0,1 --angle 32" \
-	"fog interior/fog_std.pov --location 0,20,-100 --look-at 0,20,0 --angle 67.38"; do
+	"fog interior/fog_std.pov --location 0,20,-100 --look-at 0,20,0 --angle 67.38" \
+	"sunset advanced/sunsethf.pov --location 0,80,-300 --look-at 0,30,200 --angle 65"; do
 	set -- $ex
 	name=$1 scene=$2
 	shift 2

@@ -33,6 +33,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 			}
 			bolt_free(&b);
 		}
+		spec_free(&s);
 	}
 	free(text);
 	return 0;
