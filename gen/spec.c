@@ -344,7 +344,7 @@ load_terrain(Lexer *lx, Spec *s, const int *line, const int *col, int target_giv
 	else
 		snprintf(path, sizeof path, "%s", s->terrain_file);
 	if (terrain_load(&s->terrain, path, &place, &why) < 0) {
-		lex_error(lx, line[tf], col[tf], "expected terrain a grey or palette PNG, found \"%s\", which %s",
+		lex_error(lx, line[tf], col[tf], "expected terrain a grey or palette PNG, found '%s', which %s",
 		         path, why);
 		return -1;
 	}

@@ -758,7 +758,7 @@ fi
 # zap.inc's macros are called once per include, not per container: every
 # call from the include reopens zap.inc, which made the calls a fifth of a
 # 1,000-segment include's parse time. Figure 4's include has 52 containers.
-calls="$(grep -cF 'Zap_Container()' "$T/light.inc") $(grep -cF 'Zap_Channel_Media()' "$T/light.inc")"
+calls="$(grep -cF 'Zap_Container()' "$T/light.inc") $(grep -cF 'Zap_Channel_Media(' "$T/light.inc")"
 calls="$calls $(grep -cF 'Zap_Glow_Media()' "$T/light.inc")"
 if [ "$calls" = "2 1 1" ] && [ "$(grep -c '^merge{' "$T/light.inc")" -gt 40 ]; then
 	ok "Figure 4's include calls the container and media macros once each ($calls)"
