@@ -372,6 +372,7 @@ check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 {
 	int sp = 0, tg = F_TARGET, lf = field_index(offsetof(Spec, leader_frames));
 	int ms = field_index(offsetof(Spec, max_segments)), up = field_index(offsetof(Spec, up));
+	int tx = field_index(offsetof(Spec, terrain_transform));
 	const char *h = line[up] ? "height along up" : "y";   /* zap's y is the height */
 
 	if (line[ms]) {
@@ -403,6 +404,10 @@ check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 	if (!target_given)
 		s->target = vec(s->seed_point.x, s->ground, s->seed_point.z);
 	s->aim = target_given;
+	if (line[tx] && !line[field_index(offsetof(Spec, terrain_file))]) {
+		lex_error(lx, line[tx], col[tx], "expected terrain_transform with a terrain, found it alone");
+		return -1;
+	}
 	if (line[field_index(offsetof(Spec, terrain_file))] && load_terrain(lx, s, line, col, target_given) < 0)
 		return -1;
 	if (!(s->seed_point.y > s->ground)) {
