@@ -41,6 +41,7 @@ terrain_load(Terrain *t, const char *path, const Affine *place, const char **why
 	volatile png_bytep data = NULL;
 	png_uint_32 w, h, x, z;
 	int depth, type, i;
+	const char *err = NULL;
 	Affine unit;
 
 	t->map = NULL;
@@ -51,48 +52,33 @@ terrain_load(Terrain *t, const char *path, const Affine *place, const char **why
 	png = png_create_read_struct(PNG_LIBPNG_VER_STRING, NULL, png_failed, png_warned);
 	info = png ? png_create_info_struct(png) : NULL;
 	if (!info || setjmp(png_jmpbuf(png))) {
-		*why = "is not a PNG that libpng can read";
-		png_destroy_read_struct(&png, &info, NULL);
-		free(data), free(rows), free(t->map);
-		t->map = NULL;
-		fclose(f);
-		return -1;
+		err = "is not a PNG that libpng can read";
+		goto out;
 	}
 	png_init_io(png, f);
 	png_read_info(png, info);
 	png_get_IHDR(png, info, &w, &h, &depth, &type, NULL, NULL, NULL);
-	if (type == PNG_COLOR_TYPE_PALETTE) {
-		if (depth < 8)
-			png_set_packing(png);
-	} else if (type != PNG_COLOR_TYPE_GRAY || depth < 8) {
-		*why = "is not a grey PNG of 8 or 16 bits or a palette PNG";
-		png_destroy_read_struct(&png, &info, NULL);
-		fclose(f);
-		return -1;
+	if (type == PNG_COLOR_TYPE_PALETTE && depth < 8)
+		png_set_packing(png);
+	if (type != PNG_COLOR_TYPE_PALETTE && (type != PNG_COLOR_TYPE_GRAY || depth < 8)) {
+		err = "is not a grey PNG of 8 or 16 bits or a palette PNG";
+		goto out;
 	}
 	if (w < 2 || h < 2 || w > 16384 || h > 16384) {
-		*why = "is not 2 to 16384 pixels wide and high";
-		png_destroy_read_struct(&png, &info, NULL);
-		fclose(f);
-		return -1;
+		err = "is not 2 to 16384 pixels wide and high";
+		goto out;
 	}
 	png_read_update_info(png, info);
 	data = malloc((size_t)h * png_get_rowbytes(png, info));
 	rows = malloc(h * sizeof *rows);
 	t->map = malloc((size_t)w * h * sizeof *t->map);
 	if (!data || !rows || !t->map) {
-		*why = "is too large for this machine's memory";
-		png_destroy_read_struct(&png, &info, NULL);
-		free(data), free(rows), free(t->map);
-		t->map = NULL;
-		fclose(f);
-		return -1;
+		err = "is too large for this machine's memory";
+		goto out;
 	}
 	for (z = 0; z < h; z++)
 		rows[z] = data + z * png_get_rowbytes(png, info);
 	png_read_image(png, rows);
-	png_destroy_read_struct(&png, &info, NULL);
-	fclose(f);
 	t->w = (int)w, t->h = (int)h;
 	/* POV-Ray's Map[z][x] is the image's row h - 1 - z: the top row at
 	 * local z = 1 */
@@ -108,7 +94,16 @@ terrain_load(Terrain *t, const char *path, const Affine *place, const char **why
 				v = grey_height(r[x], 255.0f);
 			t->map[z * w + x] = v;
 		}
+out:
+	png_destroy_read_struct(&png, &info, NULL);
+	fclose(f);
 	free(data), free(rows);
+	if (err) {
+		free(t->map);
+		t->map = NULL;
+		*why = err;
+		return -1;
+	}
 	/* POV-Ray's unit field: x in [0, 1] over w - 1 cells, y = value / 65536;
 	 * to_scene takes cells and values, as the map holds them */
 	unit.x = vec(1.0 / (w - 1), 0, 0), unit.y = vec(0, 1.0 / 65536, 0), unit.z = vec(0, 0, 1.0 / (h - 1));

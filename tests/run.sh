@@ -475,11 +475,15 @@ done
 echo "# valgrind: full generations under memcheck, no error and no leak"
 for args in "bolt scenes/light.zap -o $T/vg.inc" "bolt scenes/figure6.zap --frame 9 -o $T/vg.inc" \
 	"timeline scenes/light.zap" "model scenes/coach.soft --bolt Zap -o $T/vg.inc" \
-	"render scenes/figure7.soft --width 32 --height 24 -o $T/vg.pfm"; do
+	"render scenes/figure7.soft --width 32 --height 24 -o $T/vg.pfm" "bolt tests/examples/sunset.zap -o $T/vg.inc" \
+	"bolt tests/spec/terrain-text.zap -o $T/vg.inc"; do
 	valgrind -q --error-exitcode=99 --leak-check=full --show-leak-kinds=all --errors-for-leak-kinds=all \
 		$ZAP $args >"$T/vg.stdout" 2>"$T/vg.err"
 	status=$?
-	[ $status -eq 0 ] && [ ! -s "$T/vg.err" ] && ok "valgrind: zap $args is clean" ||
+	# a spec error exits 1 with its message alone
+	want=0
+	case $args in *terrain-text*) want=1 ;; esac
+	[ $status -eq $want ] && ! grep -v '^zap: ' "$T/vg.err" | grep -q . && ok "valgrind: zap $args is clean" ||
 		bad "valgrind: zap $args is clean" "exit $status: $(head -30 "$T/vg.err")"
 done
 
