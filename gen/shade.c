@@ -370,29 +370,94 @@ on_turn(double r, int t)
  * ray against every piece of a merge and every hit against every other
  * piece, so fewer pieces cost far less. A capsule cut at SHADE_CHAIN
  * links ends inside the next, which starts one link back: two end discs
- * in one plane would be coincident surfaces. */
+ * in one plane would be coincident surfaces. The capsule from link i
+ * ends at link *j; its radius before the turn's rounding is *r; returns
+ * the next capsule's first link. */
+static int
+next_capsule(const Joint *pt, const Entry *e, const int *start, int n, int i, int *j, double *r)
+{
+	double R = e[i].r, stray = 0, m;
+	int k, cut;
+
+	for (*j = i, cut = 0; *j + 1 < n && !start[*j + 1] && vec_eq(pt[2 * *j + 2].v, pt[2 * *j + 1].v); ++*j) {
+		if (*j + 1 - i >= SHADE_CHAIN) {
+			cut = 1;
+			break;
+		}
+		for (k = i, m = 0; k <= *j; k++)
+			m = fmax(m, sqrt(vec_seg_dist2(pt[2 * k + 1].v, pt[2 * i].v, pt[2 * *j + 3].v)));
+		if (m > SHADE_STRAY * fmax(R, e[*j + 1].r))
+			break;
+		R = fmax(R, e[*j + 1].r);
+		stray = m;
+	}
+	*r = R + stray;
+	return cut ? *j : *j + 1;
+}
+
+/* A container capsule: links i to j, radius r on its turn. */
+typedef struct {
+	int i, j;
+	double r;
+} Capsule;
+
+/* Capsules c[0..n-1]; more than SHADE_BOUND in at most SHADE_BOUND
+ * groups of even size, each the intersection of its box and the merge of
+ * its own, bounded by the box. A merge tests a ray against every piece
+ * and each hit against every other piece: such a group only where the
+ * ray meets its box, and a point outside the box after the box alone.
+ * The box is 0.1% of r wider than the capsules, so that no rounding of
+ * its printed corners cuts into them. */
 static void
+write_group(FILE *f, const char *P, const Joint *pt, const int *start, const Capsule *c, int n)
+{
+	int g, k, m, per;
+
+	if (n <= SHADE_BOUND) {
+		for (k = 0; k < n; k++)
+			capsule(f, P, pt[2 * c[k].i], pt[2 * c[k].j + 1], c[k].r, start[c[k].i]);
+		return;
+	}
+	m = (n + SHADE_BOUND - 1) / SHADE_BOUND;
+	m = m < SHADE_BOUND ? m : SHADE_BOUND;
+	per = (n + m - 1) / m;
+	for (g = 0; g < n; g += per) {
+		Vec lo = vec(HUGE_VAL, HUGE_VAL, HUGE_VAL), hi = vec(-HUGE_VAL, -HUGE_VAL, -HUGE_VAL);
+		char a[64], b[64];
+		int end = g + per < n ? g + per : n;
+		for (k = g; k < end; k++) {
+			Vec pad = vec(c[k].r * 1.001, c[k].r * 1.001, c[k].r * 1.001);
+			lo = vec_min(lo, vec_sub(vec_min(pt[2 * c[k].i].v, pt[2 * c[k].j + 1].v), pad));
+			hi = vec_max(hi, vec_add(vec_max(pt[2 * c[k].i].v, pt[2 * c[k].j + 1].v), pad));
+		}
+		fmt_vec(a, lo);
+		fmt_vec(b, hi);
+		zprintf(f, "intersection{box{%s,%s}merge{\n", a, b);
+		write_group(f, P, pt, start, c + g, end - g);
+		zprintf(f, "}bounded_by{box{%s,%s}}}\n", a, b);
+	}
+}
+
+/* The container's capsules (next_capsule), grouped (write_group).
+ * Returns -1 out of memory. */
+static int
 write_capsules(FILE *f, const char *P, const Joint *pt, const Entry *e, const int *start, int n, int turn)
 {
-	int i = 0, j, k, cut;
+	Capsule *c = malloc((size_t)(n > 0 ? n : 1) * sizeof *c);
+	int i, m = 0;
 
-	while (i < n) {
-		double R = e[i].r, stray = 0, m;
-		for (j = i, cut = 0; j + 1 < n && !start[j + 1] && vec_eq(pt[2 * j + 2].v, pt[2 * j + 1].v); j++) {
-			if (j + 1 - i >= SHADE_CHAIN) {
-				cut = 1;
-				break;
-			}
-			for (k = i, m = 0; k <= j; k++)
-				m = fmax(m, sqrt(vec_seg_dist2(pt[2 * k + 1].v, pt[2 * i].v, pt[2 * j + 3].v)));
-			if (m > SHADE_STRAY * fmax(R, e[j + 1].r))
-				break;
-			R = fmax(R, e[j + 1].r);
-			stray = m;
-		}
-		capsule(f, P, pt[2 * i], pt[2 * j + 1], on_turn(R + stray, turn), start[i]);
-		i = cut ? j : j + 1;
+	if (!c) {
+		warnf("out of memory writing the shading");
+		return -1;
 	}
+	for (i = 0; i < n; m++) {
+		c[m].i = i;
+		i = next_capsule(pt, e, start, n, i, &c[m].j, &c[m].r);
+		c[m].r = on_turn(c[m].r, turn);
+	}
+	write_group(f, P, pt, start, c, m);
+	free(c);
+	return 0;
 }
 
 /* Whether segment idx[i] needs its own start sphere: not when it follows
@@ -581,6 +646,105 @@ slab_last(const Slabs *sl, double hi)
 	return k;
 }
 
+/* The density that picks the slabs (#local P_<name>_k): the slab's own
+ * density throughout it. Slab k's entry stands at k / SHADE_SLABS, a
+ * binary fraction that POV-Ray stores exactly, and the function's value
+ * is exactly that: POV-Ray then evaluates that entry alone, where between
+ * two entries it would evaluate both and blend them. */
+static void
+write_pick(FILE *f, const char *P, const char *name, const Slabs *sl)
+{
+	int k;
+
+	zprintf(f, "density{function{floor(min(max((%c-" NUM ")/" NUM ",0),0.99999)*%d)/%d}density_map{\n",
+	        "xyz"[sl->axis], sl->lo, sl->span, sl->n, SHADE_SLABS);
+	for (k = 0; k < sl->n; k++)
+		zprintf(f, "[" NUM " %s_%s_%d]%s", (double)k / SHADE_SLABS, P, name, k, k % 8 == 7 ? "\n" : "");
+	zprintf(f, "}}");
+}
+
+/* The #local P_<name>_k: the average of terms in[0..c-1], padded with
+ * zero density to the total. */
+static void
+write_cell(FILE *f, const char *P, const char *name, int k, const int *in, int c, const Entry *e, Term *txt,
+           double total)
+{
+	double t;
+
+	zprintf(f, "#local %s_%s_%d = density{average density_map{\n", P, name, k);
+	t = write_average(f, in, c, e, txt);
+	zprintf(f, "[" NUM " rgb 0]}}\n", fmax(total - t, 0));
+}
+
+/* Slab k of sl, its terms in[0..c-1], as #local P_Slab_k: their average,
+ * or where more than SHADE_CELL are, a pick of cells across the longer
+ * of the other two axes of their boxes, SHADE_CELL_WIDE times the
+ * slabs' width, each the average of the terms that reach into it. A
+ * sample evaluates every term of its slab's average, and a slab across a
+ * fan of branches holds every branch at its height. */
+static int
+write_slab(FILE *f, const char *P, int k, const int *in, int c, const Entry *e, Term *txt, double width,
+           const Slabs *sl)
+{
+	Slabs cl = {0};
+	Vec lo, hi;
+	int i, j, m, most, *cf, *ct, *sub;
+
+	if (c <= SHADE_CELL) {
+		write_cell(f, P, "Slab", k, in, c, e, txt, sl->total);
+		return 0;
+	}
+	lo = e[in[0]].lo, hi = e[in[0]].hi;
+	for (i = 1; i < c; i++)
+		lo = vec_min(lo, e[in[i]].lo), hi = vec_max(hi, e[in[i]].hi);
+	cl.axis = (sl->axis + 1) % 3;
+	j = (sl->axis + 2) % 3;
+	if (comp(hi, j) - comp(lo, j) > comp(hi, cl.axis) - comp(lo, cl.axis))
+		cl.axis = j;
+	cl.lo = comp(lo, cl.axis);
+	cl.span = fmax(comp(hi, cl.axis) - cl.lo, 1e-9);
+	cl.n = (int)fmin(fmin(ceil(cl.span / fmax(SHADE_CELL_WIDE * width, 1e-9)), c), SHADE_SLABS);
+	if (cl.n <= 1) {
+		write_cell(f, P, "Slab", k, in, c, e, txt, sl->total);
+		return 0;
+	}
+	cf = malloc((size_t)c * sizeof *cf);
+	ct = malloc((size_t)c * sizeof *ct);
+	sub = malloc((size_t)c * sizeof *sub);
+	if (!cf || !ct || !sub) {
+		free(cf), free(ct), free(sub);
+		return -1;
+	}
+	for (i = 0; i < c; i++) {
+		cf[i] = slab_first(&cl, comp(e[in[i]].lo, cl.axis));
+		ct[i] = slab_last(&cl, comp(e[in[i]].hi, cl.axis));
+	}
+	/* cells only where none holds more than half the slab's terms: a
+	 * channel along the slab's axis is in every cell whole, and the
+	 * cells' text only slowed the parse */
+	for (j = 0, most = 0; j < cl.n; j++) {
+		for (i = 0, m = 0; i < c; i++)
+			m += cf[i] <= j && j <= ct[i];
+		most = m > most ? m : most;
+	}
+	if (2 * most > c) {
+		write_cell(f, P, "Slab", k, in, c, e, txt, sl->total);
+		free(cf), free(ct), free(sub);
+		return 0;
+	}
+	for (j = 0; j < cl.n; j++) {
+		for (i = 0, m = 0; i < c; i++)
+			if (cf[i] <= j && j <= ct[i])
+				sub[m++] = in[i];
+		write_cell(f, P, "Cell", j, sub, m, e, txt, sl->total);
+	}
+	zprintf(f, "#local %s_Slab_%d = ", P, k);
+	write_pick(f, P, "Cell", &cl);
+	zprintf(f, "\n");
+	free(cf), free(ct), free(sub);
+	return 0;
+}
+
 /* The sum of entries e[0..n-1], sum_k w_k E_k, as POV-Ray can parse it in
  * time linear in n and sample it at the cost of the terms near a point.
  * A POV-Ray function would hold a dozen constants per term, and 3.7
@@ -648,35 +812,15 @@ write_slabs(FILE *f, const char *P, const Entry *e, int n, double width, Slabs *
 	np = strlen(P);
 	for (i = 0; i < n; i++)
 		term_text(txt[i], P, np, i, e[i].w);
-	for (k = 0; k < sl->n; k++) {
-		double t;
-		zprintf(f, "#local %s_Slab_%d = density{average density_map{\n", P, k);
-		t = write_average(f, ref + at[k], at[k + 1] - at[k], e, txt);
-		zprintf(f, "[" NUM " rgb 0]}}\n", fmax(sl->total - t, 0));
-	}
+	for (k = 0; k < sl->n; k++)
+		if (write_slab(f, P, k, ref + at[k], at[k + 1] - at[k], e, txt, width, sl) < 0)
+			goto fail;
 	free(first), free(last), free(at), free(ref), free(txt);
 	return 0;
 fail:
 	warnf("out of memory writing the shading");
 	free(first), free(last), free(at), free(ref), free(txt);
 	return -1;
-}
-
-/* The density that picks the slabs: the slab's own average throughout it.
- * Slab k's entry stands at k / SHADE_SLABS, a binary fraction that POV-Ray
- * stores exactly, and the function's value is exactly that: POV-Ray then
- * evaluates that entry alone, where between two entries it would
- * evaluate both and blend them. */
-static void
-write_density(FILE *f, const char *P, const Slabs *sl)
-{
-	int k;
-
-	zprintf(f, "density{function{floor(min(max((%c-" NUM ")/" NUM ",0),0.99999)*%d)/%d}density_map{\n",
-	        "xyz"[sl->axis], sl->lo, sl->span, sl->n, SHADE_SLABS);
-	for (k = 0; k < sl->n; k++)
-		zprintf(f, "[" NUM " %s_Slab_%d]%s", (double)k / SHADE_SLABS, P, k, k % 8 == 7 ? "\n" : "");
-	zprintf(f, "}}");
 }
 
 /* Capsule classes. A channel term is one copy of a template whose value
@@ -854,12 +998,13 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 		in[i] = needs_start(b, idx, i);
 	}
 	zprintf(f, "merge{\n");
-	write_capsules(f, P, pt, e, in, n, turn);
+	if (write_capsules(f, P, pt, e, in, n, turn) < 0)
+		return -1;
 	zprintf(f, "interior{media{%s_Channel_Sampling emission %s_Channel_Emission*<", P, P);
 	for (c = 0; c < 3; c++)
 		zprintf(f, "%s" NUM, c ? "," : "", group[c] == g ? peak / wc * sl.total : 0.0);
 	zprintf(f, ">\n");
-	write_density(f, P, &sl);
+	write_pick(f, P, "Slab", &sl);
 	zprintf(f, "}}}\n");
 	return 0;
 }
@@ -1164,13 +1309,14 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 	if (ne == 0)
 		return 0;
 	zprintf(f, "#local %s_Glow_Container = merge{\n", P);
-	write_capsules(f, P, pt, e, in, ne, TURN(sec, 0));
+	if (write_capsules(f, P, pt, e, in, ne, TURN(sec, 0)) < 0)
+		return -1;
 	zprintf(f, "}\n");
 	if (write_slabs(f, P, e, ne, ext / 2, &sl) < 0)
 		return -1;
 	zprintf(f, "object{%s_Glow_Container\ninterior{media{%s_Glow_Sampling emission %s_Glow_Emission*" NUM "\n", P, P, P,
 	           sl.total);
-	write_density(f, P, &sl);
+	write_pick(f, P, "Slab", &sl);
 	zprintf(f, "}}}\n");
 	return 0;
 }

@@ -644,15 +644,19 @@ density{function{floor(min(max((y-1.514648889)/0.6550608031,0),0.99999)*1)/128}d
 #local Zap_Slab_8 = density{average density_map{
 [1 Zap_E_0][14.82976764 rgb 0]}}
 merge{
+intersection{box{<-0.09284069462,0.07576556683,0.05996972631>,<0.4259421613,1.718887404,0.2882311784>}merge{
 cylinder{Zap_Start[5],Zap_End[5],0.06480704356}sphere{Zap_Start[5],0.06480704356}sphere{Zap_End[5],0.06480704356}
 cylinder{Zap_Start[16],Zap_End[16],0.03712147958}sphere{Zap_Start[16],0.03712147958}sphere{Zap_End[16],0.03712147958}
 cylinder{Zap_Start[17],Zap_End[17],0.03712147958}sphere{Zap_End[17],0.03712147958}
 cylinder{Zap_Start[18],Zap_End[18],0.03428106359}sphere{Zap_End[18],0.03428106359}
 cylinder{Zap_Start[19],Zap_End[19],0.03165798707}sphere{Zap_End[19],0.03165798707}
+}bounded_by{box{<-0.09284069462,0.07576556683,0.05996972631>,<0.4259421613,1.718887404,0.2882311784>}}}
+intersection{box{<-0.5461990056,-0.03168964506,0.1887281797>,<0.1472961934,0.7262136512,0.4041828503>}merge{
 cylinder{Zap_Start[23],Zap_End[23],0.03712147958}sphere{Zap_Start[23],0.03712147958}sphere{Zap_End[23],0.03712147958}
 cylinder{Zap_Start[24],Zap_End[24],0.03428106359}sphere{Zap_End[24],0.03428106359}
 cylinder{Zap_Start[25],Zap_End[25],0.03428106359}sphere{Zap_Start[25],0.03428106359}sphere{Zap_End[25],0.03428106359}
 cylinder{Zap_Start[26],Zap_End[26],0.03165798707}sphere{Zap_End[26],0.03165798707}
+}bounded_by{box{<-0.5461990056,-0.03168964506,0.1887281797>,<0.1472961934,0.7262136512,0.4041828503>}}}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<218.4783238,218.4783238,0>
 density{function{floor(min(max((y--0.03162572459)/1.748071887,0),0.99999)*9)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5][0.046875 Zap_Slab_6][0.0546875 Zap_Slab_7]
@@ -685,15 +689,19 @@ density{function{floor(min(max((y--0.03162572459)/1.748071887,0),0.99999)*9)/128
 #local Zap_Slab_8 = density{average density_map{
 [1 Zap_E_0][14.82976764 rgb 0]}}
 merge{
+intersection{box{<-0.1335265199,0.03507974158,-0.02331819857>,<0.5092300862,1.802175329,0.3621294122>}merge{
 cylinder{Zap_Start[5],Zap_End[5],0.1480117637}sphere{Zap_Start[5],0.1480117637}sphere{Zap_End[5],0.1480117637}
 cylinder{Zap_Start[16],Zap_End[16],0.08478114975}sphere{Zap_Start[16],0.08478114975}sphere{Zap_End[16],0.08478114975}
 cylinder{Zap_Start[17],Zap_End[17],0.07829396938}sphere{Zap_End[17],0.07829396938}
 cylinder{Zap_Start[18],Zap_End[18],0.07829396938}sphere{Zap_End[18],0.07829396938}
 cylinder{Zap_Start[19],Zap_End[19],0.07230316714}sphere{Zap_End[19],0.07230316714}
+}bounded_by{box{<-0.1335265199,0.03507974158,-0.02331819857>,<0.5092300862,1.802175329,0.3621294122>}}}
+intersection{box{<-0.5902559243,-0.07237547031,0.144671261>,<0.1885098557,0.7674273135,0.4448686755>}merge{
 cylinder{Zap_Start[23],Zap_End[23],0.07829396938}sphere{Zap_Start[23],0.07829396938}sphere{Zap_End[23],0.07829396938}
 cylinder{Zap_Start[24],Zap_End[24],0.07829396938}sphere{Zap_End[24],0.07829396938}
 cylinder{Zap_Start[25],Zap_End[25],0.07829396938}sphere{Zap_Start[25],0.07829396938}sphere{Zap_End[25],0.07829396938}
 cylinder{Zap_Start[26],Zap_End[26],0.07230316714}sphere{Zap_End[26],0.07230316714}
+}bounded_by{box{<-0.5902559243,-0.07237547031,0.144671261>,<0.1885098557,0.7674273135,0.4448686755>}}}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<0,0,100.3063378>
 density{function{floor(min(max((y--0.07059953154)/1.86398175,0),0.99999)*9)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2][0.0234375 Zap_Slab_3][0.03125 Zap_Slab_4][0.0390625 Zap_Slab_5][0.046875 Zap_Slab_6][0.0546875 Zap_Slab_7]
@@ -837,23 +845,29 @@ transform{Zap_Place} Zap_Container()
 #local Zap_T_26 = transform{scale<1.517427129,1.517427129,1.517427129> rotate<5.631268754,0,175.8825182> translate<-0.1223548081,0.05295970418,0.3672577659>}
 #local Zap_E_26 = density{average density_map{[1 Zap_Body_Glow scale<1,0.03516098913,1>][1 Zap_Cap_Glow translate 0.03516098913*y][1 Zap_Cap0_Glow translate -0.03516098913*y]} transform Zap_T_26}
 #local Zap_Glow_Container = merge{
+intersection{box{<-1.613838304,-0.8870588006,-1.613838304>,<2.115818873,4.613838304,1.902805875>}merge{
 cylinder{Zap_Start[0],Zap_End[1],1.612226078}sphere{Zap_Start[0],1.612226078}sphere{Zap_End[1],1.612226078}
 cylinder{Zap_Start[2],Zap_End[3],1.612226078}sphere{Zap_End[3],1.612226078}
 cylinder{Zap_Start[4],Zap_End[4],1.612226078}sphere{Zap_End[4],1.612226078}
 cylinder{Zap_Start[5],Zap_End[5],1.612226078}sphere{Zap_End[5],1.612226078}
 cylinder{Zap_Start[6],Zap_End[6],1.612226078}sphere{Zap_End[6],1.612226078}
 cylinder{Zap_Start[7],Zap_End[7],1.612226078}sphere{Zap_End[7],1.612226078}
+}bounded_by{box{<-1.613838304,-0.8870588006,-1.613838304>,<2.115818873,4.613838304,1.902805875>}}}
+intersection{box{<-1.674989353,-1.613838304,-1.64847957>,<2.39971232,3.90493219,2.406336582>}merge{
 cylinder{Zap_Start[8],Zap_End[10],1.612226078}sphere{Zap_End[10],1.612226078}
 cylinder{Zap_Start[11],Zap_End[11],1.612226078}sphere{Zap_End[11],1.612226078}
 cylinder{Zap_Start[12],Zap_End[12],1.612226078}sphere{Zap_End[12],1.612226078}
 cylinder{Zap_Start[13],Zap_End[15],1.745809819}sphere{Zap_End[15],1.745809819}
 cylinder{Zap_Start[16],Zap_End[16],1.612226078}sphere{Zap_End[16],1.612226078}
 cylinder{Zap_Start[17],Zap_End[19],1.612226078}sphere{Zap_End[19],1.612226078}
+}bounded_by{box{<-1.674989353,-1.613838304,-1.64847957>,<2.39971232,3.90493219,2.406336582>}}}
+intersection{box{<-2.125721965,-1.613838304,-1.627861496>,<2.364524288,3.459835917,2.223990466>}merge{
 cylinder{Zap_Start[20],Zap_End[20],1.612226078}sphere{Zap_End[20],1.612226078}
 cylinder{Zap_Start[21],Zap_End[22],1.612226078}sphere{Zap_Start[21],1.612226078}sphere{Zap_End[22],1.612226078}
 cylinder{Zap_Start[23],Zap_End[23],1.612226078}sphere{Zap_End[23],1.612226078}
 cylinder{Zap_Start[24],Zap_End[24],1.612226078}sphere{Zap_End[24],1.612226078}
 cylinder{Zap_Start[25],Zap_End[26],1.612226078}sphere{Zap_End[26],1.612226078}
+}bounded_by{box{<-2.125721965,-1.613838304,-1.627861496>,<2.364524288,3.459835917,2.223990466>}}}
 }
 #local Zap_Slab_0 = density{average density_map{
 [3.385137501 Zap_E_7][3.385137501 Zap_E_8][3.385137501 Zap_E_9][3.385137501 Zap_E_10][1.122649306 Zap_E_17][1.066516841 Zap_E_18][1.013190999 Zap_E_19][0.8947529842 Zap_E_20]
