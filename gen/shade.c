@@ -490,9 +490,28 @@ frame(Vec u, Vec *e1, Vec *e2)
 	*e2 = vec_cross(u, *e1);
 }
 
-/* Segment a-b's frame as #local P_T_k: a transform taking the unit of
- * its templates, R, to the world, with y along the segment and stretched
- * along it by st, its origin at the segment's middle, or at its start
+/* Term or frame k's name (what "E" or "T"): P_E_k, or with arr the
+ * element P_E[k]. POV-Ray keeps a scope's names in 257 hash chains, so
+ * thousands of names in one section lengthen the search for every name
+ * it reads; below that, an element's index costs more than it saves. */
+static char *
+term_name(char *p, const char *P, const char *what, int k, int arr)
+{
+	size_t np = strlen(P);
+
+	if (arr)
+		return fmt_elem(p, P, what, k);
+	memcpy(p, P, np);
+	p += np;
+	*p++ = '_';
+	*p++ = *what;
+	*p++ = '_';
+	return fmt_d(p, k);
+}
+
+/* Segment a-b's frame as #local P_T_k (term_name): a transform taking
+ * the unit of its templates, R, to the world, with y along the segment
+ * and stretched along it by st, its origin at the segment's middle, or at its start
  * where that is array element P_Start[start] (start >= 0: POV-Ray
  * parses the element in half the time of the literal point, callgrind).
  * Returns the segment's half length in that unit. The templates it
@@ -502,7 +521,7 @@ frame(Vec u, Vec *e1, Vec *e2)
  * or 0, parse faster than a 12-number matrix (3.7% of the 10k bench
  * include's parse, callgrind). */
 static double
-seg_frame(FILE *f, const char *P, int k, Vec a, Vec b, double R, double st, int start)
+seg_frame(FILE *f, const char *P, int k, Vec a, Vec b, double R, double st, int start, int arr)
 {
 	Vec d = vec_sub(b, a), u, m = vec_scale(vec_add(a, b), 0.5);
 	double len = vec_len(d), ax, az;
@@ -511,8 +530,9 @@ seg_frame(FILE *f, const char *P, int k, Vec a, Vec b, double R, double st, int 
 	u = len > 0 ? vec_scale(d, 1 / len) : vec(0, 1, 0);
 	ax = atan2(u.z, hypot(u.x, u.y)) * 180 / PI;
 	az = atan2(-u.x, u.y) * 180 / PI;
-	zprintf(f, "#local %s_T_%d = transform{scale<" NUM "," NUM "," NUM "> rotate<" NUM ",0," NUM "> translate",
-	        P, k, R, R * st, R, ax, az);
+	*term_name(t, P, "T", k, arr) = 0;
+	zprintf(f, "#local %s = transform{scale<" NUM "," NUM "," NUM "> rotate<" NUM ",0," NUM "> translate", t, R,
+	        R * st, R, ax, az);
 	if (start >= 0) {
 		*fmt_elem(t, P, "Start", start) = 0;
 		zprintf(f, " %s}\n", t);
@@ -553,16 +573,14 @@ seg_copies(FILE *f, const char *P, const char *t, int k, double h, Vec a, Vec b,
 typedef char Term[64];
 
 static void
-term_text(Term t, const char *P, size_t np, int k, double w)
+term_text(Term t, const char *P, int k, double w, int arr)
 {
 	char *p = t;
 
 	*p++ = '[';
 	p = fmt_g(p, w);
 	*p++ = ' ';
-	memcpy(p, P, np);
-	memcpy(p + np, "_E_", 3);
-	p = fmt_d(p + np + 3, k);
+	p = term_name(p, P, "E", k, arr);
 	*p++ = ']';
 	t[63] = (char)(p - t);
 }
@@ -756,11 +774,11 @@ write_slab(FILE *f, const char *P, int k, const int *in, int c, const Entry *e, 
  * carries back. Slabs are about width wide (when width is 0, a quarter
  * of the terms' mean extent). */
 static int
-write_slabs(FILE *f, const char *P, const Entry *e, int n, double width, Slabs *sl)
+write_slabs(FILE *f, const char *P, const Entry *e, int n, double width, int arr, Slabs *sl)
 {
 	Vec lo = e[0].lo, hi = e[0].hi;
 	int i, k, *first = NULL, *last = NULL, *at = NULL, *ref = NULL;
-	size_t nref = 0, np;
+	size_t nref = 0;
 	Term *txt = NULL;
 
 	sl->total = 0;
@@ -809,9 +827,8 @@ write_slabs(FILE *f, const char *P, const Entry *e, int n, double width, Slabs *
 	for (k = sl->n; k > 0; k--)
 		at[k] = at[k - 1];
 	at[0] = 0;
-	np = strlen(P);
 	for (i = 0; i < n; i++)
-		term_text(txt[i], P, np, i, e[i].w);
+		term_text(txt[i], P, i, e[i].w, arr);
 	for (k = 0; k < sl->n; k++)
 		if (write_slab(f, P, k, ref + at[k], at[k + 1] - at[k], e, txt, width, sl) < 0)
 			goto fail;
@@ -972,19 +989,21 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 		const Segment *sg = &b->seg[idx[i]];
 		int k = tn ? tn->bk[3 * idx[i] + g] : -1;
 		double sc = width_scale(sg, s), r = sc * wc * (extent + reach_of(tn, idx[i], g));
+		char te[64], tt[64];
+		*term_name(te, P, "E", i, n > SHADE_ARRAY) = 0;
+		*term_name(tt, P, "T", i, n > SHADE_ARRAY) = 0;
 		e[i].w = sg->bright * bolt_gain(sg, s) / sc;
 		if (k < 0)
-			zprintf(f, "#local %s_E_%d = density{%s_C_%d_%d transform %s_T_%d}\n", P, i, P, g, cls[idx[i]], P, i);
+			zprintf(f, "#local %s = density{%s_C_%d_%d transform %s}\n", te, P, g, cls[idx[i]], tt);
 		else {
 			double len = seglen(b, idx[i]), hw = sc * wc;
-			zprintf(f, "#local %s_E_%d = density{%s_C_%db%d_%d transform %s_T_%d}\n", P, i, P, g, k, cls[idx[i]],
-			        P, i);
+			zprintf(f, "#local %s = density{%s_C_%db%d_%d transform %s}\n", te, P, g, k, cls[idx[i]], tt);
 			e[i].w *= tn->peak[g][k] / peak * (len + hw * tn->cap0[g]) / (len + hw * tn->cap[g][k]);
 		}
 		e[i].lo = vec_sub(vec_min(sg->a, sg->b), vec(r, r, r));
 		e[i].hi = vec_add(vec_max(sg->a, sg->b), vec(r, r, r));
 	}
-	if (write_slabs(f, P, e, n, 0, &sl) < 0)
+	if (write_slabs(f, P, e, n, 0, n > SHADE_ARRAY, &sl) < 0)
 		return -1;
 	if (sl.total <= 0)
 		return 0;
@@ -1204,7 +1223,7 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 			;
 		if (j == i && !once) {
 			if (g->life * g->bright > 0) {
-				double hl = seg_frame(f, P, ne, g->a, g->b, ext, 1, -1);
+				double hl = seg_frame(f, P, ne, g->a, g->b, ext, 1, -1, 0);
 				e[ne].w = g->life * g->bright * norm * seg_copies(f, P, "_Glow", ne, hl, g->a, g->b, ext, &e[ne]);
 				/* the start sphere unless it is the parent's end
 				 * sphere in this container */
@@ -1312,7 +1331,7 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 	if (write_capsules(f, P, pt, e, in, ne, TURN(sec, 0)) < 0)
 		return -1;
 	zprintf(f, "}\n");
-	if (write_slabs(f, P, e, ne, ext / 2, &sl) < 0)
+	if (write_slabs(f, P, e, ne, ext / 2, 0, &sl) < 0)
 		return -1;
 	zprintf(f, "object{%s_Glow_Container\ninterior{media{%s_Glow_Sampling emission %s_Glow_Emission*" NUM "\n", P, P, P,
 	           sl.total);
@@ -1366,7 +1385,7 @@ write_frames(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *id
 	for (i = 0; i < n; i++) {
 		const Segment *g = &b->seg[idx[i]];
 		double hk = class_half(key[cls[idx[i]]]);
-		seg_frame(f, P, i, g->a, g->b, width_scale(g, s), hk > 0 ? h[idx[i]] / hk : 1, idx[i]);
+		seg_frame(f, P, i, g->a, g->b, width_scale(g, s), hk > 0 ? h[idx[i]] / hk : 1, idx[i], n > SHADE_ARRAY);
 	}
 }
 
@@ -1630,6 +1649,8 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P, const Pixel *p
 	by_section(section, b->nseg, 1, idx, at);
 	for (sec = 0; sec < nsec && rc == 0; sec++) {
 		int n = at[sec + 1] - at[sec];
+		if (n > SHADE_ARRAY)
+			zprintf(f, "#local %s_T = array[%d]\n#local %s_E = array[%d]\n", P, n, P, n);
 		write_frames(f, b, s, P, idx + at[sec], n, hg, key, cls);
 		for (g = 0; g < ngroups && rc == 0; g++)
 			rc = write_channel(f, b, s, P, idx + at[sec], n, cls, g, group, extent[g], peak[g], tn,

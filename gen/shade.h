@@ -22,6 +22,7 @@
 #define SHADE_STRAY 0.05     /* a container capsule's joints from its axis, of its radius */
 #define SHADE_CHAIN 64       /* most links in one container capsule */
 #define SHADE_BOUND 8        /* container capsules to a bounded group */
+#define SHADE_ARRAY 2048     /* a section's most segments with names of their own */
 #define SHADE_CLASS 1.002    /* ratio of one capsule class's half length to the next's */
 
 #define SHADE_TOL 1e-4       /* a density map's most error between entries, of its peak */

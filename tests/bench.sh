@@ -319,6 +319,7 @@ for split in 1 10 100; do
 	[ $split = 1 ] && t1=$t
 	r=$(ratio "$(med $t)" "$(med $t1)")
 	[ $split = 10 ] && goal "ten times the segments at most three times the time" "${r}x" "$st == 0 && $r <= 3"
+	[ $split = 100 ] && goal "a hundred times the segments at most ten times the time" "${r}x" "$st == 0 && $r <= 10"
 	res="${r}x the time of the uncut bolt; trace $(stats $tt) s"
 	[ "$st" = 0 ] || res="POV-Ray failed after $secs s (exit $st, 1 run): $(grep -i -A1 'parse error' "$S/s$split/pov.log" | tr -s ' \n' ' ' | cut -c1-120)"
 	row "scaling: segments x$split" "$(count "$S/s$split/bolt.inc") segments, $((W / 2))x$((H / 2)), -A" "$(stats $t) s$([ "$runs" = 1 ] && echo ", 1 run")" "$res"

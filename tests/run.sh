@@ -840,6 +840,21 @@ compare "a 30-degree joint: 99% of pixels within max(3%, 0.01)" match 0.03 0.01 
 against tests/shade/plane.zap 90 360 --orthographic --location 831.66,1102.5,3700 \
 	--look-at 831.66,1102.5,3800 --right 30,0,0 --up 0,120,0
 compare "Figure 4 in a plane: 99% of pixels within max(3%, 0.01)" match 0.03 0.01 0.99
+# A section of more than 2048 segments names its terms and frames as array
+# elements (Figure 4, its segments cut into 20: three such sections, low
+# on the main channel, where a 4-unit window sees the channel 3 pixels wide).
+rm -f "$S/ref.txt" "$S/pov.txt"
+$ZAP bolt scenes/light.zap --split 20 -o "$S/bolt.inc" &&
+	$ZAP render scenes/light.zap --split 20 -o "$S/ref.pfm" --width 32 --height 32 --orthographic \
+		--location 829.8,1066,3700 --look-at 829.8,1066,3800 --right 4,0,0 --up 0,4,0 --media \
+		--pov-camera "$S/camera.inc" &&
+	$POVRAY +Itests/media.pov +O"$S/pov.exr" +FE +W32 +H32 +Q9 -A -J -D +WT2 +L"$S" +Ltemplates >"$S/pov.log" 2>&1 &&
+	oiiotool --dumpdata "$S/ref.pfm" >"$S/ref.txt" && oiiotool --dumpdata "$S/pov.exr" >"$S/pov.txt"
+if [ "$(grep -c '^#local Zap_E = array\[' "$S/bolt.inc")" -ge 3 ]; then
+	compare "Figure 4 cut 20 times, its terms in arrays, against zap render --media" verify 0.03 0.01 0.99 0.01
+else
+	bad "Figure 4 cut 20 times, its terms in arrays, against zap render --media" "fewer than 3 sections in arrays"
+fi
 # The worst views for POV-Ray's limits: straight up the main channel from
 # ground zero, for Figure 4 and for ten times its segments.
 for spec in scenes/light.zap tests/shade/tenfold.zap; do
