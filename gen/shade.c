@@ -366,9 +366,9 @@ on_turn(double r, int t)
  * start[k] whether link k needs its start sphere. A link that continues
  * the one before (no start sphere, its start that one's end) joins its
  * capsule while the joints stay within SHADE_STRAY of the capsule's
- * radius from its axis, the radius growing by their distance: POV-Ray tests a
- * ray against every piece of a merge and every hit against every other
- * piece, so fewer pieces cost far less. A capsule cut at SHADE_CHAIN
+ * radius from its axis, the radius growing by their distance: POV-Ray
+ * tests a ray against every piece of a merge and every hit against every
+ * other piece, so fewer pieces cost far less. A capsule cut at SHADE_CHAIN
  * links ends inside the next, which starts one link back: two end discs
  * in one plane would be coincident surfaces. The capsule from link i
  * ends at link *j; its radius before the turn's rounding is *r; returns
@@ -402,12 +402,13 @@ typedef struct {
 } Capsule;
 
 /* Capsules c[0..n-1]; more than SHADE_BOUND in at most SHADE_BOUND
- * groups of even size, each the intersection of its box and the merge of
- * its own, bounded by the box. A merge tests a ray against every piece
- * and each hit against every other piece: such a group only where the
- * ray meets its box, and a point outside the box after the box alone.
- * The box is 0.1% of r wider than the capsules, so that no rounding of
- * its printed corners cuts into them. */
+ * groups of ceil(n / groups) (the last the rest), each the intersection
+ * of its box and the merge of its own, bounded by the box. A merge tests
+ * a ray against every piece and each hit against every other piece: a
+ * group costs its pieces only where the ray meets its box, and a point
+ * outside the box the box alone. The box is 0.1% of r, and at least
+ * 2e-9 of its farthest coordinate, wider than the capsules, so that no
+ * rounding of the printed corners and points (10 digits) cuts into them. */
 static void
 write_group(FILE *f, const char *P, const Joint *pt, const int *start, const Capsule *c, int n)
 {
@@ -426,9 +427,12 @@ write_group(FILE *f, const char *P, const Joint *pt, const int *start, const Cap
 		char a[64], b[64];
 		int end = g + per < n ? g + per : n;
 		for (k = g; k < end; k++) {
-			Vec pad = vec(c[k].r * 1.001, c[k].r * 1.001, c[k].r * 1.001);
-			lo = vec_min(lo, vec_sub(vec_min(pt[2 * c[k].i].v, pt[2 * c[k].j + 1].v), pad));
-			hi = vec_max(hi, vec_add(vec_max(pt[2 * c[k].i].v, pt[2 * c[k].j + 1].v), pad));
+			Vec a0 = pt[2 * c[k].i].v, a1 = pt[2 * c[k].j + 1].v;
+			double far = fmax(fmax(fmax(fabs(a0.x), fabs(a0.y)), fmax(fabs(a0.z), fabs(a1.x))),
+			                  fmax(fabs(a1.y), fabs(a1.z)));
+			double r = fmax(c[k].r * 1.001, c[k].r + 2e-9 * far);
+			lo = vec_min(lo, vec_sub(vec_min(a0, a1), vec(r, r, r)));
+			hi = vec_max(hi, vec_add(vec_max(a0, a1), vec(r, r, r)));
 		}
 		fmt_vec(a, lo);
 		fmt_vec(b, hi);

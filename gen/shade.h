@@ -17,7 +17,7 @@
 #define SHADE_SECTIONS 24    /* most sections along the main channel */
 #define SHADE_SLABS 128      /* most slabs of a section's density: a power of 2 */
 #define SHADE_CELL 8         /* most terms of a slab not cut into cells */
-#define SHADE_CELL_WIDE 4    /* a cell's width, in slab widths */
+#define SHADE_CELL_WIDE 4    /* a cell's width, in the width asked of the slabs */
 #define SHADE_PER_MAP 255    /* most entries of an average, besides its padding */
 #define SHADE_STRAY 0.05     /* a container capsule's joints from its axis, of its radius */
 #define SHADE_CHAIN 64       /* most links in one container capsule */
