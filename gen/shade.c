@@ -515,9 +515,9 @@ term_name(char *p, const char *P, const char *what, int k, int arr)
 
 /* Segment a-b's frame as #local P_T_k (term_name): a transform taking
  * the unit of its templates, R, to the world, with y along the segment
- * and stretched along it by st, its origin at the segment's middle, or at its start
- * where that is array element P_Start[start] (start >= 0: POV-Ray
- * parses the element in half the time of the literal point, callgrind).
+ * and stretched along it by st, its origin at the segment's middle, or
+ * at its start where that is array element P_Start[start] (start >= 0:
+ * POV-Ray parses the element in half the time of the literal point).
  * Returns the segment's half length in that unit. The templates it
  * places are round about y, so the frame need not say where x goes:
  * rotating x by ax (about x), then z by az (about z), takes y to
