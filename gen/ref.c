@@ -1,8 +1,10 @@
 /* The paper's algorithm as a renderer; see ref.h. */
 #include <math.h>
+#include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "media.h"
 #include "ref.h"
@@ -296,13 +298,63 @@ trace(const Scene *sc, Vec o, Vec dir, double *px)
 	}
 }
 
+/* The rows, taken one at a time by every core: each pixel is its own
+ * ray, so the image is the same whatever the cores. */
+typedef struct {
+	const Scene *sc;
+	const Camera *cam;
+	Vec dir, right, up;
+	float *img;
+	int next;
+	pthread_mutex_t mu;
+} Rows;
+
+static void *
+rows_work(void *arg)
+{
+	Rows *r = arg;
+	int x, y, c;
+
+	for (;;) {
+		pthread_mutex_lock(&r->mu);
+		y = r->next++;
+		pthread_mutex_unlock(&r->mu);
+		if (y >= r->cam->height)
+			return NULL;
+		for (x = 0; x < r->cam->width; x++) {
+			double px[3] = {0, 0, 0};
+			Vec org, d;
+			pixel_ray(r->cam, r->dir, r->right, r->up, x, y, &org, &d);
+			trace(r->sc, org, d, px);
+			for (c = 0; c < 3; c++)
+				r->img[((size_t)y * r->cam->width + x) * 3 + c] = (float)px[c];
+		}
+	}
+}
+
+static void
+render_rows(const Scene *sc, const Camera *cam, float *img)
+{
+	pthread_t th[16];
+	long cores = sysconf(_SC_NPROCESSORS_ONLN);
+	int n = (int)fmin(fmin(cores > 0 ? cores : 1, 16), cam->height), i, made = 0;
+	Rows r = {sc, cam, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}, img, 0, PTHREAD_MUTEX_INITIALIZER};
+
+	ref_camera_vectors(cam, &r.dir, &r.right, &r.up);
+	for (i = 1; i < n; i++)
+		made += pthread_create(&th[made], NULL, rows_work, &r) == 0;
+	rows_work(&r);
+	for (i = 0; i < made; i++)
+		pthread_join(th[i], NULL);
+	pthread_mutex_destroy(&r.mu);
+}
+
 float *
 ref_render(const Bolt *b, const Spec *s, const Camera *cam, const RefOptions *o)
 {
 	Scene sc;
-	Vec dir, right, up;
 	float *img;
-	int i, x, y, c, fail = 0;
+	int i, c, fail = 0;
 
 	memset(&sc, 0, sizeof sc);
 	sc.b = b, sc.s = s, sc.o = o;
@@ -338,16 +390,7 @@ ref_render(const Bolt *b, const Spec *s, const Camera *cam, const RefOptions *o)
 		sc.mid[i] = vec_scale(vec_add(a, e), 0.5);
 	}
 	build(&sc, 0, b->nseg);
-	ref_camera_vectors(cam, &dir, &right, &up);
-	for (y = 0; y < cam->height; y++)
-		for (x = 0; x < cam->width; x++) {
-			double px[3] = {0, 0, 0};
-			Vec org, d;
-			pixel_ray(cam, dir, right, up, x, y, &org, &d);
-			trace(&sc, org, d, px);
-			for (c = 0; c < 3; c++)
-				img[((size_t)y * cam->width + x) * 3 + c] = (float)px[c];
-		}
+	render_rows(&sc, cam, img);
 done:
 	free(sc.node);
 	free(sc.order);
