@@ -191,6 +191,7 @@ pixel_profile(PixelProfile *pp, double n, int k, double xn)
 		disc += 2 * PI * i * h * v * wt;
 	}
 	pp->cap = disc / line;
+	pp->F1 = pp->G1 = NULL;
 	return 0;
 }
 
@@ -198,5 +199,52 @@ void
 pixel_profile_free(PixelProfile *pp)
 {
 	free(pp->F);
-	pp->F = pp->G = NULL;
+	free(pp->F1);
+	pp->F = pp->G = pp->F1 = pp->G1 = NULL;
+}
+
+/* G1, the second integral of x rho0(|x|), odd; linear between grid
+ * points and beyond the extent as that of a density 0 there */
+static double
+G1_at(const PixelProfile *pp, double x)
+{
+	double a = fabs(x) / pp->h, v;
+	int k = (int)a;
+
+	if (k >= PIXEL_GRID)
+		v = pp->G1[PIXEL_GRID] + pp->F1[PIXEL_GRID] * (fabs(x) - pp->xn);
+	else
+		v = pp->G1[k] + (pp->G1[k + 1] - pp->G1[k]) * (a - k);
+	return x < 0 ? -v : v;
+}
+
+int
+pixel_ball(PixelProfile *pp, double (*rho0)(double x, const void *arg), const void *arg)
+{
+	double fa = 0;
+	int i;
+
+	pp->F1 = malloc(2 * (PIXEL_GRID + 1) * sizeof *pp->F1);
+	if (!pp->F1)
+		return -1;
+	pp->G1 = pp->F1 + PIXEL_GRID + 1;
+	pp->F1[0] = pp->G1[0] = 0;
+	for (i = 1; i <= PIXEL_GRID; i++) {
+		double fb = i * pp->h * rho0(i * pp->h, arg);
+		pp->F1[i] = pp->F1[i - 1] + (fa + fb) / 2 * pp->h;
+		pp->G1[i] = pp->G1[i - 1] + (pp->F1[i - 1] + pp->F1[i]) / 2 * pp->h;
+		fa = fb;
+	}
+	return 0;
+}
+
+double
+pixel_ball_density(double u, const void *arg)
+{
+	const PixelProfile *pp = arg;
+	double a = pp->a, b = pp->b, hu = (a + b) / 2, hv = (a - b) / 2, x = pp->xn + hu, r = fmax(u * x, pp->h);
+
+	if (u * x >= x)
+		return 0;
+	return (G1_at(pp, r + hu) - G1_at(pp, r + hv) - G1_at(pp, r - hv) + G1_at(pp, r - hu)) / (a * b) / r;
 }

@@ -46,6 +46,7 @@ typedef struct {
 	double *F, *G;      /* the integral of exp(-x^n) from 0, and of that */
 	double h;           /* their grid's step */
 	double cap;         /* its half balls' light over its cylinder's per unit length */
+	double *F1, *G1;    /* the integral of x rho0(x) from 0, and of that (pixel_ball) */
 } PixelProfile;
 
 /* Bucket k's profile (k -1: unconvolved); -1 when out of memory. Free
@@ -55,5 +56,18 @@ void pixel_profile_free(PixelProfile *pp);
 /* The density at r = u times the extent, for shade.c's tables (arg a
  * PixelProfile). */
 double pixel_density(double u, const void *arg);
+/* A capsule's half balls, for pp of a footprint (k >= 0), from rho0
+ * (arg), the unconvolved density at x half-widths: a ball whose
+ * integrals over planes are the unconvolved ball's convolved with the
+ * footprint, as the cylinder's line integrals are. So a run of short
+ * segments is a channel prefiltered as a long one is, and a ball keeps
+ * its light. A radial density from its plane integrals R is
+ * -R'(r) / (2 pi r), and R' = -2 pi r rho0(r): the density is
+ * (x rho0(|x|) convolved with the footprint)(r) / r. -1 when out of
+ * memory. */
+int pixel_ball(PixelProfile *pp, double (*rho0)(double x, const void *arg), const void *arg);
+/* The half balls' density at r = u times the extent, as pixel_density
+ * the cylinder's. */
+double pixel_ball_density(double u, const void *arg);
 
 #endif

@@ -155,10 +155,11 @@ chord_fits(Grid *g, int a, int b, double tol)
 
 /* f's map: the grid refined by halving to a quarter of the tolerance,
  * then the fewest of its points (greedily, from u = 0) whose chords stay
- * within the tolerance of all the others. At most SHADE_TABLE entries:
- * failing that, twice the tolerance. Returns the largest value. */
+ * within the tolerance of all the others. At most max entries (up to
+ * SHADE_TABLE): failing that, twice the tolerance. Returns the largest
+ * value. */
 static double
-profile_table(double (*f)(double u, const void *arg), const void *arg, ShadeTable *t)
+profile_table(double (*f)(double u, const void *arg), const void *arg, ShadeTable *t, int max)
 {
 	static _Thread_local Grid g;   /* 37 KB: not on the stack */
 	double tol = SHADE_TOL;
@@ -178,7 +179,7 @@ profile_table(double (*f)(double u, const void *arg), const void *arg, ShadeTabl
 			if (g.have[k])
 				g.top = fmax(g.top, g.val[k]);
 		t->n = 0;
-		for (a = 0; a < SHADE_GRID && t->n < SHADE_TABLE - 1; a = b) {
+		for (a = 0; a < SHADE_GRID && t->n < max - 1; a = b) {
 			t->u[t->n] = (double)a / SHADE_GRID;
 			t->v[t->n++] = g.val[a] / g.top;
 			for (b = a + 1; !g.have[b]; b++)
@@ -225,7 +226,7 @@ shade_abel_table(double n, ShadeTable *t, double *extent, double *peak)
 	a.x = *extent = shade_extent(n);
 	a.r0 = n < 2 ? a.x / (4 * 255) : 0;
 	a.m = abel_intervals(&a);
-	*peak = profile_table(abel_at, &a, t);
+	*peak = profile_table(abel_at, &a, t, SHADE_TABLE);
 }
 
 static double
@@ -298,15 +299,36 @@ shade_sections(const Bolt *b, double min_len, int *section, double *seclen)
 }
 
 /* The entries of a density map of a profile, its last at the clamp,
- * 0.99999, where POV-Ray finds it without a search. */
+ * 0.99999, where POV-Ray finds it without a search. ball not NULL: t on
+ * [0, 0.5) and ball times scale on [0.5, 1), a capsule's cylinder and
+ * its half balls (class_templates). */
 static void
-table(FILE *f, const ShadeTable *t)
+table(FILE *f, const ShadeTable *t, const ShadeTable *ball, double scale)
 {
+	int h, k, halves = ball ? 2 : 1;
+
+	for (h = 0; h < halves; h++) {
+		const ShadeTable *p = h ? ball : t;
+		for (k = 0; k < p->n; k++)
+			zprintf(f, "[" NUM " rgb " NUM "]%s", (h + (k < p->n - 1 ? p->u[k] : 0.99999)) / halves,
+			        p->v[k] * (h ? scale : 1), k % 4 == 3 ? "\n" : "");
+	}
+	zprintf(f, "}\n");
+}
+
+/* The integral of u^m t(u) over [0, 1], t linear between its entries
+ * (Simpson's rule, exact for m up to 2). */
+static double
+table_moment(const ShadeTable *t, int m)
+{
+	double sum = 0;
 	int k;
 
-	for (k = 0; k < t->n; k++)
-		zprintf(f, "[" NUM " rgb " NUM "]%s", k < t->n - 1 ? t->u[k] : 0.99999, t->v[k], k % 4 == 3 ? "\n" : "");
-	zprintf(f, "}\n");
+	for (k = 0; k + 1 < t->n; k++) {
+		double a = t->u[k], b = t->u[k + 1], c = (a + b) / 2, vc = (t->v[k] + t->v[k + 1]) / 2;
+		sum += (b - a) / 6 * (pow(a, m) * t->v[k] + 4 * pow(c, m) * vc + pow(b, m) * t->v[k + 1]);
+	}
+	return sum;
 }
 
 /* A point of a container: v, which is segment k's start where ref is
@@ -919,26 +941,32 @@ classes(const Bolt *b, const Spec *s, double *h, long *key, int *nkey, int *cls)
  * segment's start) as that map's function, 1 beyond the reach. A copy
  * with a new pattern keeps the map; the template's transform and the
  * frame's compose into one, so the shift costs the trace nothing. Only
- * the classes used[] marks (NULL: all). */
+ * the classes used[] marks (NULL: all). ball not NULL: the half balls'
+ * own profile, times scale, on the map's second half. */
 static void
 class_templates(FILE *f, const char *P, const char *t, const ShadeTable *tab, double a, const long *key, int nkey,
-                const char *used)
+                const char *used, const ShadeTable *ball, double scale)
 {
+	const char *half = ball ? "*0.5" : "";
 	int j;
 
 	zprintf(f, "#declare %s_Prof%s = density{function{0}density_map{\n", P, t);
-	table(f, tab);
+	table(f, tab, ball, scale);
 	zprintf(f, "}\n");
 	for (j = 0; j < nkey; j++) {
 		double h = class_half(key[j]) / a;
 		if (used && !used[j])
 			continue;
-		if (h > 0)
+		if (h > 0 && ball)
+			zprintf(f, "#declare %s_C%s_%d = density{%s_Prof%s function{min(sqrt(x*x+z*z+pow(max(abs(y)-" NUM
+			           ",0),2)),0.99999)*0.5+(abs(y)>" NUM ")*0.5}translate<0," NUM ",0>scale " NUM "}\n",
+			        P, t, j, P, t, h, h, h, a);
+		else if (h > 0)
 			zprintf(f, "#declare %s_C%s_%d = density{%s_Prof%s function{min(sqrt(x*x+z*z+pow(max(abs(y)-" NUM
 			           ",0),2)),0.99999)}translate<0," NUM ",0>scale " NUM "}\n", P, t, j, P, t, h, h, a);
 		else
-			zprintf(f, "#declare %s_C%s_%d = density{%s_Prof%s function{min(sqrt(x*x+y*y+z*z),0.99999)}scale " NUM
-			           "}\n", P, t, j, P, t, a);
+			zprintf(f, "#declare %s_C%s_%d = density{%s_Prof%s function{min(sqrt(x*x+y*y+z*z),0.99999)%s%s}scale " NUM
+			           "}\n", P, t, j, P, t, half, ball ? "+0.5" : "", a);
 	}
 }
 
@@ -949,11 +977,10 @@ seglen(const Bolt *b, int i)
 }
 
 /* The prefilter's footprints (pixel.h): bk[3 i + g] segment i's bucket
- * in group g (-1: none), and per group and bucket the table's peak and
- * the half balls' light over the cylinder's (cap0: unconvolved). */
+ * in group g (-1: none), and per group and bucket the table's peak. */
 typedef struct {
 	short *bk;
-	double peak[3][PIXEL_BUCKETS], cap[3][PIXEL_BUCKETS], cap0[3];
+	double peak[3][PIXEL_BUCKETS];
 } Footprints;
 
 /* How far segment i's footprint in group g reaches, in half-widths: 0
@@ -974,9 +1001,8 @@ reach_of(const Footprints *tn, int i, int g)
  * The container is the merge of the segments' capsules, just wide enough
  * for group g's profile: POV-Ray samples each interval between container
  * walls evenly, and a profile that fills its interval is sampled finely
- * enough. A segment prefiltered (tn) takes its bucket's templates, and
- * its weight keeps its light: the footprint leaves the cylinder's as it
- * was, and its half balls' grow from cap0 to cap. */
+ * enough. A segment prefiltered (tn) takes its bucket's templates, their
+ * light the same as the unconvolved (class_templates' ball). */
 static int
 write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, const int *cls, int g,
               const int group[3], double extent, double peak, const Footprints *tn, int turn, Entry *e, int *in,
@@ -1000,9 +1026,8 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 		if (k < 0)
 			zprintf(f, "#local %s = density{%s_C_%d_%d transform %s}\n", te, P, g, cls[idx[i]], tt);
 		else {
-			double len = seglen(b, idx[i]), hw = sc * wc;
 			zprintf(f, "#local %s = density{%s_C_%db%d_%d transform %s}\n", te, P, g, k, cls[idx[i]], tt);
-			e[i].w *= tn->peak[g][k] / peak * (len + hw * tn->cap0[g]) / (len + hw * tn->cap[g][k]);
+			e[i].w *= tn->peak[g][k] / peak;
 		}
 		e[i].lo = vec_sub(vec_min(sg->a, sg->b), vec(r, r, r));
 		e[i].hi = vec_add(vec_max(sg->a, sg->b), vec(r, r, r));
@@ -1365,7 +1390,7 @@ static void
 templates(FILE *f, const char *P, const char *t, const ShadeTable *tab, double a)
 {
 	zprintf(f, "#declare %s_Prof%s = density{function{0}density_map{\n", P, t);
-	table(f, tab);
+	table(f, tab, NULL, 1);
 	zprintf(f, "}\n");
 	zprintf(f, "#declare %s_Body%s = density{%s_Prof%s function{min(max(select(abs(y)-1,sqrt(x*x+z*z),1),0),0.99999)}"
 	           "scale<" NUM ",1," NUM ">}\n", P, t, P, t, a, a);
@@ -1425,18 +1450,38 @@ channel_reach(const Spec *s)
 }
 
 /* A channel group's prefiltered tables, one per bucket in use, the
- * inverse Abel transform of each footprint's convolved cross-section:
- * nearly all of zap bolt's time with a camera, so they are worked out on
- * every core, each whole on one, and come out the same whatever the
- * cores. */
+ * inverse Abel transform of each footprint's convolved cross-section,
+ * and of its half balls' (pixel_ball), those scaled (ball_scale) to the
+ * unconvolved ball's light over the cylinder's, cap0: nearly all of zap
+ * bolt's time with a camera, so they are worked out on every core, each
+ * whole on one, and come out the same whatever the cores. */
 typedef struct {
-	double n, xn;
+	double n, xn, cap0;
+	const ShadeTable *rho0;   /* the unconvolved density over u = x / xn */
 	const int *k;
 	int nk, next, fail;
-	ShadeTable *tab;
-	double *peak, *cap;
+	ShadeTable *tab, *ball;
+	double *peak, *ball_scale;
 	pthread_mutex_t mu;
 } Tables;
+
+/* t's value at u = x / xn, for pixel_ball */
+static double
+rho0_at(double x, const void *arg)
+{
+	const Tables *t = arg;
+	const ShadeTable *r = t->rho0;
+	double u = x / t->xn;
+	int lo = 0, hi = r->n - 1;
+
+	if (u >= r->u[hi])
+		return r->v[hi];
+	while (hi - lo > 1) {
+		int m = (lo + hi) / 2;
+		*(r->u[m] <= u ? &lo : &hi) = m;
+	}
+	return r->v[lo] + (r->v[hi] - r->v[lo]) * (u - r->u[lo]) / (r->u[hi] - r->u[lo]);
+}
 
 static void *
 tables_work(void *arg)
@@ -1452,14 +1497,21 @@ tables_work(void *arg)
 		if (i >= t->nk)
 			return NULL;
 		bad = pixel_profile(&pp, t->n, t->k[i], t->xn) < 0;
+		if (!bad && pixel_ball(&pp, rho0_at, t) < 0)
+			bad = 1, pixel_profile_free(&pp);
 		if (bad) {
 			pthread_mutex_lock(&t->mu);
 			t->fail = 1;
 			pthread_mutex_unlock(&t->mu);
 			continue;
 		}
-		t->peak[i] = profile_table(pixel_density, &pp, &t->tab[i]);
-		t->cap[i] = pp.cap;
+		/* half the entries each: one map holds both (class_templates).
+		 * The ball's light over the cylinder's per unit length in
+		 * half-widths, r = u x: 2 x int u^2 ball / int u cylinder. */
+		t->peak[i] = profile_table(pixel_density, &pp, &t->tab[i], SHADE_TABLE / 2);
+		profile_table(pixel_ball_density, &pp, &t->ball[i], SHADE_TABLE / 2);
+		t->ball_scale[i] = t->cap0 * table_moment(&t->tab[i], 1) /
+		                   (2 * (t->xn + pixel_reach(t->k[i])) * table_moment(&t->ball[i], 2));
 		pixel_profile_free(&pp);
 	}
 }
@@ -1497,11 +1549,12 @@ channel_templates(FILE *f, const Bolt *b, const Spec *s, const char *P, const in
 	PixelProfile pp;
 	char name[32], in_use[PIXEL_BUCKETS], *used = calloc((size_t)nkey + 1, 1);
 	int c, g, i, j, k, own, ks[PIXEL_BUCKETS];
-	double peaks[PIXEL_BUCKETS], caps[PIXEL_BUCKETS];
+	double peaks[PIXEL_BUCKETS], scales[PIXEL_BUCKETS];
 	Tables tb = {0};
 
-	tb.k = ks, tb.peak = peaks, tb.cap = caps;
-	tb.tab = px->on ? malloc(PIXEL_BUCKETS * sizeof *tb.tab) : NULL;   /* 1 MB */
+	tb.k = ks, tb.peak = peaks, tb.ball_scale = scales;
+	tb.tab = px->on ? malloc(2 * PIXEL_BUCKETS * sizeof *tb.tab) : NULL;   /* 2 MB */
+	tb.ball = tb.tab + PIXEL_BUCKETS;
 	if (!used || (px->on && !tb.tab)) {
 		free(used), free(tb.tab);
 		return -1;
@@ -1522,20 +1575,20 @@ channel_templates(FILE *f, const Bolt *b, const Spec *s, const char *P, const in
 		if (own) {
 			zprintf(f, "// inverse Abel transform of exp(-x^" NUM "), x from 0 to " NUM "\n", n, extent[g]);
 			snprintf(name, sizeof name, "_%d", g);
-			class_templates(f, P, name, &tab, w * extent[g], key, nkey, tn ? used : NULL);
+			class_templates(f, P, name, &tab, w * extent[g], key, nkey, tn ? used : NULL, NULL, 1);
 		}
 		if (!tn)
 			continue;
 		if (pixel_profile(&pp, n, -1, extent[g]) < 0)
 			break;
-		tn->cap0[g] = pp.cap;
+		tb.cap0 = pp.cap;
 		pixel_profile_free(&pp);
 		/* the buckets in use, so that only those scan the segments */
 		memset(in_use, 0, sizeof in_use);
 		for (i = 0; i < b->nseg; i++)
 			if (tn->bk[3 * i + g] >= 0)
 				in_use[tn->bk[3 * i + g]] = 1;
-		tb.n = n, tb.xn = extent[g], tb.nk = 0;
+		tb.n = n, tb.xn = extent[g], tb.rho0 = &tab, tb.nk = 0;
 		for (k = 0; k < PIXEL_BUCKETS; k++)
 			if (in_use[k])
 				ks[tb.nk++] = k;
@@ -1549,12 +1602,12 @@ channel_templates(FILE *f, const Bolt *b, const Spec *s, const char *P, const in
 				if (tn->bk[3 * i + g] == k)
 					used[cls[i]] = 1;
 			tn->peak[g][k] = tb.peak[j];
-			tn->cap[g][k] = tb.cap[j];
 			pixel_footprint(k, &a, &wb);
-			zprintf(f, "// the same convolved with boxes " NUM " and " NUM " wide, x from 0 to " NUM "\n", a, wb,
-			        extent[g] + pixel_reach(k));
+			zprintf(f, "// the same convolved with boxes " NUM " and " NUM " wide, x from 0 to " NUM
+			           ", on the map's first half; its half balls' on the second\n", a, wb, extent[g] + pixel_reach(k));
 			snprintf(name, sizeof name, "_%db%d", g, k);
-			class_templates(f, P, name, &tb.tab[j], w * (extent[g] + pixel_reach(k)), key, nkey, used);
+			class_templates(f, P, name, &tb.tab[j], w * (extent[g] + pixel_reach(k)), key, nkey, used,
+			                &tb.ball[j], tb.ball_scale[j]);
 		}
 		memset(used, 0, (size_t)nkey + 1);
 	}
@@ -1634,7 +1687,7 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P, const Pixel *p
 	}
 	zprintf(f, "// the glow's Gaussian exp(-(r/W)^2), r from 0 to " NUM "\n", sqrt(log(1 / SHADE_EPS)));
 	reach = sqrt(log(1 / SHADE_EPS));
-	profile_table(gauss_at, &reach, &tab);
+	profile_table(gauss_at, &reach, &tab, SHADE_TABLE);
 	templates(f, P, "_Glow", &tab, 1);
 	/* the ball's spherical pattern is 1 - r, 0 beyond r = 1 */
 	zprintf(f, "#declare %s_Glow_Point = density{spherical density_map{\n", P);

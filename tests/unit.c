@@ -1053,17 +1053,95 @@ boxed(double n, double a, double b, double d)
 	return s / m / m;
 }
 
+/* The unconvolved density for pixel_ball: the include's map
+ * (shade_abel_table), linear between its entries. */
+typedef struct {
+	double xn, peak;
+	ShadeTable t;
+} Rho0;
+
+static double
+rho0_at(double x, const void *arg)
+{
+	const Rho0 *r = arg;
+	double u = x / r->xn;
+	int k;
+
+	for (k = 0; k + 1 < r->t.n && r->t.u[k + 1] <= u; k++)
+		;
+	if (k + 1 >= r->t.n)
+		return 0;
+	return r->peak * (r->t.v[k] + (r->t.v[k + 1] - r->t.v[k]) * (u - r->t.u[k]) / (r->t.u[k + 1] - r->t.u[k]));
+}
+
+/* The unconvolved ball's integral over the plane at distance d from its
+ * middle: the line integral of its image exp(-r^n), by a midpoint sum. */
+static double
+plane0(double n, double xn, double d)
+{
+	double s = 0;
+	int k, m = 200;
+
+	for (k = 0; k < m; k++) {
+		double y = (k + 0.5) * xn / m, r = sqrt(d * d + y * y);
+		s += r < xn ? 2 * exp(-pow(r, n)) * xn / m : 0;
+	}
+	return s;
+}
+
+/* The half balls' plane integrals (pixel_ball) against the unconvolved
+ * ball's convolved with the footprint's boxes by a midpoint sum, and
+ * their light against the unconvolved ball's (within 0.5%: the map of
+ * n = 1.5, clamped on its axis, holds 0.3% more light, which shade.c's
+ * ball_scale takes back). */
+static void
+test_prefilter_ball(double n, PixelProfile *pp, const Rho0 *r0)
+{
+	double x = pp->xn + (pp->a + pp->b) / 2, err = 0, light = 0, light0 = 0, top = plane0(n, pp->xn, 0);
+	char name[96];
+	int t, i, j, k, m = 30, steps = 4000;
+
+	if (pixel_ball(pp, rho0_at, r0) < 0) {
+		check(0, "prefilter ball", "out of memory");
+		return;
+	}
+	for (t = 0; t <= 10; t++) {
+		double d = t * x / 10, want = 0, got = 0;
+		for (i = 0; i < m; i++)
+			for (j = 0; j < m; j++)
+				want += plane0(n, pp->xn, fabs(d + pp->a * ((i + 0.5) / m - 0.5) + pp->b * ((j + 0.5) / m - 0.5)));
+		want /= m * m;
+		for (k = 0; k < steps; k++) {
+			double r = d + (k + 0.5) * (x - d) / steps;
+			got += 2 * 3.14159265358979323846 * r * pixel_ball_density(r / x, pp) * (x - d) / steps;
+		}
+		err = fmax(err, fabs(got - want));
+	}
+	for (k = 0; k < steps; k++) {
+		double r = (k + 0.5) * x / steps;
+		light += 4 * 3.14159265358979323846 * r * r * pixel_ball_density(r / x, pp) * x / steps;
+		light0 += r < pp->xn ? 2 * 3.14159265358979323846 * r * exp(-pow(r, n)) * x / steps : 0;
+	}
+	snprintf(name, sizeof name, "prefilter n = %g, boxes %.3g and %.3g: the half balls' planes and light", n, pp->a,
+	         pp->b);
+	check(err < 2e-3 * top && fabs(light / light0 - 1) < 5e-3, name, "planes off by %g of %g, light %g of the unconvolved",
+	      err, top, light / light0);
+}
+
 static void
 test_prefilter(void)
 {
 	double ns[3] = {10, 4, 1.5};
 	int ks[3] = {0, 100, 200}, i, j, t;
+	static Rho0 r0;
 
 	for (i = 0; i < 3; i++)
 		for (j = 0; j < 3; j++) {
 			PixelProfile pp;
 			double xn = shade_extent(ns[i]), x, err = 0, line = 0, disc = 0, h;
 			char name[96];
+			if (j == 0)
+				shade_abel_table(ns[i], &r0.t, &r0.xn, &r0.peak);
 			if (pixel_profile(&pp, ns[i], ks[j], xn) < 0) {
 				check(0, "prefilter profile", "out of memory");
 				return;
@@ -1088,6 +1166,7 @@ test_prefilter(void)
 			         pp.b);
 			check(err < 1e-3 && fabs(pp.cap - disc / line) < 1e-3 * pp.cap, name, "projection off by %g, cap %g against %g",
 			      err, pp.cap, disc / line);
+			test_prefilter_ball(ns[i], &pp, &r0);
 			pixel_profile_free(&pp);
 		}
 	{
