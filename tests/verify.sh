@@ -9,8 +9,9 @@
 # 1% of its peak); an image passes with 99% of its pixels and its summed
 # light within 1%. The coarse and distant cameras see the bolt prefiltered
 # to their pixels (zap bolt with their options), without anti-aliasing,
-# against zap render --media averaged over 16 x 16 rays a pixel (4 x 4
-# missed 3% of a sharp channel's light: case 10048 coarse). Prints
+# against zap render --media averaged over 16 x 16 rays a pixel for the
+# channel (4 x 4 missed 3% of a sharp channel's light: case 10048
+# coarse) and 4 x 4 for the glow, smooth on a pixel's scale. Prints
 # "ok - ..." or "FAIL - ..." per image, the worst image's spec and camera
 # (build/verify/worst.*), then "N passed, N failed". A failure listed in
 # tests/verify/known (case, camera, why) is printed "known - ..." and not
@@ -64,9 +65,11 @@ while [ "$k" -lt $((first + count)) ]; do
 			rm -f "$V/ref.exr" "$V/pov.exr" "$V/cmp.out" "$V/pov.log" "$V/px/bolt.inc"
 			# shellcheck disable=SC2086
 			$ZAP bolt "$V/case.zap" -o "$V/px/bolt.inc" --width 64 --height 64 $args &&
-				$ZAP render "$V/case.zap" -o "$V/fine.pfm" --width 1024 --height 1024 $args --media \
+				$ZAP render "$V/case.zap" -o "$V/fine.pfm" --width 1024 --height 1024 $args --media --no-glow \
 					--pov-camera "$V/px/camera.inc" &&
-				oiiotool "$V/fine.pfm" --resize:filter=box 64x64 -o "$V/ref.exr" &&
+				$ZAP render "$V/case.zap" -o "$V/glow.pfm" --width 256 --height 256 $args --media --no-channel &&
+				oiiotool "$V/fine.pfm" --resize:filter=box 64x64 "$V/glow.pfm" --resize:filter=box 64x64 --add \
+					-o "$V/ref.exr" &&
 				$POVRAY +I"$V/px/media.pov" +O"$V/pov.exr" +FE +W64 +H64 +Q9 -A -J -D +WT2 +L"$V/px" \
 					+Ltemplates >"$V/pov.log" 2>&1
 			compare $k $kind "media, prefiltered"
