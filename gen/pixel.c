@@ -160,6 +160,35 @@ pixel_density(double u, const void *arg)
 	return -sum * h / 3 / PI;
 }
 
+/* f's integral from 0 over the grid of step h (the trapezoid rule), and
+ * that one's, in one block: F, then G at F + PIXEL_GRID + 1. NULL when
+ * out of memory. */
+static double *
+integrals(double h, double (*f)(double x, const void *arg), const void *arg)
+{
+	double *F = malloc(2 * (PIXEL_GRID + 1) * sizeof *F), *G, fa = f(0, arg);
+	int i;
+
+	if (!F)
+		return NULL;
+	G = F + PIXEL_GRID + 1;
+	F[0] = G[0] = 0;
+	for (i = 1; i <= PIXEL_GRID; i++) {
+		double fb = f(i * h, arg);
+		F[i] = F[i - 1] + (fa + fb) / 2 * h;
+		G[i] = G[i - 1] + (F[i - 1] + F[i]) / 2 * h;
+		fa = fb;
+	}
+	return F;
+}
+
+/* exp(-x^n), arg n */
+static double
+power_profile(double x, const void *arg)
+{
+	return exp(-pow(x, *(const double *)arg));
+}
+
 int
 pixel_profile(PixelProfile *pp, double n, int k, double xn)
 {
@@ -172,16 +201,10 @@ pixel_profile(PixelProfile *pp, double n, int k, double xn)
 		pixel_footprint(k, &pp->a, &pp->b);
 	x = xn + (pp->a + pp->b) / 2;
 	pp->h = xn / PIXEL_GRID;
-	pp->F = malloc(2 * (PIXEL_GRID + 1) * sizeof *pp->F);
+	pp->F = integrals(pp->h, power_profile, &pp->n);
 	if (!pp->F)
 		return -1;
 	pp->G = pp->F + PIXEL_GRID + 1;
-	pp->F[0] = pp->G[0] = 0;
-	for (i = 1; i <= PIXEL_GRID; i++) {
-		double fa = exp(-pow((i - 1) * pp->h, n)), fb = exp(-pow(i * pp->h, n));
-		pp->F[i] = pp->F[i - 1] + (fa + fb) / 2 * pp->h;
-		pp->G[i] = pp->G[i - 1] + (pp->F[i - 1] + pp->F[i]) / 2 * pp->h;
-	}
 	/* its light: per unit length of cylinder the cross-section's integral,
 	 * in a whole ball (the two half balls) the same over a disc */
 	h = x / PIXEL_GRID;
@@ -218,23 +241,29 @@ G1_at(const PixelProfile *pp, double x)
 	return x < 0 ? -v : v;
 }
 
+/* x rho0(x), for integrals */
+typedef struct {
+	double (*rho0)(double x, const void *arg);
+	const void *arg;
+} Moment;
+
+static double
+moment_at(double x, const void *arg)
+{
+	const Moment *m = arg;
+
+	return x * m->rho0(x, m->arg);
+}
+
 int
 pixel_ball(PixelProfile *pp, double (*rho0)(double x, const void *arg), const void *arg)
 {
-	double fa = 0;
-	int i;
+	Moment m = {rho0, arg};
 
-	pp->F1 = malloc(2 * (PIXEL_GRID + 1) * sizeof *pp->F1);
+	pp->F1 = integrals(pp->h, moment_at, &m);
 	if (!pp->F1)
 		return -1;
 	pp->G1 = pp->F1 + PIXEL_GRID + 1;
-	pp->F1[0] = pp->G1[0] = 0;
-	for (i = 1; i <= PIXEL_GRID; i++) {
-		double fb = i * pp->h * rho0(i * pp->h, arg);
-		pp->F1[i] = pp->F1[i - 1] + (fa + fb) / 2 * pp->h;
-		pp->G1[i] = pp->G1[i - 1] + (pp->F1[i - 1] + pp->F1[i]) / 2 * pp->h;
-		fa = fb;
-	}
 	return 0;
 }
 
