@@ -25,7 +25,8 @@ static const char usage[] =
 	"       zap timeline SPEC [--seed N]\n"
 	"       zap model MODEL.soft [-o FILE.inc] [--prefix NAME] [--bolt NAME]\n"
 	"       zap render SPEC -o FILE.pfm [--seed N] [--split N] [camera options | --frame-view W,H,MARGIN]\n"
-	"                  [--media] [--no-glow] [--no-channel] [--glow-colour R,G,B] [--pov-camera FILE]\n"
+	"                  [--media] [--no-glow] [--no-channel] [--glow-colour R,G,B] [--fog DISTANCE]\n"
+	"                  [--pov-camera FILE]\n"
 	"       zap new NAME [DIR]\n"
 	"       zap --help | --version | --library\n";
 
@@ -53,7 +54,8 @@ help(void)
 	      "          --sky X,Y,Z, --angle DEGREES; --pov-camera FILE writes the same\n"
 	      "          camera for POV-Ray; --frame-view W,H,MARGIN: Zap_Frame_Camera's;\n"
 	      "          --media: instead, the line integrals of the include's media\n"
-	      "          densities (brighter than eq. 1-3 on oblique rays)\n"
+	      "          densities (brighter than eq. 1-3 on oblique rays); --fog DISTANCE:\n"
+	      "          seen through POV-Ray's black fog of that distance\n"
 	      "  new     a folder for a scene of one's own: NAME.zap, NAME.pov, NAME.ini\n"
 	      "          and a Makefile (make, make anim, make golden, make check) in DIR\n"
 	      "          (default .), none if any is there already\n"
@@ -214,7 +216,7 @@ parse_option(Args *a, const char *opt, const char *val)
 	}
 	if (!render && !bolt)
 		return usage_error("unknown option '%s'", opt);
-	if (strcmp(opt, "--pov-camera") && strcmp(opt, "--glow-colour"))
+	if (strcmp(opt, "--pov-camera") && strcmp(opt, "--glow-colour") && strcmp(opt, "--fog"))
 		a->cam_given = 1;
 	if (!strcmp(opt, "--width") || !strcmp(opt, "--height")) {
 		if (parse_size(val, opt[2] == 'w' ? &a->cam.width : &a->cam.height) < 0)
@@ -230,6 +232,13 @@ parse_option(Args *a, const char *opt, const char *val)
 	}
 	if (!strcmp(opt, "--pov-camera") && render) {
 		a->pov_camera = val;
+		return 0;
+	}
+	if (!strcmp(opt, "--fog") && render) {
+		char *end;
+		a->ref.fog = strtod(val, &end);
+		if (*end || end == val || !(a->ref.fog > 0 && a->ref.fog <= LEX_BIG))
+			return usage_error("expected --fog as a distance above 0 and at most 1e9, found '%s'", val);
 		return 0;
 	}
 	if (!strcmp(opt, "--location")) v = &a->cam.location;

@@ -135,25 +135,40 @@ pieces(Vec a, Vec b, double R, Vec o, Vec d, Piece *out)
 	return n;
 }
 
-typedef struct {
+/* A density along one piece of the ray, times the fog's transmittance
+ * exp(-t / fog) to where it is emitted (fog 0: none). */
+typedef struct Integrand {
+	double (*at)(const struct Integrand *, double q);
 	const MediaProfile *p;
 	const Piece *pc;
-	double w;
+	double w, fog;
 } Integrand;
 
 static double
-channel_at(const Integrand *f, double t)
+channel_q(const Integrand *f, double q)
 {
-	double q = f->pc->qa * t * t + f->pc->qb * t + f->pc->qc;
-
 	return profile_at(f->p, sqrt(fmax(q, 0)) / f->w) / f->w;
+}
+
+static double
+gauss_q(const Integrand *f, double q)
+{
+	return exp(-fmax(q, 0) / (f->w * f->w)) / (f->w * sqrt(PI));
+}
+
+static double
+integrand_at(const Integrand *f, double t)
+{
+	double v = f->at(f, f->pc->qa * t * t + f->pc->qb * t + f->pc->qc);
+
+	return f->fog > 0 ? v * exp(-t / f->fog) : v;
 }
 
 static double
 simpson(const Integrand *f, double a, double fa, double m, double fm, double b, double fb, double whole,
         double eps, int depth)
 {
-	double lm = (a + m) / 2, rm = (m + b) / 2, flm = channel_at(f, lm), frm = channel_at(f, rm);
+	double lm = (a + m) / 2, rm = (m + b) / 2, flm = integrand_at(f, lm), frm = integrand_at(f, rm);
 	double left = (m - a) / 6 * (fa + 4 * flm + fm), right = (b - m) / 6 * (fm + 4 * frm + fb);
 
 	if (depth <= 0 || fabs(left + right - whole) <= 15 * eps)
@@ -162,23 +177,32 @@ simpson(const Integrand *f, double a, double fa, double m, double fm, double b, 
 	       simpson(f, m, fm, rm, frm, b, fb, right, eps / 2, depth - 1);
 }
 
+/* The integral of f over the piece by adaptive Simpson. */
+static double
+quadrature(Integrand *f)
+{
+	/* eight panels first, so that no panel straddles the rim unseen */
+	double h = (f->pc->t1 - f->pc->t0) / 8, sum = 0;
+	int k;
+
+	for (k = 0; k < 8; k++) {
+		double a0 = f->pc->t0 + k * h, b0 = a0 + h, m0 = (a0 + b0) / 2;
+		double fa = integrand_at(f, a0), fm = integrand_at(f, m0), fb = integrand_at(f, b0);
+		sum += simpson(f, a0, fa, m0, fm, b0, fb, h / 6 * (fa + 4 * fm + fb), 1e-8, 40);
+	}
+	return sum;
+}
+
 double
-media_channel(const MediaProfile *p, Vec a, Vec b, double w, Vec o, Vec d)
+media_channel(const MediaProfile *p, Vec a, Vec b, double w, double fog, Vec o, Vec d)
 {
 	Piece pc[3];
 	double sum = 0;
-	int i, k, n = pieces(a, b, p->reach * w, o, d, pc);
+	int i, n = pieces(a, b, p->reach * w, o, d, pc);
 
 	for (i = 0; i < n; i++) {
-		Integrand f = {p, &pc[i], w};
-		/* eight panels first, so that no panel straddles the rim
-		 * unseen */
-		double h = (pc[i].t1 - pc[i].t0) / 8;
-		for (k = 0; k < 8; k++) {
-			double a0 = pc[i].t0 + k * h, b0 = a0 + h, m0 = (a0 + b0) / 2;
-			double fa = channel_at(&f, a0), fm = channel_at(&f, m0), fb = channel_at(&f, b0);
-			sum += simpson(&f, a0, fa, m0, fm, b0, fb, h / 6 * (fa + 4 * fm + fb), 1e-8, 40);
-		}
+		Integrand f = {channel_q, p, &pc[i], w, fog};
+		sum += quadrature(&f);
 	}
 	return sum;
 }
@@ -196,23 +220,33 @@ gauss_piece(const Piece *p, double W)
 	return exp(-m / (W * W)) / (2 * sqrt(p->qa)) * (erf(s * (p->t1 - tc)) - erf(s * (p->t0 - tc)));
 }
 
+/* In fog, by quadrature: the closed form's erf differences lose their
+ * digits where the fog's term shifts the Gaussian far off the piece. */
+static double
+glow_piece(Piece *p, double W, double fog)
+{
+	Integrand f = {gauss_q, NULL, p, W, fog};
+
+	return fog > 0 ? quadrature(&f) : gauss_piece(p, W);
+}
+
 double
-media_glow(Vec a, Vec b, double W, double reach, Vec o, Vec d)
+media_glow(Vec a, Vec b, double W, double reach, double fog, Vec o, Vec d)
 {
 	Piece pc[3];
 	double sum = 0;
 	int i, n = pieces(a, b, reach, o, d, pc);
 
 	for (i = 0; i < n; i++)
-		sum += gauss_piece(&pc[i], W);
+		sum += glow_piece(&pc[i], W, fog);
 	return sum;
 }
 
 double
-media_ball(Vec c, double W, double reach, Vec o, Vec d)
+media_ball(Vec c, double W, double reach, double fog, Vec o, Vec d)
 {
 	Vec w = vec_sub(o, c);
 	Piece p = {0, HUGE_VAL, 1, 2 * vec_dot(d, w), vec_dot(w, w)};
 
-	return clip(&p, reach * reach) ? gauss_piece(&p, W) : 0;
+	return clip(&p, reach * reach) ? glow_piece(&p, W, fog) : 0;
 }

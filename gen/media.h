@@ -21,15 +21,16 @@ int media_profile(MediaProfile *p, double n, double reach);
 void media_profile_free(MediaProfile *p);
 
 /* Along the ray o + t d (d a unit vector, t >= 0): the integral of
- * rho(r / w) / w, r the distance to the segment a-b, where r < w reach. */
-double media_channel(const MediaProfile *p, Vec a, Vec b, double w, Vec o, Vec d);
+ * rho(r / w) / w, r the distance to the segment a-b, where r < w reach;
+ * with fog > 0, each point's weighted by the fog's exp(-t / fog). */
+double media_channel(const MediaProfile *p, Vec a, Vec b, double w, double fog, Vec o, Vec d);
 
 /* The same for the glow's exp(-(r/W)^2) / (W sqrt(pi)), cut at r = reach,
- * in closed form. */
-double media_glow(Vec a, Vec b, double W, double reach, Vec o, Vec d);
+ * in closed form without fog. */
+double media_glow(Vec a, Vec b, double W, double reach, double fog, Vec o, Vec d);
 
 /* glow_sum = channel: a ball's exp(-(|p - c|/W)^2) / (W sqrt(pi)), cut
- * at |p - c| = reach, in closed form. */
-double media_ball(Vec c, double W, double reach, Vec o, Vec d);
+ * at |p - c| = reach. */
+double media_ball(Vec c, double W, double reach, double fog, Vec o, Vec d);
 
 #endif

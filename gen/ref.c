@@ -83,6 +83,11 @@ ref_write_pov_camera(FILE *f, const Camera *c)
 	        c->location.x, c->location.y, c->location.z);
 	fprintf(f, "  direction <%.17g, %.17g, %.17g>\n  right <%.17g, %.17g, %.17g>\n  up <%.17g, %.17g, %.17g>\n}\n",
 	        d.x, d.y, d.z, r.x, r.y, r.z, u.x, u.y, u.z);
+	/* what a scene in fog declares for zap.inc (README, "A bolt in fog") */
+	fprintf(f, "#declare Zap_Camera_Location = <%.17g, %.17g, %.17g>;\n", c->location.x, c->location.y,
+	        c->location.z);
+	if (c->orthographic)
+		fprintf(f, "#declare Zap_Camera_Direction = <%.17g, %.17g, %.17g>;\n", d.x, d.y, d.z);
 }
 
 /* Closest distance between segment a-b and the ray o + t d, t in [0, FAR]
@@ -104,7 +109,7 @@ pixel_ray(const Camera *cam, Vec dir, Vec right, Vec up, int x, int y, Vec *org,
 }
 
 static double
-seg_ray_dist(Vec a, Vec b, Vec o, Vec d)
+seg_ray_dist(Vec a, Vec b, Vec o, Vec d, double *at)
 {
 	Vec d1 = vec_sub(b, a), d2 = vec_scale(d, FAR), r = vec_sub(a, o);
 	double A = vec_dot(d1, d1), E = vec_dot(d2, d2), F = vec_dot(d2, r);
@@ -131,7 +136,15 @@ seg_ray_dist(Vec a, Vec b, Vec o, Vec d)
 			s = s < 0 ? 0 : s > 1 ? 1 : s;
 		}
 	}
+	*at = t * FAR;
 	return vec_len(vec_sub(vec_add(a, vec_scale(d1, s)), vec_add(o, vec_scale(d2, t))));
+}
+
+/* The fog's transmittance to distance t along the ray. */
+static double
+fogged(const Scene *sc, double t)
+{
+	return sc->o->fog > 0 ? exp(-t / sc->o->fog) : 1;
 }
 
 static double
@@ -232,41 +245,44 @@ static void
 ball_glow(const Scene *sc, int i, Vec o, Vec dir, double *px)
 {
 	const GlowBalls *gb = &sc->balls;
-	double W = sc->s->glow_width, glow = 0, d, s0 = gb->arc0[i];
+	double W = sc->s->glow_width, glow = 0, d, t, s0 = gb->arc0[i];
 	double s1 = s0 + vec_len(vec_sub(sc->b->seg[i].b, sc->b->seg[i].a));
 	int k, k0, k1, c;
 
 	bolt_balls_in(gb, sc->b->seg[i].channel, s0, s1, &k0, &k1);
 	for (k = k0; k < k1; k++) {
 		if (sc->o->media) {
-			glow += gb->mass[k] / (W * sqrt(PI)) * media_ball(gb->at[k], W, sc->glow_reach, o, dir);
+			glow += gb->mass[k] / (W * sqrt(PI)) * media_ball(gb->at[k], W, sc->glow_reach, sc->o->fog, o, dir);
 			continue;
 		}
-		d = seg_ray_dist(gb->at[k], gb->at[k], o, dir);
-		glow += d < sc->glow_reach ? gb->mass[k] / (W * sqrt(PI)) * exp(-(d / W) * (d / W)) : 0;
+		d = seg_ray_dist(gb->at[k], gb->at[k], o, dir, &t);
+		glow += d < sc->glow_reach ? gb->mass[k] / (W * sqrt(PI)) * exp(-(d / W) * (d / W)) * fogged(sc, t) : 0;
 	}
 	for (c = 0; c < 3; c++)
 		px[c] += comp(sc->o->glow_colour, c) * glow;
 }
 
-/* Eq. (1) + eq. (3) for segment i at distance d from the ray; with
- * --media, the line integrals of the densities that stand for them. */
+/* Eq. (1) + eq. (3) for segment i at distance d from the ray, its
+ * closest point t along it; with --media, the line integrals of the
+ * densities that stand for them. In fog, each is weighted by the
+ * transmittance to where it is emitted. */
 static void
-shade_segment(const Scene *sc, int i, double d, Vec o, Vec dir, double *px)
+shade_segment(const Scene *sc, int i, double d, double t, Vec o, Vec dir, double *px)
 {
 	const Segment *g = &sc->b->seg[i];
-	double W = sc->s->glow_width, glow = -1;
+	double W = sc->s->glow_width, glow = -1, fog = sc->o->fog;
 	int c;
 
 	for (c = 0; c < 3; c++) {
 		double wi = comp(g->w, c);
 		if (sc->o->channel && d < sc->reach[c] * width_scale(sc, i))
 			px[c] += comp(sc->s->m, c) * bolt_gain(g, sc->s) *
-			         (sc->o->media ? media_channel(&sc->prof[c], g->a, g->b, wi, o, dir) : exp(-pow(d / wi, sc->nc[c])));
+			         (sc->o->media ? media_channel(&sc->prof[c], g->a, g->b, wi, fog, o, dir)
+			                       : exp(-pow(d / wi, sc->nc[c])) * fogged(sc, t));
 		if (sc->o->glow && !sc->once && d < sc->glow_reach) {
 			if (glow < 0)
-				glow = sc->o->media ? media_glow(g->a, g->b, W, sc->glow_reach, o, dir)
-				                    : exp(-(d / W) * (d / W));
+				glow = sc->o->media ? media_glow(g->a, g->b, W, sc->glow_reach, fog, o, dir)
+				                    : exp(-(d / W) * (d / W)) * fogged(sc, t);
 			px[c] += comp(sc->o->glow_colour, c) * g->life * glow;
 		}
 	}
@@ -292,8 +308,8 @@ trace(const Scene *sc, Vec o, Vec dir, double *px)
 		}
 		for (k = n->first; k < n->first + n->count; k++) {
 			int i = sc->order[k];
-			double dist = seg_ray_dist(sc->b->seg[i].a, sc->b->seg[i].b, o, dir);
-			shade_segment(sc, i, dist, o, dir, px);
+			double t, dist = seg_ray_dist(sc->b->seg[i].a, sc->b->seg[i].b, o, dir, &t);
+			shade_segment(sc, i, dist, t, o, dir, px);
 		}
 	}
 }

@@ -24,6 +24,7 @@ typedef struct {
 	int channel, glow;       /* which terms to sum */
 	Vec glow_colour;         /* g */
 	int media;               /* the media's line integrals, not eq. (1)-(3) */
+	double fog;              /* black fog's distance (POV-Ray's); 0: none */
 } RefOptions;
 
 void ref_camera_default(Camera *c, int width, int height);

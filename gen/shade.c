@@ -993,6 +993,23 @@ reach_of(const Footprints *tn, int i, int g)
 	return k < 0 ? 0 : pixel_reach(k);
 }
 
+/* The widest channel container's radius, and the half-width w of its
+ * segment: what zap.inc's fog gain takes for the channel. */
+static void
+channel_radius(const Bolt *b, const Spec *s, const int group[3], const Footprints *tn, double *r, double *w)
+{
+	int i, c;
+
+	*r = *w = 0;
+	for (i = 0; i < b->nseg; i++)
+		for (c = 0; c < 3; c++) {
+			double wi = width_scale(&b->seg[i], s) * comp(s->w, c);
+			double ri = wi * (shade_extent(comp(s->n, c)) + reach_of(tn, i, group[c]));
+			if (ri > *r)
+				*r = ri, *w = wi;
+		}
+}
+
 /* Eq. (1) for one section and one channel group g: the density is
  * sum_i (b_i/s_i) rho_g(d_i / (s_i w_g)), b_i the segment's brightness,
  * s_i its width scale, d_i the distance to it, each term a copy of its
@@ -1647,7 +1664,7 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P, const Pixel *p
 	size_t nent = 0;
 	Entry *e;
 	Joint *pt;
-	double seclen, reach;
+	double seclen, reach, rw, ww;
 	char buf[96];
 
 	/* entries: the glow has at most one ball per segment and one per W
@@ -1678,15 +1695,24 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P, const Pixel *p
 	zprintf(f, "#ifndef (%s_Channel_Color) #declare %s_Channel_Color = rgb %s; #end\n", P, P, buf);
 	fmt_vec(buf, s->glow_colour);
 	zprintf(f, "#ifndef (%s_Glow_Color) #declare %s_Glow_Color = rgb %s; #end\n", P, P, buf);
-	/* a path through a placed container is P_Place_Scale times as long */
-	zprintf(f, "#declare %s_Channel_Emission = %s_Channel_Color / %s_Place_Scale;\n"
-	           "#declare %s_Glow_Emission = %s_Glow_Color / %s_Place_Scale;\n", P, P, P, P, P, P);
 	if (channel_templates(f, b, s, P, group, ngroups, key, nkey, cls, extent, peak, px, tn) < 0) {
 		warnf("out of memory writing the shading");
 		rc = -1;
 	}
-	zprintf(f, "// the glow's Gaussian exp(-(r/W)^2), r from 0 to " NUM "\n", sqrt(log(1 / SHADE_EPS)));
+	/* a path through a placed container is P_Place_Scale times as long;
+	 * in fog, zap.inc's gains make up what the stretches lose (after the
+	 * templates: they choose the prefiltered segments' footprints) */
 	reach = sqrt(log(1 / SHADE_EPS));
+	rw = ww = 0;
+	if (rc == 0)
+		channel_radius(b, s, group, tn, &rw, &ww);
+	zprintf(f, "#declare %s_Fog_Pad = %s_Glow_Width * %s_Place_Scale * " NUM ";\n"
+	           "#declare %s_Channel_Emission = %s_Channel_Color / %s_Place_Scale\n"
+	           "  * Zap_Fog_Gain(%s_Min, %s_Max, %s_Fog_Pad, " NUM " * %s_Place_Scale, " NUM " * %s_Place_Scale);\n"
+	           "#declare %s_Glow_Emission = %s_Glow_Color / %s_Place_Scale\n"
+	           "  * Zap_Fog_Gain(%s_Min, %s_Max, %s_Fog_Pad, %s_Glow_Width * %s_Place_Scale, %s_Fog_Pad);\n",
+	        P, P, P, reach, P, P, P, P, P, P, ww, P, rw, P, P, P, P, P, P, P, P, P, P);
+	zprintf(f, "// the glow's Gaussian exp(-(r/W)^2), r from 0 to " NUM "\n", reach);
 	profile_table(gauss_at, &reach, &tab, SHADE_TABLE);
 	templates(f, P, "_Glow", &tab, 1);
 	/* the ball's spherical pattern is 1 - r, 0 beyond r = 1 */
@@ -1723,8 +1749,11 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P, const Pixel *p
 	by_section(section, b->nseg, per, idx, at);
 	for (sec = 0; sec < nglow && rc == 0; sec++)
 		rc = write_glow(f, b, s, P, idx + at[sec], at[sec + 1] - at[sec], sec, e, in, pt, ends, gs);
-	zprintf(f, "transform{%s_Place} Zap_Container()\n}\n#declare %s_Bolt = union{object{%s_Channel} object{%s_Glow}}\n",
-	        P, P, P, P);
+	zprintf(f, "transform{%s_Place} Zap_Container()\n}\n#ifdef (Zap_Fog_Distance)\n"
+	           "#declare %s_Fog_Cuts = Zap_Fog_Shells(%s_Min, %s_Max, %s_Fog_Pad);\n"
+	           "#declare %s_Bolt = union{object{%s_Channel} object{%s_Glow} object{%s_Fog_Cuts}}\n#else\n"
+	           "#declare %s_Bolt = union{object{%s_Channel} object{%s_Glow}}\n#end\n",
+	        P, P, P, P, P, P, P, P, P, P, P, P);
 	free(section);
 	free(idx);
 	if (gs)

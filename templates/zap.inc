@@ -76,6 +76,114 @@
   method 2 intervals 1 samples Zap_Glow_Samples jitter 0 confidence 0.999999999999
 #end
 
+// Fog (README, "A bolt in fog"). POV-Ray dims the stretch of a ray
+// between two surfaces by its fog as if all the stretch's light came from
+// its far end, and a glow container is about six glow widths deep: in fog
+// the glow comes out too dim. Declared before a bolt's include,
+// Zap_Fog_Distance (the fog's distance, or 1 / the extinction of an
+// absorbing atmosphere) and Zap_Fog_Camera (the camera's location) make
+// the include cut every ray across its containers into stretches Step
+// deep, and raise the channel and the glow by what such a stretch still
+// loses on average. The cuts are the include's object Zap_Fog_Cuts, part
+// of its Zap_Bolt (a pass of Zap_Glow or Zap_Channel alone adds it):
+// shells about the camera, or with Zap_Fog_Direction (an orthographic
+// camera's direction) slabs across it. Step is Zap_Fog_Distance /
+// Zap_Fog_Fineness or a glow width (a third of the glow containers'
+// radius), whichever is less. POV-Ray recurses once for every surface a
+// ray crosses, and past about 150 crossed surfaces a ray crashed it: at
+// most Zap_Fog_Most cuts are made, over the depth where the fog lets
+// through more than 2% (4 fog distances).
+#ifndef (Zap_Fog_Fineness) #declare Zap_Fog_Fineness = 40; #end
+#ifndef (Zap_Fog_Most) #declare Zap_Fog_Most = 96; #end
+#ifdef (Zap_Fog_Distance)
+  #if (Zap_Fog_Distance <= 0) #error "zap.inc: Zap_Fog_Distance must be > 0" #end
+  #ifndef (Zap_Fog_Camera) #error "zap.inc: Zap_Fog_Distance needs Zap_Fog_Camera, the camera's location" #end
+#end
+#if (Zap_Fog_Fineness < 1 | Zap_Fog_Most < 1) #error "zap.inc: Zap_Fog_Fineness and Zap_Fog_Most must be >= 1" #end
+
+// <nearest, farthest, step>: the depths the box Lo-Hi spans, and the cuts'
+// spacing there for a glow Pad deep.
+#macro Zap_Fog_Span(Lo, Hi, Pad)
+  #local Zap_N = 1e30; #local Zap_F = -1e30; #local Zap_I = 0; #local Zap_C = Zap_Fog_Camera;
+  #local Zap_O = defined(Zap_Fog_Direction);
+  #if (Zap_O) #local Zap_Dir = vnormalize(Zap_Fog_Direction); #else #local Zap_Dir = y; #end
+  #while (Zap_I < 8)
+    #local Zap_P = <(mod(Zap_I, 2) ? Hi.x : Lo.x), (mod(div(Zap_I, 2), 2) ? Hi.y : Lo.y), (Zap_I >= 4 ? Hi.z : Lo.z)>;
+    // the distance the fog measures: along an orthographic camera's direction
+    #local Zap_D = (Zap_O ? vdot(Zap_P - Zap_C, Zap_Dir) : vlength(Zap_P - Zap_C));
+    #local Zap_N = min(Zap_N, Zap_D); #local Zap_F = max(Zap_F, Zap_D);
+    #local Zap_I = Zap_I + 1;
+  #end
+  #if (!Zap_O)
+    #local Zap_N = vlength(<min(max(Zap_C.x, Lo.x), Hi.x), min(max(Zap_C.y, Lo.y), Hi.y),
+                            min(max(Zap_C.z, Lo.z), Hi.z)> - Zap_C);
+  #end
+  #local Zap_N = max(Zap_N, 0);
+  #local Zap_F = max(min(Zap_F, Zap_N + 4 * Zap_Fog_Distance), Zap_N);
+  <Zap_N, Zap_F, max(min(Zap_Fog_Distance / Zap_Fog_Fineness, Pad / 3), (Zap_F - Zap_N) / Zap_Fog_Most, 1e-3)>
+#end
+
+// The gain for a channel or glow in a bolt's box Lo-Hi whose glow reaches
+// Pad from the channel (placed): containers of radius R about light that
+// falls off as exp(-(r/W)^2). It is 1 / the mean transmittance from where
+// the light is emitted to where its stretch ends: across a container, at
+// the next cut or the container's far side, whichever comes first, for
+// every distance from the axis and every place of the cuts; along one, at
+// the next cut (Step / 2 on average). It takes the geometric mean of the
+// two, so that at any angle between the light is off by at most half
+// their difference: nothing once Step is below R. 1 without fog.
+#macro Zap_Fog_Gain(Lo, Hi, Pad, W, R)
+  #local Zap_G = 1;
+  #ifdef (Zap_Fog_Distance)
+    #local Zap_S = Zap_Fog_Span(Lo - Pad, Hi + Pad, Pad);
+    #local Zap_S = Zap_S.z; #local Zap_D = Zap_Fog_Distance; #local Zap_K = R / W;
+    #local Zap_Sum = 0; #local Zap_Kept = 0; #local Zap_I = 0;
+    #while (Zap_I < 32)
+      #local Zap_P = (Zap_I + 0.5) / 32 * Zap_K;
+      #local Zap_H = sqrt(Zap_K * Zap_K - Zap_P * Zap_P);
+      #local Zap_J = 0;
+      #while (Zap_J < 64)
+        // light T widths from the far side, cut Step apart anywhere
+        #local Zap_T = (Zap_J + 0.5) / 64 * 2 * Zap_H;
+        #local Zap_E = Zap_T * W;
+        #local Zap_M = min(Zap_E, Zap_S);
+        #local Zap_A = Zap_D / Zap_S * (1 - exp(-Zap_M / Zap_D)) + (1 - Zap_M / Zap_S) * exp(-Zap_E / Zap_D);
+        #local Zap_Wt = exp(-Zap_P * Zap_P - (Zap_H - Zap_T) * (Zap_H - Zap_T)) * Zap_H;
+        #local Zap_Sum = Zap_Sum + Zap_Wt; #local Zap_Kept = Zap_Kept + Zap_Wt * Zap_A;
+        #local Zap_J = Zap_J + 1;
+      #end
+      #local Zap_I = Zap_I + 1;
+    #end
+    #local Zap_G = 1 / sqrt(Zap_Kept / Zap_Sum * Zap_D / Zap_S * (1 - exp(-Zap_S / Zap_D)));
+  #end
+  Zap_G
+#end
+
+// The cuts for a bolt in the box Lo-Hi (Pad as Zap_Fog_Gain's).
+#macro Zap_Fog_Shells(Lo, Hi, Pad)
+  #local Zap_L = Lo - Pad; #local Zap_U = Hi + Pad;
+  #local Zap_V = Zap_Fog_Span(Zap_L, Zap_U, Pad);
+  #local Zap_R = Zap_V.x;
+  #ifdef (Zap_Fog_Direction)
+    #local Zap_Dir = vnormalize(Zap_Fog_Direction);
+    #local Zap_O = vdot(Zap_Fog_Camera, Zap_Dir);
+  #end
+  intersection {
+    box { Zap_L, Zap_U }
+    union {
+      #while (Zap_R < Zap_V.y)
+        #ifdef (Zap_Fog_Direction)
+          intersection { plane { Zap_Dir, Zap_O + Zap_R + Zap_V.z } plane { -Zap_Dir, -(Zap_O + Zap_R) } }
+        #else
+          difference { sphere { Zap_Fog_Camera, Zap_R + Zap_V.z } sphere { Zap_Fog_Camera, max(Zap_R, 1e-3) } }
+        #end
+        #local Zap_R = Zap_R + 2 * Zap_V.z;
+      #end
+    }
+    Zap_Container()
+  }
+#end
+
 // Lights (README, "Lights"). A bolt include's P_Lights() calls this once per
 // line light. POV-Ray puts an area light's N samples on its axis from end to
 // end, each with 1/N of the light; the axis here is (N-1)/N of the segment,

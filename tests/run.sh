@@ -146,6 +146,9 @@ expect "a bad --prefix is a usage error" 2 $ZAP bolt scenes/light.zap --prefix l
 expect "--frame-view with camera options is a usage error" 2 $ZAP bolt scenes/light.zap --frame-view 64,48,0.06 --width 64
 expect "a --frame-view of no width is a usage error" 2 $ZAP bolt scenes/light.zap --frame-view 0,48,0.06
 expect "--pov-camera is render's, not bolt's" 2 $ZAP bolt scenes/light.zap --pov-camera "$T/c.inc"
+expect "a --fog of 0 is a usage error" 2 $ZAP render scenes/light.zap -o "$T/fog0.pfm" --fog 0
+[ ! -e "$T/fog0.pfm" ] && ok "a bad --fog writes no image" || bad "a bad --fog writes no image"
+expect "--fog is render's, not bolt's" 2 $ZAP bolt scenes/light.zap --fog 100
 expect "a missing spec is an I/O error" 3 $ZAP bolt tests/no-such.zap
 grep -q "^zap: cannot open tests/no-such.zap: No such file or directory$" "$T/err" &&
 	ok "a missing spec says why" || bad "a missing spec says why" "$(cat "$T/err")"
@@ -807,6 +810,7 @@ mkdir -p "$S"
 # against SPEC W H CAMERA...: the bolt rendered both ways at W x H, linear
 # and unclamped, without anti-aliasing (zap render samples pixel centres);
 # leaves $S/ref.txt and $S/pov.txt for build/imgcmp.
+# (POVX: more of POV-Ray's options)
 against() {
 	spec=$1 w=$2 h=$3
 	shift 3
@@ -814,7 +818,7 @@ against() {
 	$ZAP bolt "$spec" -o "$S/bolt.inc" &&
 		$ZAP render "$spec" -o "$S/ref.pfm" --width "$w" --height "$h" "$@" --pov-camera "$S/camera.inc" &&
 		$POVRAY +Itests/media.pov +O"$S/pov.exr" +FE +W"$w" +H"$h" +Q9 -A -J -D +WT2 \
-			+L"$S" +Ltemplates +Ltests >"$S/pov.log" 2>&1 &&
+			+L"$S" +Ltemplates +Ltests ${POVX:-} >"$S/pov.log" 2>&1 &&
 		oiiotool --dumpdata "$S/ref.pfm" >"$S/ref.txt" && oiiotool --dumpdata "$S/pov.exr" >"$S/pov.txt"
 }
 # compare NAME MODE LIMITS...: build/imgcmp on the last pair
@@ -895,13 +899,33 @@ ratio=$(paste "$S/ref.txt" "$S/pov45.txt" | awk '/Pixel \([0-9]*, 40\)/ { r += $
 awk -v r="$ratio" 'BEGIN { exit !(r > 1.40 && r < 1.43) }' &&
 	ok "one segment at 45 degrees: its middle row is $ratio times the paper's formula (1/sin 45 = 1.414)" ||
 	bad "one segment at 45 degrees: its middle row is 1/sin 45 times the paper's formula" "ratio $ratio"
+# In fog (the issue's measured case): the fog example's bolt through
+# fog_std.pov's camera, 165 units off, in black fog of distance 150 and in
+# an absorbing atmosphere as dense. POV-Ray dims a stretch's light as if
+# it all came from the stretch's far end; without the include's cuts the
+# glow was 14% too dim.
+for absorb in "" Declare=Absorb=1; do
+	POVX="Declare=Fog=150 $absorb" against tests/examples/fog.zap 160 120 --location 0,20,-100 --look-at 0,20,0 \
+		--angle 67.38 --media --fog 150
+	compare "the fog example's bolt in $([ -n "$absorb" ] && echo "an absorbing atmosphere" || echo "black fog") of distance 150 against zap render --media --fog 150" \
+		verify 0.03 0.01 0.99 0.01
+done
+# a fog distance without the camera stops the parse, saying what is missing
+POVX="Declare=Zap_Fog_Distance=50" against tests/examples/fog.zap 16 12 --location 0,20,-100 --look-at 0,20,0
+grep -q 'Zap_Fog_Distance needs Zap_Fog_Camera' "$S/pov.log" && [ ! -s "$S/pov.txt" ] &&
+	ok "Zap_Fog_Distance without Zap_Fog_Camera stops the parse with an #error that says so" ||
+	bad "Zap_Fog_Distance without Zap_Fog_Camera stops the parse with an #error that says so" "$(tail -3 "$S/pov.log")"
 # The randomized comparison (tests/verify.sh): cases 1-20 and every case
 # that make verify once found failing, each seen side on, oblique
-# (orthographic and perspective), up the channel and from inside the glow.
+# (orthographic and perspective), up the channel, from inside the glow,
+# prefiltered for coarse and distant cameras, and (cases 1-20) in fog.
 # A regression's line is its case and, if only some, its cameras.
 for range in 1:20: $(grep -v '^#' tests/verify/regressions | awk '{ k = $1; $1 = ""; sub(/^ /, ""); gsub(/ /, ","); print k ":1:" $0 }'); do
 	first=${range%%:*} rest=${range#*:}
-	KINDS=$(echo "${rest#*:}" | tr ',' ' ') ZAP=$ZAP POVRAY=$POVRAY sh tests/verify.sh "$first" "${rest%%:*}" >"$S/verify.out" 2>&1
+	kinds=$(echo "${rest#*:}" | tr ',' ' ')
+	# a regression, kept for a view without fog, is seen without it
+	[ "$range" != 1:20: ] && [ -z "$kinds" ] && kinds="side oblique perspective up inside coarse distant"
+	KINDS=$kinds ZAP=$ZAP POVRAY=$POVRAY sh tests/verify.sh "$first" "${rest%%:*}" >"$S/verify.out" 2>&1
 	grep -q '^[0-9]* passed, [0-9]* failed$' "$S/verify.out" || bad "tests/verify.sh $range runs to its end" "$(tail -5 "$S/verify.out")"
 	grep '^ok - \|^FAIL - ' "$S/verify.out" | sed 's/^ok - /ok - verify /; s/^FAIL - /FAIL - verify /'
 	pass=$((pass + $(grep -c '^ok - ' "$S/verify.out")))

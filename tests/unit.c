@@ -14,6 +14,7 @@
 #include "../gen/anim.h"
 #include "../gen/bolt.h"
 #include "../gen/light.h"
+#include "../gen/media.h"
 #include "../gen/model.h"
 #include "../gen/pixel.h"
 #include "../gen/pov.h"
@@ -498,7 +499,7 @@ test_reference_segment(void)
 	Spec s;
 	Bolt b;
 	Camera cam;
-	RefOptions o = {1, 1, {0, 0, 0}, 0};
+	RefOptions o = {1, 1, {0, 0, 0}, 0, 0};
 	float *img;
 	double worst[2] = {0, 0}, ratio = 0;
 	int x, c, media;
@@ -556,7 +557,42 @@ test_reference_segment(void)
 	}
 	check(fabs(ratio - sqrt(2)) < 1e-3, "zap render --media at 45 degrees is 1/sin 45 times the paper's formula",
 	      "ratio %g", ratio);
+	/* in fog of distance 10, side on from 5 units away: the same rows
+	 * times exp(-5 / 10), the media's glow times exp(W^2 / (4 D^2)) for
+	 * its depth */
+	cam.location = vec(0, 0.5, -5);
+	o.fog = 10;
+	for (media = 0; media < 2; media++) {
+		o.media = media;
+		worst[media] = 0;
+		img = ref_render(&b, &s, &cam, &o);
+		for (x = 0; img && x < 101; x++) {
+			double d = fabs((x + 0.5) / 101 - 0.5) * 1.01, spread = media ? exp(0.15 * 0.15 / 400) : 1;
+			for (c = 0; c < 3; c++) {
+				double m = c == 0 ? 1 : c == 1 ? 0.8 : 0.6, n = c == 0 ? 10 : c == 1 ? 4 : 2;
+				double want = exp(-0.5) * (m * exp(-pow(d / 0.1, n)) + (0.2 + 0.1 * c) * exp(-pow(d / 0.15, 2)) * spread);
+				worst[media] = fmax(worst[media], fabs(img[(1 * 101 + x) * 3 + c] - want));
+			}
+		}
+		check(img && worst[media] < 2e-4, media ? "zap render --media --fog 10 side on: exp(-t/10) of the rows to 2e-4"
+		                                         : "zap render --fog 10 side on: exp(-t/10) of the rows to 2e-4",
+		      "worst %g", worst[media]);
+		free(img);
+	}
 	bolt_free(&b);
+}
+
+/* A glow ball 5 units down the ray in fog of distance 0.7 (W 1, cut at
+ * 3 W): exp(-(s/W)^2) exp(-t/D) integrates to exp(-t0/D + W^2/(4D^2))
+ * (erf(3 + W/2D) + erf(3 - W/2D)) / 2, the fog shifting the Gaussian. */
+static void
+test_fog_ball(void)
+{
+	double D = 0.7, got = media_ball(vec(0, 0, 5), 1, 3, D, vec(0, 0, 0), vec(0, 0, 1));
+	double want = exp(-5 / D + 1 / (4 * D * D)) * (erf(3 + 1 / (2 * D)) + erf(3 - 1 / (2 * D))) / 2;
+
+	check(fabs(got / want - 1) < 1e-5, "a glow ball in fog: its line integral weighted by exp(-t/D) to 1e-5",
+	      "%.10g against %.10g", got, want);
 }
 
 /* Sections for the media containers: segments up to 200 times longer than
@@ -1479,6 +1515,7 @@ main(void)
 	test_model();
 	test_abel_tables();
 	test_reference_segment();
+	test_fog_ball();
 	test_sections();
 	test_classes();
 	test_containers();

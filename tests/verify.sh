@@ -2,7 +2,8 @@
 # The randomized shading comparison: POV-Ray's media against zap render,
 # case by case (tests/verify/draw.awk draws each spec and its cameras).
 #   sh tests/verify.sh FIRST COUNT     cases FIRST .. FIRST+COUNT-1
-# (KINDS="coarse distant" sees them through those cameras only)
+# (KINDS="coarse distant" sees them through those cameras only; POVX
+# passes POV-Ray more options)
 # Every camera's image is compared with zap render --media (the line
 # integrals of the include's densities); side on, a flat bolt's also with
 # the paper's eq. (1)-(3). A pixel passes within max(3% of the reference,
@@ -11,7 +12,10 @@
 # to their pixels (zap bolt with their options), without anti-aliasing,
 # against zap render --media averaged over 16 x 16 rays a pixel for the
 # channel (4 x 4 missed 3% of a sharp channel's light: case 10048
-# coarse) and 4 x 4 for the glow, smooth on a pixel's scale. Prints
+# coarse) and 4 x 4 for the glow, smooth on a pixel's scale. The fog
+# camera is one of the first five in black fog 10 W to 316 W deep (an
+# absorbing atmosphere as dense in odd cases), against zap render --fog.
+# Prints
 # "ok - ..." or "FAIL - ..." per image, the worst image's spec and camera
 # (build/verify/worst.*), then "N passed, N failed". A failure listed in
 # tests/verify/known (case, camera, why) is printed "known - ..." and not
@@ -56,8 +60,12 @@ k=$first
 while [ "$k" -lt $((first + count)) ]; do
 	$AWK -v cs=$k -v what=spec -f tests/verify/draw.awk >"$V/case.zap" &&
 		$ZAP bolt "$V/case.zap" -o "$V/bolt.inc" || { fail=$((fail + 1)); echo "FAIL - case $k: zap bolt"; k=$((k + 1)); continue; }
-	for kind in ${KINDS:-side oblique perspective up inside coarse distant}; do
+	for kind in ${KINDS:-side oblique perspective up inside coarse distant fog}; do
 		args=$($AWK -v cs=$k -v what=$kind -f tests/verify/draw.awk "$V/bolt.inc")
+		# the fog kind's POV-Ray scene takes its --fog as Fog
+		# (and odd cases' in an absorbing atmosphere instead)
+		fog=$(printf '%s\n' "$args" | sed -n 's/.* --fog \([^ ]*\).*/Declare=Fog=\1/p')
+		[ -n "$fog" ] && [ $((k % 2)) -eq 1 ] && fog="$fog Declare=Absorb=1"
 		modes="--media"
 		[ $kind = side ] && grep -q 'flat = 1' "$V/case.zap" && modes="--media paper"
 		if [ $kind = coarse ] || [ $kind = distant ]; then
@@ -82,7 +90,7 @@ while [ "$k" -lt $((first + count)) ]; do
 			$ZAP render "$V/case.zap" -o "$V/ref.pfm" --width 64 --height 64 $args \
 				$([ $mode = --media ] && echo --media) --pov-camera "$V/camera.inc" &&
 				$POVRAY +I"$V/media.pov" +O"$V/pov.exr" +FE +W64 +H64 +Q9 -A -J -D +WT2 +L"$V" +Ltemplates \
-					>"$V/pov.log" 2>&1
+					$fog ${POVX:-} >"$V/pov.log" 2>&1
 			compare $k $kind ${mode#--}
 		done
 	done

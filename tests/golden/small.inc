@@ -288,8 +288,6 @@ texture{Zap_Skeleton_Texture} no_shadow transform{Zap_Place}
 
 #ifndef (Zap_Channel_Color) #declare Zap_Channel_Color = rgb <0.7,1,0.7>; #end
 #ifndef (Zap_Glow_Color) #declare Zap_Glow_Color = rgb <0.1,0.05,0.07>; #end
-#declare Zap_Channel_Emission = Zap_Channel_Color / Zap_Place_Scale;
-#declare Zap_Glow_Emission = Zap_Glow_Color / Zap_Place_Scale;
 // inverse Abel transform of exp(-x^10), x from 0 to 1.248612183
 #declare Zap_Prof_0 = density{function{0}density_map{
 [0 rgb 0.4929162577][0.02734375 rgb 0.4932656391][0.0546875 rgb 0.4943188238][0.08203125 rgb 0.49609119]
@@ -408,6 +406,11 @@ texture{Zap_Skeleton_Texture} no_shadow transform{Zap_Place}
 #declare Zap_C_1_23 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.220693156,0),2)),0.99999)}translate<0,2.220693156,0>scale 0.1393666648}
 #declare Zap_C_1_24 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.684862813,0),2)),0.99999)}translate<0,2.684862813,0>scale 0.1393666648}
 #declare Zap_C_1_25 = density{Zap_Prof_1 function{min(sqrt(x*x+z*z+pow(max(abs(y)-2.811122006,0),2)),0.99999)}translate<0,2.811122006,0>scale 0.1393666648}
+#declare Zap_Fog_Pad = Zap_Glow_Width * Zap_Place_Scale * 3.034854259;
+#declare Zap_Channel_Emission = Zap_Channel_Color / Zap_Place_Scale
+  * Zap_Fog_Gain(Zap_Min, Zap_Max, Zap_Fog_Pad, 0.08 * Zap_Place_Scale, 0.1393666648 * Zap_Place_Scale);
+#declare Zap_Glow_Emission = Zap_Glow_Color / Zap_Place_Scale
+  * Zap_Fog_Gain(Zap_Min, Zap_Max, Zap_Fog_Pad, Zap_Glow_Width * Zap_Place_Scale, Zap_Fog_Pad);
 // the glow's Gaussian exp(-(r/W)^2), r from 0 to 3.034854259
 #declare Zap_Prof_Glow = density{function{0}density_map{
 [0 rgb 1][0.005859375 rgb 0.999683838][0.01171875 rgb 0.9987359518][0.017578125 rgb 0.9971581383]
@@ -906,7 +909,12 @@ density{function{floor(min(max((y--1.517427129)/6.034854259,0),0.99999)*8)/128}d
 }}}}}
 transform{Zap_Place} Zap_Container()
 }
+#ifdef (Zap_Fog_Distance)
+#declare Zap_Fog_Cuts = Zap_Fog_Shells(Zap_Min, Zap_Max, Zap_Fog_Pad);
+#declare Zap_Bolt = union{object{Zap_Channel} object{Zap_Glow} object{Zap_Fog_Cuts}}
+#else
 #declare Zap_Bolt = union{object{Zap_Channel} object{Zap_Glow}}
+#end
 
 // Lights (README, "Lights"): line lights carrying l |S| each, as the
 // illuminance Zap_Light_Color at Zap_Fade_Distance from a long main channel.

@@ -60,6 +60,13 @@ END {
 	for (i = 0; i < ne; i++)
 		if (lv[i] == 0)
 			main[nm++] = i
+	# fog: one of the five views in black fog 10 W to 316 W deep
+	fog = 0
+	if (what == "fog") {
+		what = substr("side       oblique    perspectiveup         inside     ", 11 * int(rand() * 5) + 1, 11)
+		sub(/ +$/, "", what)
+		fog = W * 10 ^ (1 + 1.5 * rand())
+	}
 	k = main[int(rand() * nm)]
 	px = ex[k]; py = ey[k]; pz = ez[k]
 	last = main[nm - 1]
@@ -74,20 +81,21 @@ END {
 		D = what == "coarse" ? H + 10 * W : (20 + 80 * rand()) * W
 		loc = vec3(px - D * dx, py - D * dy, pz - D * dz)
 		if (what == "coarse")
-			printf "--orthographic --location %s --look-at %s --right %s,0,0 --up 0,%s,0\n", loc, vec3(px, py, pz), num(s), num(s)
+			out = sprintf("--orthographic --location %s --look-at %s --right %s,0,0 --up 0,%s,0", loc, vec3(px, py, pz), num(s), num(s))
 		else
-			printf "--location %s --look-at %s --angle %s --right 1,0,0 --up 0,1,0\n", loc, vec3(px, py, pz), num(2 * atan2(s / 2, D) * 180 / 3.14159265)
+			out = sprintf("--location %s --look-at %s --angle %s --right 1,0,0 --up 0,1,0", loc, vec3(px, py, pz), num(2 * atan2(s / 2, D) * 180 / 3.14159265))
 	} else if (what == "side")
-		printf "--orthographic --location %s --look-at %s --right %s,0,0 --up 0,%s,0\n", vec3(px, py, pz - D), vec3(px, py, pz), num(s), num(s)
+		out = sprintf("--orthographic --location %s --look-at %s --right %s,0,0 --up 0,%s,0", vec3(px, py, pz - D), vec3(px, py, pz), num(s), num(s))
 	else if (what == "oblique")
-		printf "--orthographic --location %s --look-at %s --right %s,0,0 --up 0,%s,0\n", vec3(px - D * dx, py - D * dy, pz - D * dz), vec3(px, py, pz), num(s), num(s)
+		out = sprintf("--orthographic --location %s --look-at %s --right %s,0,0 --up 0,%s,0", vec3(px - D * dx, py - D * dy, pz - D * dz), vec3(px, py, pz), num(s), num(s))
 	else if (what == "perspective") {
 		D = (3 + 10 * rand()) * W
-		printf "--location %s --look-at %s --angle %s --right 1,0,0 --up 0,1,0\n", vec3(px - D * dx, py - D * dy, pz - D * dz), vec3(px, py, pz), num(2 * atan2(s / 2, D) * 180 / 3.14159265)
+		out = sprintf("--location %s --look-at %s --angle %s --right 1,0,0 --up 0,1,0", vec3(px - D * dx, py - D * dy, pz - D * dz), vec3(px, py, pz), num(2 * atan2(s / 2, D) * 180 / 3.14159265))
 	} else if (what == "up")
-		printf "--location %s --look-at %s --angle %s --right 1,0,0 --up 0,1,0\n", vec3(ex[last] + w * rand(), 0.01 * w, ez[last] + w * rand()), vec3(0, H, 0), num(30 + 30 * rand())
+		out = sprintf("--location %s --look-at %s --angle %s --right 1,0,0 --up 0,1,0", vec3(ex[last] + w * rand(), 0.01 * w, ez[last] + w * rand()), vec3(0, H, 0), num(30 + 30 * rand()))
 	else if (what == "inside") {
 		r = W * (0.3 + 0.7 * rand()) + 2 * w
-		printf "--location %s --look-at %s --angle 60 --right 1,0,0 --up 0,1,0\n", vec3(px + r * cos(a), py, pz + r * sin(a)), vec3(px, py - W * rand(), pz)
+		out = sprintf("--location %s --look-at %s --angle 60 --right 1,0,0 --up 0,1,0", vec3(px + r * cos(a), py, pz + r * sin(a)), vec3(px, py - W * rand(), pz))
 	}
+	print out (fog > 0 ? " --fog " num(fog) : "")
 }
