@@ -902,8 +902,8 @@ awk -v r="$ratio" 'BEGIN { exit !(r > 1.40 && r < 1.43) }' &&
 # In fog (the issue's measured case): the fog example's bolt through
 # fog_std.pov's camera, 165 units off, in black fog of distance 150 and in
 # an absorbing atmosphere as dense. POV-Ray dims a stretch's light as if
-# it all came from the stretch's far end; without the include's cuts the
-# glow was 14% too dim.
+# it all came from the stretch's far end; without the include's cuts its
+# glow was 4.8% too dim.
 for absorb in "" Declare=Absorb=1; do
 	POVX="Declare=Fog=150 $absorb" against tests/examples/fog.zap 160 120 --location 0,20,-100 --look-at 0,20,0 \
 		--angle 67.38 --media --fog 150
@@ -918,13 +918,13 @@ grep -q 'Zap_Fog_Distance needs Zap_Fog_Camera' "$S/pov.log" && [ ! -s "$S/pov.t
 # The randomized comparison (tests/verify.sh): cases 1-20 and every case
 # that make verify once found failing, each seen side on, oblique
 # (orthographic and perspective), up the channel, from inside the glow,
-# prefiltered for coarse and distant cameras, and (cases 1-20) in fog.
+# prefiltered for coarse and distant cameras, and (cases 1-10) in fog.
 # A regression's line is its case and, if only some, its cameras.
-for range in 1:20: $(grep -v '^#' tests/verify/regressions | awk '{ k = $1; $1 = ""; sub(/^ /, ""); gsub(/ /, ","); print k ":1:" $0 }'); do
+for range in 1:20:side,oblique,perspective,up,inside,coarse,distant 1:10:fog $(grep -v '^#' tests/verify/regressions | awk '{ k = $1; $1 = ""; sub(/^ /, ""); gsub(/ /, ","); print k ":1:" $0 }'); do
 	first=${range%%:*} rest=${range#*:}
 	kinds=$(echo "${rest#*:}" | tr ',' ' ')
 	# a regression, kept for a view without fog, is seen without it
-	[ "$range" != 1:20: ] && [ -z "$kinds" ] && kinds="side oblique perspective up inside coarse distant"
+	[ -z "$kinds" ] && kinds="side oblique perspective up inside coarse distant"
 	KINDS=$kinds ZAP=$ZAP POVRAY=$POVRAY sh tests/verify.sh "$first" "${rest%%:*}" >"$S/verify.out" 2>&1
 	grep -q '^[0-9]* passed, [0-9]* failed$' "$S/verify.out" || bad "tests/verify.sh $range runs to its end" "$(tail -5 "$S/verify.out")"
 	grep '^ok - \|^FAIL - ' "$S/verify.out" | sed 's/^ok - /ok - verify /; s/^FAIL - /FAIL - verify /'

@@ -14,8 +14,8 @@
 # channel (4 x 4 missed 3% of a sharp channel's light: case 10048
 # coarse) and 4 x 4 for the glow, smooth on a pixel's scale. The fog
 # camera is one of the first five in black fog 10 W to 316 W deep (an
-# absorbing atmosphere as dense in odd cases), against zap render --fog.
-# Prints
+# absorbing atmosphere as dense in odd cases), against zap render --fog
+# (its worst.camera's --fog D is POV-Ray's Declare=Fog=D). Prints
 # "ok - ..." or "FAIL - ..." per image, the worst image's spec and camera
 # (build/verify/worst.*), then "N passed, N failed". A failure listed in
 # tests/verify/known (case, camera, why) is printed "known - ..." and not
