@@ -78,7 +78,7 @@ SEEDS = 1 2 3 4 5 6 7 8
 
 .DELETE_ON_ERROR:
 .SECONDARY:
-.PHONY: all deps deps-test deps-fuzz fuzz fuzz-spec fuzz-model test verify goldens figure2 figure4 figure5 look figure6 figure7 figure8 strike negative pictures install bench clean preview \
+.PHONY: all deps deps-test deps-fuzz fuzz fuzz-spec fuzz-model test verify goldens figure2 figure4 figure5 look types figure6 figure7 figure8 strike negative pictures install bench clean preview \
 	anim anim-includes FORCE
 
 all: build/default.$(FORMAT)
@@ -213,6 +213,26 @@ build/look-drops.png: $(LOOK_DROPS:%=build/look/drop/%/bolt.png)
 	@echo "zap: wrote $@"
 look: build/look-seeds.png build/look-drops.png
 
+# Kinds of discharge (README, "Kinds of discharge"): one still a kind
+# (scenes/types/KIND.zap, Declare=Kind=0 to 3 in scenes/types.pov, in
+# TYPES' order), each prefiltered for the scene's camera, side by side.
+TYPES = cloud_to_ground ground_to_cloud cloud_to_cloud cloud_to_air
+KIND_cloud_to_ground = 0
+KIND_ground_to_cloud = 1
+KIND_cloud_to_cloud = 2
+KIND_cloud_to_air = 3
+TYPES_CAMERA = --location 0,20,-230 --look-at 0,52,0 --angle 50
+build/types/%.inc: scenes/types/%.zap build/zap
+	@mkdir -p build/types
+	build/zap bolt $< $(TYPES_CAMERA) --width 320 --height 240 -o $@
+build/types/%.png: FLAGSET = fast
+build/types/%.png: scenes/types.pov build/types/%.inc build/flags/fast $(TEMPLATES)
+	$(call render,scenes/types.pov,$@,320,240,build/types,Declare=Kind=$(KIND_$*))
+build/types.png: $(TYPES:%=build/types/%.png)
+	oiiotool $^ --mosaic 4x1 -o $@.tmp.png && mv $@.tmp.png $@
+	@echo "zap: wrote $@"
+types: build/types.png
+
 preview: build/preview.png
 
 # Figure 2: the same spec under several seeds, side by side.
@@ -309,7 +329,7 @@ negative: build/negative.png
 
 
 # The pictures the README shows, rendered afresh.
-PICTURES = default figure2 figure4 figure5 figure8 strike look-seeds look-drops
+PICTURES = default figure2 figure4 figure5 figure8 strike look-seeds look-drops types
 # (and own.png: the starter of Your own scene, `zap new` in build/own;
 # terrain.png: tests/examples/sunset.pov, a bolt grown onto its islands)
 pictures: $(PICTURES:%=build/%.png) build/figure7.png build/negative.png

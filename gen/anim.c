@@ -30,6 +30,15 @@ anim_main(const Spec *s, int f)
 
 	if (u < 0)
 		return s->leader_brightness;
+	if (s->type != TYPE_CLOUD_TO_GROUND) {
+		/* no ground, no return stroke: once the leader has made its way, a
+		 * continuing current from the leader's light up to 1, flickering
+		 * at the stroke period and fading by later_strokes a period */
+		c = cos(PI * u / P);
+		return fmax(pow(s->later_strokes, u / P) *
+		                (s->leader_brightness + (1 - s->leader_brightness) * c * c),
+		            ANIM_FLOOR);
+	}
 	if (s->return_strokes == STROKES_SINUSOID) {
 		double env = pow(s->later_strokes, u / P);
 		if (u > (double)(S - 1) * P)
@@ -42,11 +51,16 @@ anim_main(const Spec *s, int f)
 	return fmax(v, ANIM_FLOOR);
 }
 
-/* The branches light with the first stroke only and fade as its pulse. */
+/* The branches light with the first stroke only and fade as its pulse;
+ * with no return stroke, they carry the continuing current with the main
+ * channel. */
 double
 anim_branch(const Spec *s, int f)
 {
 	double u = f - s->leader_frames;
+
+	if (s->type != TYPE_CLOUD_TO_GROUND)
+		return anim_main(s, f);
 
 	return u < 0 ? s->leader_brightness : fmax(exp(-4 * u / anim_period(s)), ANIM_FLOOR);
 }

@@ -5,6 +5,7 @@
 
 #include "bolt.h"
 #include "rng.h"
+#include "up.h"
 #include "util.h"
 
 /* Stream ids: the main channel's path and its branching each have their own,
@@ -25,6 +26,13 @@ typedef struct {
 	int failed;        /* 0, or the exit code */
 	Vec miss;          /* aim()'s shear: where the main channel's end moves */
 	double drop;
+	/* keep: no segment ends where dot(keep_n, p) < keep_h, the real
+	 * ground; once aim()'s shear is known, keep_n is the normal before it,
+	 * so that the sheared point stays out */
+	int keep;
+	Vec keep_n;
+	double keep_h;
+	int fade;          /* 1: the main channel thins and dims to its tip */
 } Grow;
 
 /* p where aim() will put it, and back: the terrain is met where the
@@ -199,7 +207,11 @@ limit_reached(Grow *g, int level)
 }
 
 /* Append a segment from a along dir; clip it to the plane y = floor, or
- * with on_terrain to the terrain, and return 1 if it reaches either. */
+ * with on_terrain to the terrain, and return 1 if it reaches either. A
+ * bolt grown turned keeps off the real ground: a step of its main channel
+ * or a branch's first that would go below it is mirrored in it, as a
+ * leader turns off a surface; a later step of a branch ends the branch
+ * there instead (2, nothing appended), rather than crawl along it. */
 static int
 add_segment(Grow *g, Segment *proto, Vec a, Vec dir, double len, double floor_y, int on_terrain)
 {
@@ -208,6 +220,11 @@ add_segment(Grow *g, Segment *proto, Vec a, Vec dir, double len, double floor_y,
 	int hit = 0;
 	double u;
 
+	if (g->keep && vec_dot(g->keep_n, vec_add(a, vec_scale(dir, len))) < g->keep_h && vec_dot(dir, g->keep_n) < 0) {
+		if (proto->level > 0 && proto->pos > 0)
+			return 2;
+		dir = vec_sub(dir, vec_scale(g->keep_n, 2 * vec_dot(dir, g->keep_n) / vec_dot(g->keep_n, g->keep_n)));
+	}
 	if (grow_array((void **)&b->seg, &b->capseg, b->nseg + 1, (int)g->s->max_segments, sizeof *b->seg) < 0) {
 		warnf("out of memory at %d segments", b->nseg);
 		g->failed = ZAP_EIO;
@@ -291,6 +308,13 @@ grow_main(Grow *g)
 			return;
 		if (proto.pos > 0)
 			d = walk_step(&wk, &r, s);
+		if (g->fade) {
+			/* cloud-to-air: w and l fall linearly to a tenth at the
+			 * tip, the fraction t of the way made */
+			double t = fmin(fmax((s->seed_point.y - a.y) / (s->seed_point.y - s->target.y), 0), 1);
+			proto.w = vec_scale(s->w, 1 - 0.9 * t);
+			proto.life = 1 - 0.9 * t;
+		}
 		/* aimed, the main channel ends where its shear puts it on the
 		 * target; otherwise on the terrain, or the plane beyond it */
 		hit = add_segment(g, &proto, a, d, len, s->has_terrain && !s->aim ? s->ground : s->target.y, !s->aim);
@@ -429,6 +453,8 @@ grow_branch(Grow *g, const Pending *pd)
 		hit = add_segment(g, &proto, a, d, len, s->ground, 1);
 		if (hit < 0)
 			return;
+		if (hit == 2)
+			break;
 		if (!hit && !may_branch(g, g->b->seg[g->b->nseg - 1].b)) {
 			/* landing: a branch this near the ground reaches it here;
 			 * on a terrain, straight down where the bolt will stand */
@@ -502,17 +528,75 @@ stop_main(Grow *g)
 	}
 }
 
+static int grow(Bolt *b, const Spec *s, const Grow *how);
+
+/* A kind that is not cloud-to-ground grows as one in a frame whose down
+ * is the way from seed_point to target (the seed at the origin, the target
+ * on the plane the main channel stops at), kept off the real ground, and
+ * is turned back: the paper's rules hold along the flash's own way. */
+static int
+grow_turned(Bolt *b, const Spec *s)
+{
+	Vec way = vec_sub(s->target, s->seed_point);
+	double L = vec_len(way);
+	Turn t = up_turn(vec_scale(way, -1 / L));
+	Spec gs = *s;
+	Grow how = {0};
+	int rc, i;
+
+	gs.seed_point = vec(0, 0, 0);
+	gs.target = vec(0, -L, 0);
+	gs.ground = -L;
+	gs.landing = 0;
+	gs.has_terrain = 0;
+	gs.aim = 1;
+	how.keep = 1;
+	how.keep_n = up_undo(&t, vec(0, 1, 0));
+	how.keep_h = s->ground - s->seed_point.y;
+	how.fade = s->type == TYPE_CLOUD_TO_AIR;
+	rc = grow(b, &gs, &how);
+	if (rc != ZAP_OK)
+		return rc;
+	for (i = 0; i < b->nseg; i++) {
+		Segment *sg = &b->seg[i];
+		sg->a = vec_add(s->seed_point, up_apply(&t, sg->a));
+		sg->b = vec_add(s->seed_point, up_apply(&t, sg->b));
+		/* the aim's shear may move a point a hair below the ground */
+		sg->a.y = fmax(sg->a.y, s->ground);
+		sg->b.y = fmax(sg->b.y, s->ground);
+	}
+	for (i = 0; i < b->nchan; i++)
+		b->chan[i].dir = up_apply(&t, b->chan[i].dir);
+	b->seg[b->chan[0].count - 1].b = s->target;
+	bolt_bounds(b);
+	return ZAP_OK;
+}
+
 int
 bolt_grow(Bolt *b, const Spec *s)
 {
-	Grow g = {b, s, NULL, 0, 0, 0, 0, {0, 0, 0}, 1};
+	Grow how = {0};
 
+	if (s->type != TYPE_CLOUD_TO_GROUND)
+		return grow_turned(b, s);
+	return grow(b, s, &how);
+}
+
+static int
+grow(Bolt *b, const Spec *s, const Grow *how)
+{
+	Grow g = *how;
+
+	g.b = b, g.s = s, g.drop = 1;
 	memset(b, 0, sizeof *b);
 	grow_main(&g);
 	if (!g.failed && s->aim) {
 		g.miss = vec_sub(s->target, b->seg[b->chan[0].count - 1].b);
 		g.miss.y = 0;
 		g.drop = s->seed_point.y - s->target.y;
+		/* dot(n, aimed(p)) = dot(n', p) for the seed at the origin */
+		if (g.keep)
+			g.keep_n = vec_sub(g.keep_n, vec(0, vec_dot(g.keep_n, g.miss) / g.drop, 0));
 		if (s->has_terrain)
 			stop_main(&g);
 	}

@@ -18,6 +18,7 @@ static const char *const branching_words[] = {"random", "controlled", NULL};
 static const char *const stroke_words[] = {"sinusoid", "strokes", NULL};
 static const char *const glow_words[] = {"segments", "channel", NULL};
 static const char *const style_words[] = {"paper", "photo", NULL};
+static const char *const type_words[] = {"cloud_to_ground", "ground_to_cloud", "cloud_to_cloud", "cloud_to_air", NULL};
 
 #define F(name, type, member, lo, hi, open, what) \
 	{name, type, offsetof(Spec, member), lo, hi, open, what, NULL}
@@ -42,6 +43,7 @@ static const Field fields[] = {
 	F("branch_probability", T_REAL, branch_probability, 0, 1, 0, "branch probability p0"),
 	/* named extensions */
 	F("target", T_POINT, target, -INF, INF, 0, "ground zero (default: below seed_point)"),
+	FW("type", type, type_words, "cloud_to_ground | ground_to_cloud | cloud_to_cloud | cloud_to_air"),
 	FW("branching", branching, branching_words, "random | controlled"),
 	F("branch_growth", T_REAL, branch_growth, 0, 100, 0, "p = p0 (1 + growth t)"),
 	F("max_depth", T_INT, max_depth, 0, 16, 0, "deepest branch level"),
@@ -253,7 +255,9 @@ field_index(size_t off)
 static void
 photo_defaults(Spec *s, const int *line)
 {
-	double D = s->seed_point.y - s->target.y, len, keep, need;
+	double D = s->type == TYPE_CLOUD_TO_GROUND ? s->seed_point.y - s->target.y
+	                                           : vec_len(vec_sub(s->target, s->seed_point));
+	double len, keep, need;
 
 	if (UNSET(w))
 		s->w = vec_scale(vec(1, 1, 1.6), D / 800);
@@ -279,13 +283,16 @@ photo_defaults(Spec *s, const int *line)
 		s->branch_probability = 0.038;
 	if (UNSET(max_depth))
 		s->max_depth = 3;
+	/* upward lightning fans out as it nears the cloud */
+	if (UNSET(branch_growth) && s->type == TYPE_GROUND_TO_CLOUD)
+		s->branch_growth = 3;
 	if (UNSET(glow_sum))
 		s->glow_sum = GLOW_CHANNEL;
 	if (UNSET(branch_fade))
 		s->branch_fade = 0.5;
 	len = (s->segment_length.lo + s->segment_length.hi) / 2;
 	if (UNSET(landing))
-		s->landing = len;
+		s->landing = s->type == TYPE_CLOUD_TO_GROUND ? len : 0;   /* nothing lands in the air */
 	/* scales up to the main channel's segment count, 4 to a scale */
 	keep = cos(s->twist_mean) * exp(-s->twist_sd * s->twist_sd / 2);
 	need = vec_len(vec_sub(s->target, s->seed_point)) / (len * keep * keep);
@@ -366,6 +373,74 @@ load_terrain(Lexer *lx, Spec *s, const int *line, const int *col, int target_giv
 	return 0;
 }
 
+static int finish_spec(Lexer *lx, Spec *s, const int *line, const int *col);
+
+/* The points of a discharge that is not cloud-to-ground (zap's space, y
+ * up): their defaults (an upward bolt rises the default bolt's drop of 95;
+ * the others reach as far as their seed is high) and where each kind may
+ * end. */
+static int
+check_kind(Lexer *lx, Spec *s, const int *line, const int *col, int target_given)
+{
+	int sp = 0, tg = F_TARGET, ty = field_index(offsetof(Spec, type));
+	int seed_given = line[sp] != 0, up = line[field_index(offsetof(Spec, up))];
+	const char *h = up ? "height along up" : "y", *kind = type_words[s->type];
+	double rise = 95, above = s->seed_point.y - s->ground;
+
+	if (line[field_index(offsetof(Spec, terrain_file))]) {
+		int tf = field_index(offsetof(Spec, terrain_file));
+		lex_error(lx, line[tf], col[tf], "expected a terrain only with type = cloud_to_ground, found type = %s",
+		         kind);
+		return -1;
+	}
+	if (s->type == TYPE_GROUND_TO_CLOUD) {
+		/* upward: from the top of a tall object into the cloud */
+		if (!seed_given)
+			s->seed_point = target_given ? vec(s->target.x, s->ground, s->target.z)
+			                             : vec(s->seed_point.x, s->ground, s->seed_point.z);
+		if (!target_given)
+			s->target = vec_add(s->seed_point, vec(0, rise, 0));
+		if (!(s->seed_point.y >= s->ground)) {
+			lex_error(lx, line[sp], col[sp],
+			         "expected seed_point on or above the ground (%s >= %g), found %s = %g", h, s->ground, h,
+			         s->seed_point.y);
+			return -1;
+		}
+		if (!(s->target.y > s->seed_point.y)) {
+			lex_error(lx, line[tg] ? line[tg] : line[ty], line[tg] ? col[tg] : col[ty],
+			         "expected target above seed_point for type = ground_to_cloud (%s > %g), found %s = %g", h,
+			         s->seed_point.y, h, s->target.y);
+			return -1;
+		}
+	} else {
+		/* in the air: sideways between clouds, or down into clear air */
+		if (!(above > 0)) {
+			lex_error(lx, line[sp], col[sp], "expected seed_point above the ground (%s > %g), found %s = %g", h,
+			         s->ground, h, s->seed_point.y);
+			return -1;
+		}
+		if (!target_given)
+			s->target = vec_add(s->seed_point, s->type == TYPE_CLOUD_TO_CLOUD ? vec(above, 0, 0)
+			                                                                : vec(0.4 * above, -0.5 * above, 0));
+		if (!(s->target.y > s->ground)) {
+			lex_error(lx, line[tg], col[tg], "expected target in the air for type = %s (%s > %g), found %s = %g",
+			         kind, h, s->ground, h, s->target.y);
+			return -1;
+		}
+		if (!(vec_len(vec_sub(s->target, s->seed_point)) > 0)) {
+			lex_error(lx, line[tg], col[tg], "expected target apart from seed_point, found them the same point");
+			return -1;
+		}
+	}
+	s->aim = 1;
+	if (s->flat && s->target.z != s->seed_point.z) {
+		lex_error(lx, line[tg], col[tg], "expected target in the plane of a flat bolt (z = %g), found z = %g",
+		         s->seed_point.z, s->target.z);
+		return -1;
+	}
+	return finish_spec(lx, s, line, col);
+}
+
 /* Relations between fields, checked once all are known. */
 static int
 check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given)
@@ -401,6 +476,8 @@ check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 		if (target_given)
 			s->target = up_undo(&t, s->target);
 	}
+	if (s->type != TYPE_CLOUD_TO_GROUND)
+		return check_kind(lx, s, line, col, target_given);
 	if (!target_given)
 		s->target = vec(s->seed_point.x, s->ground, s->seed_point.z);
 	s->aim = target_given;
@@ -426,6 +503,13 @@ check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 		         s->ground, h, s->seed_point.y, h, s->target.y);
 		return -1;
 	}
+	return finish_spec(lx, s, line, col);
+}
+
+/* The defaults that depend on the points, once they are known. */
+static int
+finish_spec(Lexer *lx, Spec *s, const int *line, const int *col)
+{
 	/* the paper's form, all fourteen values, is the paper's model */
 	if (!line[field_index(offsetof(Spec, style))]) {
 		int i, all = 1;

@@ -12,6 +12,8 @@
 enum { BRANCH_RANDOM, BRANCH_CONTROLLED };
 enum { GLOW_SEGMENTS, GLOW_CHANNEL };
 enum { STYLE_PAPER, STYLE_PHOTO };
+/* the discharge's kind (README, "Kinds of discharge") */
+enum { TYPE_CLOUD_TO_GROUND, TYPE_GROUND_TO_CLOUD, TYPE_CLOUD_TO_CLOUD, TYPE_CLOUD_TO_AIR };
 
 typedef struct {
 	double lo, hi;
@@ -32,7 +34,8 @@ typedef struct {
 	Range branch_width;
 	double branch_probability;
 	/* named extensions */
-	Vec target;                      /* ground zero */
+	Vec target;                      /* ground zero; where the main channel ends */
+	int type;                        /* TYPE_CLOUD_TO_GROUND, ... */
 	Vec up;                          /* the scene's up, unit; zap grows with y up */
 	int branching;                   /* BRANCH_RANDOM or BRANCH_CONTROLLED */
 	double branch_growth;

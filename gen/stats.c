@@ -156,7 +156,10 @@ stats_shape(const Bolt *b, const Spec *s, Shape *out)
 	out->dimension = box_dimension(b);
 	for (i = m->first; i < m->first + m->count; i++)
 		len += vec_len(vec_sub(b->seg[i].b, b->seg[i].a));
-	out->length_ratio = len / (b->seg[m->first].a.y - b->seg[m->first + m->count - 1].b.y);
+	/* over the drop, or for the other kinds over the way from end to end */
+	out->length_ratio = len / (s->type == TYPE_CLOUD_TO_GROUND
+	                               ? b->seg[m->first].a.y - b->seg[m->first + m->count - 1].b.y
+	                               : vec_len(vec_sub(b->seg[m->first + m->count - 1].b, b->seg[m->first].a)));
 	for (i = 1; i < b->nchan; i++) {
 		const Channel *c = &b->chan[i];
 		int j;
@@ -215,12 +218,44 @@ shape_write(FILE *f, const Bolt *b, const Spec *s, int json)
 	fprintf(f, "crawling_segments            %d\n", sh.crawling);
 }
 
+/* What a kind other than cloud-to-ground must hold: nothing below the
+ * ground, the main channel ending on its target, nothing past the plane
+ * through the target across the flash's way (an upward bolt's cloud). */
+static void
+kind_write(FILE *f, const Bolt *b, const Spec *s, int json)
+{
+	static const char *const names[] = {"cloud_to_ground", "ground_to_cloud", "cloud_to_cloud", "cloud_to_air"};
+	Vec way = vec_unit(vec_sub(s->target, s->seed_point));
+	double low = INFINITY, past = -INFINITY, miss;
+	int i, tips = 0;
+
+	for (i = 0; i < b->nseg; i++) {
+		const Segment *g = &b->seg[i];
+		low = fmin(low, fmin(g->a.y, g->b.y) - s->ground);
+		past = fmax(past, fmax(vec_dot(vec_sub(g->a, s->target), way), vec_dot(vec_sub(g->b, s->target), way)));
+	}
+	for (i = 0; i < b->nchan; i++)
+		tips += b->seg[b->chan[i].first + b->chan[i].count - 1].b.y <= s->ground;
+	miss = vec_len(vec_sub(b->seg[b->chan[0].count - 1].b, s->target));
+	if (json)
+		fprintf(f, "  \"type\": \"%s\",\n  \"lowest_above_ground\": %.6g,\n  \"tips_on_ground\": %d,\n"
+		           "  \"main_end_from_target\": %.6g,\n  \"past_target_plane\": %.6g,\n",
+		        names[s->type], low, tips, miss, past);
+	else
+		fprintf(f, "type                         %s\nlowest_above_ground          %9.4f\ntips_on_ground               %d\n"
+		           "main_end_from_target         %9.4f\npast_target_plane            %9.4f\n",
+		        names[s->type], low, tips, miss, past);
+}
+
 void
 stats_write(FILE *f, const Bolt *b, const Spec *s, int json)
 {
 	int chans[MAXLEVEL] = {0}, segs[MAXLEVEL] = {0}, maxlevel = 0, i;
 	Acc dev = {0}, turn = {0}, angle = {0}, height = {0};
 	double main_len = 0;
+	/* cloud-to-ground's drop, the other kinds' way from end to end */
+	int way = s->type != TYPE_CLOUD_TO_GROUND;
+	double reach = way ? vec_len(vec_sub(s->target, s->seed_point)) : s->seed_point.y - s->target.y;
 
 	for (i = 0; i < b->nseg; i++) {
 		const Segment *sg = &b->seg[i];
@@ -251,8 +286,7 @@ stats_write(FILE *f, const Bolt *b, const Spec *s, int json)
 		for (i = 0; i <= maxlevel; i++)
 			fprintf(f, "%s{\"level\": %d, \"channels\": %d, \"segments\": %d}", i ? ", " : "", i,
 			        chans[i], segs[i]);
-		fprintf(f, "],\n  \"main_length\": %.6g,\n  \"drop\": %.6g,\n", main_len,
-		        s->seed_point.y - s->target.y);
+		fprintf(f, "],\n  \"main_length\": %.6g,\n  \"%s\": %.6g,\n", main_len, way ? "way" : "drop", reach);
 		fprintf(f, "  \"branching\": \"%s\",\n  \"expected_branches\": %.6g,\n",
 		        s->branching == BRANCH_RANDOM ? "random" : "controlled", b->expected_branches);
 	} else {
@@ -262,11 +296,12 @@ stats_write(FILE *f, const Bolt *b, const Spec *s, int json)
 		for (i = 0; i <= maxlevel; i++)
 			fprintf(f, "level %-2d                     %d channels, %d segments\n", i, chans[i],
 			        segs[i]);
-		fprintf(f, "main channel length          %.4f (drop %.4f)\n", main_len,
-		        s->seed_point.y - s->target.y);
+		fprintf(f, "main channel length          %.4f (%s %.4f)\n", main_len, way ? "way" : "drop", reach);
 		fprintf(f, "branches off main, expected  %.4f (branching %s)\n", b->expected_branches,
 		        s->branching == BRANCH_RANDOM ? "random" : "controlled");
 	}
+	if (way)
+		kind_write(f, b, s, json);
 	acc_write(f, "deviation_deg", &dev, json, 0);
 	acc_write(f, "turn_deg", &turn, json, 0);
 	acc_write(f, "branch_angle_deg", &angle, json, 0);

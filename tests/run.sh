@@ -51,7 +51,11 @@ figure6-006:scenes/figure6.pov:96:72:Declare=Zap_Frame=6
 figure6-008:scenes/figure6.pov:96:72:Declare=Zap_Frame=8
 examples-landscape:tests/examples/landscape.pov:96:72:+L$EXAMPLES
 examples-fog:tests/examples/fog.pov:96:72:+L$EXAMPLES
-examples-sunset:tests/examples/sunset.pov:96:72:+L$EXAMPLES"
+examples-sunset:tests/examples/sunset.pov:96:72:+L$EXAMPLES
+types-cloud_to_ground:scenes/types.pov:96:72:Declare=Kind=0
+types-ground_to_cloud:scenes/types.pov:96:72:Declare=Kind=1
+types-cloud_to_cloud:scenes/types.pov:96:72:Declare=Kind=2
+types-cloud_to_air:scenes/types.pov:96:72:Declare=Kind=3"
 
 # the models and Figure 6's frames 6 (before the contact) and 8 (at it)
 golden_includes() {
@@ -63,7 +67,10 @@ golden_includes() {
 		$ZAP bolt scenes/figure6.zap --frame 8 -o "$T/figure6-008.inc" &&
 		$ZAP bolt tests/examples/landscape.zap -o "$T/landscape.inc" &&
 		$ZAP bolt tests/examples/fog.zap -o "$T/fog.inc" &&
-		$ZAP bolt tests/examples/sunset.zap -o "$T/sunset.inc"
+		$ZAP bolt tests/examples/sunset.zap -o "$T/sunset.inc" &&
+		for k in cloud_to_ground ground_to_cloud cloud_to_cloud cloud_to_air; do
+			$ZAP bolt scenes/types/$k.zap -o "$T/$k.inc" || return 1
+		done
 }
 
 if [ "${1:-}" = --goldens ]; then
@@ -122,7 +129,7 @@ cases() {
 	done
 }
 echo "# spec cases: a .err file holds the expected message; none means valid"
-cases bolt zap '^#declare Zap_Count = ' tests/spec/*.zap scenes/*.zap
+cases bolt zap '^#declare Zap_Count = ' tests/spec/*.zap scenes/*.zap scenes/types/*.zap
 # glow_color and light_color are glow_colour and light_colour
 sed 's/color/colour/g; s/COLOR/COLOUR/g; /^--/d' tests/spec/american.zap >"$T/british.zap"
 $ZAP bolt tests/spec/american.zap -o "$T/american.inc" && $ZAP bolt "$T/british.zap" -o "$T/british.inc" &&

@@ -247,6 +247,72 @@ test_width_life(void)
 	      "%d wrong of %d", bad_deep, deep);
 }
 
+/* Kinds of discharge (README, "Kinds of discharge"), seeds 1-50 each, in
+ * the paper's style and the photographic one: nothing below the ground,
+ * the main channel from seed_point to target, no tip on the ground for
+ * the kinds that end in the air, nothing of an upward bolt past the cloud
+ * (the plane through its target across its way), and section 4's rules
+ * for every branch; cloud-to-air's main channel thins and dims, w = l w0. */
+static void
+test_kinds(void)
+{
+	static const char *const specs[] = {
+		"type = ground_to_cloud, seed_point = POINT{0, 6, 0}, ground = 0, target = POINT{8, 60, 3}",
+		"type = cloud_to_cloud, seed_point = POINT{-30, 50, 0}, ground = 0, target = POINT{30, 45, 10}",
+		"type = cloud_to_air, seed_point = POINT{0, 50, 0}, ground = 0, target = POINT{15, 20, 0}",
+		"type = cloud_to_air, seed_point = POINT{0, 50, 0}, ground = 0, flat = 1",
+	};
+	char text[320], name[320];
+	int k, seed, style;
+
+	for (k = 0; k < (int)(sizeof specs / sizeof specs[0]); k++)
+		for (style = 0; style < 2; style++) {
+			int below = 0, tips = 0, past = 0, ends = 0, bad_main = 0, bad_next = 0, bad_seed = 0, n = 0;
+			for (seed = 1; seed <= 50; seed++) {
+				Spec s;
+				Bolt b;
+				Vec way;
+				int i, last;
+				snprintf(text, sizeof text, "LIGHTNING(%s, seed = %d, style = %s, branch_probability = 0.06)",
+				         specs[k], seed, style ? "photo" : "paper");
+				must_parse(&s, text);
+				must_grow(&b, &s);
+				way = vec_unit(vec_sub(s.target, s.seed_point));
+				last = b.chan[0].count - 1;
+				ends += vec_len(vec_sub(b.seg[0].a, s.seed_point)) > 1e-9 ||
+				        vec_len(vec_sub(b.seg[last].b, s.target)) > 1e-9;
+				for (i = 0; i < b.nseg; i++) {
+					const Segment *g = &b.seg[i], *p = g->parent >= 0 ? &b.seg[g->parent] : NULL;
+					below += g->a.y <= s.ground || g->b.y <= s.ground;
+					past += s.type == TYPE_GROUND_TO_CLOUD && vec_dot(vec_sub(g->b, s.target), way) > 1e-9;
+					if (g->level == 0 && s.type == TYPE_CLOUD_TO_AIR)
+						bad_main += !(g->life >= 0.1 && g->life <= 1 && (!p || g->life <= p->life)) ||
+						            !vec_eq(g->w, vec_scale(s.w, g->life));
+					else if (g->level == 0)
+						bad_main += !vec_eq(g->w, s.w) || g->life != 1;
+					else if (g->pos > 0)
+						bad_next += !vec_eq(g->w, vec_scale(p->w, 0.95)) || g->life != p->life * 0.95;
+					else {
+						double c = g->level == 1 ? g->w.x / p->w.x : sqrt(g->life / p->life);
+						bad_seed += c < s.branch_width.lo - 1e-12 || c > s.branch_width.hi + 1e-12 ||
+						            fabs(g->life - c * c * p->life) > 1e-12 * p->life ||
+						            (g->level > 1 && !vec_eq(g->w, p->w));
+					}
+				}
+				for (i = 0; i < b.nchan; i++)
+					tips += b.seg[b.chan[i].first + b.chan[i].count - 1].b.y <= s.ground;
+				n += b.nchan - 1;
+				bolt_free(&b);
+			}
+			snprintf(name, sizeof name, "%s, %s, seeds 1-50: nothing on or below the ground, "
+			         "seed_point to target, nothing past an upward bolt's cloud, section 4's w and l",
+			         specs[k], style ? "photo" : "paper");
+			check(!below && !tips && !past && !ends && !bad_main && !bad_next && !bad_seed && n > 50, name,
+			      "%d below, %d tips on the ground, %d past the cloud, %d ends off, main %d, branch segments %d, "
+			      "branch seeds %d wrong, %d branches", below, tips, past, ends, bad_main, bad_next, bad_seed, n);
+		}
+}
+
 static int
 count_level1(const Bolt *b)
 {
@@ -860,6 +926,40 @@ test_curves(void)
 		check(low > 0 && peaks == (int)s.strokes && rise <= 0 && climb <= 0 &&
 		      anim_main(&s, (int)s.leader_frames) == 1, name,
 		      "lowest %g, %d peaks, a peak rose by %g, branches rose by %g", low, peaks, rise, climb);
+	}
+}
+
+/* Kinds with no ground contact: no return stroke, so the leader's light
+ * until its way is made, then a continuing current that the branches
+ * carry with the main channel: 1 at the contact, never above the peak
+ * before it, never below 0. */
+static void
+test_kind_curves(void)
+{
+	static const char *const kinds[] = {"ground_to_cloud", "cloud_to_cloud", "cloud_to_air"};
+	char text[160], name[200];
+	int k, f;
+
+	for (k = 0; k < 3; k++) {
+		Spec s;
+		int apart = 0, early = 0, rose = 0, low = 0;
+		double peak = 1;
+		snprintf(text, sizeof text, "LIGHTNING(type = %s, frames = 60, leader_frames = 12)", kinds[k]);
+		must_parse(&s, text);
+		for (f = 1; f <= (int)s.frames; f++) {
+			double m = anim_main(&s, f);
+			apart += anim_branch(&s, f) != m;
+			early += f < s.leader_frames && m != s.leader_brightness;
+			low += !(m > 0);
+			if (f >= s.leader_frames && (f - (int)s.leader_frames) % anim_period(&s) == 0) {
+				rose += m > peak;   /* each flicker's peak no higher than the last */
+				peak = m;
+			}
+		}
+		snprintf(name, sizeof name, "type = %s: the leader's light, then 1 at the contact, fading flicker, "
+		         "branches with the main channel", kinds[k]);
+		check(!apart && !early && !rose && !low && anim_main(&s, (int)s.leader_frames) == 1, name,
+		      "%d frames apart, %d early, %d peaks rose, %d not above 0", apart, early, rose, low);
 	}
 }
 
@@ -1504,6 +1604,7 @@ main(void)
 	test_twist_geometry();
 	test_lengths_and_ground();
 	test_width_life();
+	test_kinds();
 	test_branching_modes();
 	test_streams();
 	test_probability_and_depth();
@@ -1511,6 +1612,7 @@ main(void)
 	test_split();
 	test_lights();
 	test_curves();
+	test_kind_curves();
 	test_frames();
 	test_model();
 	test_abel_tables();

@@ -1,0 +1,2 @@
+-- a kind zap does not know
+LIGHTNING(type = sheet)
