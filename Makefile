@@ -62,6 +62,7 @@ ANIM_HEIGHT = 240
 CAMERA_figure6 = $(FIGURE6_CAMERA)
 CAMERA_figure8 = $(FIGURE8_CAMERA)
 CAMERA_strike  = $(STRIKE_CAMERA)
+CAMERA_storm   = $(STORM_CAMERA)
 ANIM_CAMERA = $(if $(shipped),$(CAMERA_$(SCENE)))
 CHECK_NAMES = SCENE ANIM_POV ANIM_SPEC ANIM_DIR ANIM_WIDTH ANIM_HEIGHT WIDTH HEIGHT FORMAT ZAP ZAPLIB
 CHECK_WORDS = ANIM_CAMERA POVFLAGS FASTFLAGS OBJECTFLAGS
@@ -69,9 +70,9 @@ CHECK_WORDS = ANIM_CAMERA POVFLAGS FASTFLAGS OBJECTFLAGS
 .DEFAULT_GOAL := all
 include templates/zap.mk
 
-SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/stats.c gen/pixel.c gen/starter.c gen/up.c gen/terrain.c
-HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/media.h gen/stats.h gen/pixel.h gen/starter.h gen/up.h gen/terrain.h gen/vec.h
-LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/pixel.c gen/stats.c gen/up.c gen/terrain.c
+SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/stats.c gen/pixel.c gen/starter.c gen/up.c gen/terrain.c gen/storm.c
+HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/media.h gen/stats.h gen/pixel.h gen/starter.h gen/up.h gen/terrain.h gen/storm.h gen/vec.h
+LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/pixel.c gen/stats.c gen/up.c gen/terrain.c gen/storm.c
 TEMPLATES = templates/zap.inc
 PACKAGES  = povray openimageio-tools ffmpeg
 SEEDS = 1 2 3 4 5 6 7 8
@@ -213,6 +214,10 @@ build/look-drops.png: $(LOOK_DROPS:%=build/look/drop/%/bolt.png)
 	@echo "zap: wrote $@"
 look: build/look-seeds.png build/look-drops.png
 
+# The storm (scenes/storm.zap, README "Storms"): make anim SCENE=storm
+# renders it, each frame's flashes prefiltered for this camera.
+STORM_CAMERA = --location 0,15,-80 --look-at 0,75,500 --angle 70
+
 # Kinds of discharge (README, "Kinds of discharge"): one still a kind
 # (scenes/types/KIND.zap, Declare=Kind=0 to 3 in scenes/types.pov, in
 # TYPES' order), each prefiltered for the scene's camera, side by side.
@@ -347,6 +352,9 @@ pictures: $(PICTURES:%=build/%.png) build/figure7.png build/negative.png
 	$(MAKE) anim SCENE=figure6
 	cp build/anim/figure6/sheet.png scenes/pictures/anim-figure6.png
 	cp build/anim/figure6/figure6.gif scenes/pictures/anim-figure6.gif
+	$(MAKE) anim SCENE=storm ANIM_WIDTH=160 ANIM_HEIGHT=120
+	cp build/anim/storm/sheet.png scenes/pictures/anim-storm.png
+	cp build/anim/storm/storm.gif scenes/pictures/anim-storm.gif
 
 test: build/zap build/O0/zap build/asan/zap build/unit build/asan/unit build/imgcmp build/directives | deps-test
 	sh tests/run.sh

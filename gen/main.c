@@ -13,6 +13,7 @@
 #include "ref.h"
 #include "spec.h"
 #include "starter.h"
+#include "storm.h"
 #include "stats.h"
 #include "up.h"
 #include "util.h"
@@ -27,6 +28,7 @@ static const char usage[] =
 	"       zap render SPEC -o FILE.pfm [--seed N] [--split N] [camera options | --frame-view W,H,MARGIN]\n"
 	"                  [--media] [--no-glow] [--no-channel] [--glow-colour R,G,B] [--fog DISTANCE]\n"
 	"                  [--pov-camera FILE]\n"
+	"       zap storm STORM [--frame N [-o FILE.inc] [--prefix NAME] [camera options]]\n"
 	"       zap new NAME [DIR]\n"
 	"       zap --help | --version | --library\n";
 
@@ -56,6 +58,9 @@ help(void)
 	      "          --media: instead, the line integrals of the include's media\n"
 	      "          densities (brighter than eq. 1-3 on oblique rays); --fog DISTANCE:\n"
 	      "          seen through POV-Ray's black fog of that distance\n"
+	      "  storm   a STORM(...) file's flashes, a line each; with --frame N, the\n"
+	      "          include of frame N: every flash alive then (zap bolt and zap timeline\n"
+	      "          take a storm file too)\n"
 	      "  new     a folder for a scene of one's own: NAME.zap, NAME.pov, NAME.ini\n"
 	      "          and a Makefile (make, make anim, make golden, make check) in DIR\n"
 	      "          (default .), none if any is there already\n"
@@ -147,7 +152,9 @@ typedef struct {
 static int
 parse_option(Args *a, const char *opt, const char *val)
 {
-	int bolt = !strcmp(a->cmd, "bolt"), render = !strcmp(a->cmd, "render"), model = !strcmp(a->cmd, "model");
+	/* zap storm takes zap bolt's options */
+	int bolt = !strcmp(a->cmd, "bolt") || !strcmp(a->cmd, "storm"), render = !strcmp(a->cmd, "render");
+	int model = !strcmp(a->cmd, "model");
 	Vec *v = NULL;
 
 	if (!strcmp(opt, "--seed")) {
@@ -296,6 +303,73 @@ is_soft(const char *path)
 	return n > 5 && !strcmp(path + n - 5, ".soft");
 }
 
+/* Whether the file holds a storm; unreadable, it is left to the spec's
+ * loader to say so. */
+static int
+is_storm(const char *path)
+{
+	char *text;
+	int yes;
+
+	if (read_text(path, 1 << 20, &text) != ZAP_OK)
+		return 0;
+	yes = storm_is(text);
+	free(text);
+	return yes;
+}
+
+/* zap storm (the flashes, or with --frame that frame's include), and
+ * zap bolt and zap timeline of a storm file */
+static int
+run_storm(const Args *a)
+{
+	Storm st;
+	Out out;
+	Pixel px = {0};
+	int rc, frame = a->frame > 0 ? (int)a->frame : 1;
+
+	if (a->seed >= 0 || a->over.has_target || a->over.has_seed_point || a->over.has_ground || a->over.has_up ||
+	    a->split > 1 || a->frame_view.x > 0)
+		return usage_error("%s", "expected a storm's seed, points and flashes in its file, found --seed, --target, "
+		                         "--seed-point, --ground, --scene-up, --split or --frame-view");
+	if (strlen(a->prefix) > 17)
+		return usage_error("expected a storm's --prefix of at most 17 characters (each flash's is PREFIX_F<k>), "
+		                   "found '%s'", a->prefix);
+	if ((rc = storm_load(&st, a->spec)) != ZAP_OK)
+		return rc;
+	if (!strcmp(a->cmd, "timeline") || (!strcmp(a->cmd, "storm") && a->frame <= 0)) {
+		if (!strcmp(a->cmd, "timeline"))
+			rc = storm_timeline(stdout, &st);
+		else
+			storm_list(stdout, &st);
+		storm_free(&st);
+		if (rc == ZAP_OK && fflush(stdout) != 0) {
+			warnf("cannot write standard output:");
+			rc = ZAP_EIO;
+		}
+		return rc;
+	}
+	if (frame > st.frames) {
+		char buf[160];
+		snprintf(buf, sizeof buf, "expected --frame from 1 to %d (the frames of %.80s), found %d", st.frames, a->spec,
+		         frame);
+		storm_free(&st);
+		return usage_error("%s", buf);
+	}
+	if (a->cam_given)
+		px.on = 1, px.cam = a->cam;
+	rc = out_open(&out, a->out);
+	if (rc == ZAP_OK) {
+		rc = storm_write_frame(out.f, &st, frame, a->prefix, &px);
+		if (rc != ZAP_OK)
+			out_abandon(&out);
+		else
+			rc = out_close(&out);
+	}
+	storm_free(&st);
+	return rc;
+}
+
 /* zap model, and zap render of a .soft model */
 static int
 run_model(Args *a)
@@ -381,7 +455,7 @@ main(int argc, char **argv)
 		return starter_new(argv[2], argc == 4 ? argv[3] : ".");
 	}
 	if (strcmp(a.cmd, "bolt") && strcmp(a.cmd, "stats") && strcmp(a.cmd, "render") &&
-	    strcmp(a.cmd, "timeline") && strcmp(a.cmd, "model"))
+	    strcmp(a.cmd, "timeline") && strcmp(a.cmd, "model") && strcmp(a.cmd, "storm"))
 		return usage_error("unknown command '%s'", a.cmd);
 	for (i = 2; i < argc; i++) {
 		const char *opt = argv[i];
@@ -417,6 +491,8 @@ main(int argc, char **argv)
 		a.prefix = strcmp(a.cmd, "model") ? "Zap" : "Model";
 	if (!strcmp(a.cmd, "model") || (!strcmp(a.cmd, "render") && is_soft(a.spec)))
 		return run_model(&a);
+	if (!strcmp(a.cmd, "storm") || ((!strcmp(a.cmd, "bolt") || !strcmp(a.cmd, "timeline")) && is_storm(a.spec)))
+		return run_storm(&a);
 	rc = spec_load(&spec, a.spec, &a.over);
 	if (rc != ZAP_OK)
 		return rc;

@@ -548,6 +548,8 @@ override(Spec *s, const SpecOverride *o, int *line)
 		s->ground = o->ground, line[field_index(offsetof(Spec, ground))] = -1;
 	if (o->has_up)
 		s->up = o->up, line[field_index(offsetof(Spec, up))] = -1;
+	if (o->has_type)
+		s->type = o->type, line[field_index(offsetof(Spec, type))] = -1;
 }
 
 int

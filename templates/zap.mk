@@ -91,11 +91,13 @@ ifneq ($(filter anim anim-includes $(ANIM_DIR)/%,$(MAKECMDGOALS)),)
 endif
 $(ANIM_DIR)/frames.mk: $(ANIM_SPEC) $(ZAP)
 	@mkdir -p $(ANIM_DIR)
-	$(ZAP) timeline $(ANIM_SPEC) >$@.timeline && awk 'NR == 1 { c = $$3; p = $$5; fps = $$9 } /^#/ { next } \
+	$(ZAP) timeline $(ANIM_SPEC) >$@.timeline && awk 'NR == 1 { c = $$3; p = $$5; fps = $$9 } \
+		/^# sheet/ { for (i = 3; i <= NF; i++) t[++m] = $$i } /^#/ { next } \
 		{ f[++n] = sprintf("%03d", $$1) } \
 		END { printf "ANIM_FPS = %s\nANIM_FRAMES =", fps; for (i = 1; i <= n; i++) printf " %s", f[i]; \
 		      for (k = 1; k <= 4; k++) s[k] = int(k * c / 4 + 0.5); \
 		      s[5] = c + int(p / 2); s[6] = c + p; s[7] = c + 2 * p; s[8] = c + 3 * p; \
+		      if (m) for (k = 1; k <= 8; k++) s[k] = k <= m ? t[k] : 0; \
 		      printf "\nANIM_SHEET ="; \
 		      for (k = 1; k <= 8; k++) if (s[k] >= 1 && s[k] <= n && s[k] > last) { printf " %s", f[s[k]]; last = s[k] } \
 		      print "" }' $@.timeline >$@.tmp && mv $@.tmp $@; st=$$?; rm -f $@.timeline; exit $$st

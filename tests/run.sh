@@ -55,7 +55,9 @@ examples-sunset:tests/examples/sunset.pov:96:72:+L$EXAMPLES
 types-cloud_to_ground:scenes/types.pov:96:72:Declare=Kind=0
 types-ground_to_cloud:scenes/types.pov:96:72:Declare=Kind=1
 types-cloud_to_cloud:scenes/types.pov:96:72:Declare=Kind=2
-types-cloud_to_air:scenes/types.pov:96:72:Declare=Kind=3"
+types-cloud_to_air:scenes/types.pov:96:72:Declare=Kind=3
+storm-048:scenes/storm.pov:96:72:Declare=Zap_Frame=48
+storm-244:scenes/storm.pov:96:72:Declare=Zap_Frame=244"
 
 # the models and Figure 6's frames 6 (before the contact) and 8 (at it)
 golden_includes() {
@@ -70,7 +72,9 @@ golden_includes() {
 		$ZAP bolt tests/examples/sunset.zap -o "$T/sunset.inc" &&
 		for k in cloud_to_ground ground_to_cloud cloud_to_cloud cloud_to_air; do
 			$ZAP bolt scenes/types/$k.zap -o "$T/$k.inc" || return 1
-		done
+		done &&
+		$ZAP bolt scenes/storm.zap --frame 48 -o "$T/storm-048.inc" &&
+		$ZAP bolt scenes/storm.zap --frame 244 -o "$T/storm-244.inc"
 }
 
 if [ "${1:-}" = --goldens ]; then
@@ -482,11 +486,72 @@ done
 [ $same = 1 ] && ok "two runs, -O0, -O2 and sanitizer builds agree byte for byte" ||
 	bad "two runs, -O0, -O2 and sanitizer builds agree byte for byte"
 
+echo "# storms (README, \"Storms\"): a frame holds exactly the flashes alive at it"
+# zap storm's list gives each flash's start and length; every frame of
+# scenes/storm.zap must declare those alive and no other, place each in
+# Zap_Bolt, and call the lights of at most 32 lights in all.
+$ZAP storm scenes/storm.zap >"$T/storm.list"
+nf=$(sed -n 's/^# frames \([0-9]*\) .*/\1/p' "$T/storm.list")
+bad_frames="" most=0
+for f in $(seq 1 "$nf"); do
+	$ZAP bolt scenes/storm.zap --frame "$f" -o "$T/storm.inc" || { bad_frames="$bad_frames $f(exit)"; continue; }
+	want=$(awk -v f="$f" '!/^#/ && f >= $2 && f < $2 + $3 { printf " %d", $1 }' "$T/storm.list")
+	got=$(sed -n 's/^  object { Zap_F\([0-9]*\)_Bolt }$/\1/p' "$T/storm.inc" | sort -n | awk '{ printf " %d", $1 }')
+	decl=$(sed -n 's/^#declare Zap_F\([0-9]*\)_Bolt_Id = .*/\1/p' "$T/storm.inc" | sort -n | awk '{ printf " %d", $1 }')
+	lights=$(awk '/^  Zap_F[0-9]*_Lights\(\)$/ { sub(/^  /, ""); sub(/_Lights\(\)$/, ""); on[$0] = 1 }
+		/^#declare Zap_F[0-9]*_Light_Count = / { n = $2; sub(/_Light_Count$/, "", n); c[n] = $4 + 0 }
+		/^#declare Zap_Light_Count = / { total = $4 + 0 }
+		END { for (k in on) s += c[k]; print (s + 0 == total + 0 ? s + 0 : -1) }' "$T/storm.inc")
+	[ "$want" = "$got" ] && [ "$want" = "$decl" ] && [ "$lights" -ge 0 ] && [ "$lights" -le 32 ] ||
+		bad_frames="$bad_frames $f(want$want got$got lights $lights)"
+	[ "$lights" -gt "$most" ] && most=$lights
+done
+[ "$nf" = 300 ] && [ -z "$bad_frames" ] && [ "$(grep -c '^[0-9]' "$T/storm.list")" -ge 8 ] &&
+	ok "scenes/storm.zap: each of its 300 frames holds exactly the flashes alive at it, at most 32 lights (most $most)" ||
+	bad "scenes/storm.zap: each frame holds exactly the flashes alive at it, at most 32 lights" "$nf frames;$bad_frames"
+awk '!/^#/ { k[$4]++ } END { exit !(k["cloud_to_ground"] && k["ground_to_cloud"] && k["cloud_to_cloud"] && k["cloud_to_air"]) }' \
+	"$T/storm.list" && ok "scenes/storm.zap has a flash of every kind" || bad "scenes/storm.zap has a flash of every kind"
+# three flashes at once, 16 lights each wanted, 20 in all allowed: the
+# brightest takes 16 and the next 4
+printf 'STORM(duration = 2, flash = 0, flash = 0.1, flash = 0.2, lights = 20)\n' >"$T/three.zap"
+$ZAP bolt "$T/three.zap" --frame 10 -o "$T/storm.inc" &&
+	[ "$(grep -c '^  object { Zap_F[0-9]*_Bolt }$' "$T/storm.inc")" = 3 ] &&
+	grep -q '^#declare Zap_Light_Count = 20;$' "$T/storm.inc" &&
+	[ "$(grep -c '^  Zap_F[0-9]*_Lights()$' "$T/storm.inc")" = 2 ] &&
+	ok "three flashes at once under lights = 20: 20 lights, from two of them" ||
+	bad "three flashes at once under lights = 20: 20 lights, from two of them" "$(grep 'Light_Count\|_Lights()$' "$T/storm.inc")"
+# a frame with none alive still declares what a scene uses
+$ZAP bolt scenes/storm.zap --frame 1 -o "$T/storm.inc" &&
+	grep -q '^#declare Zap_Flashes = 0;$' "$T/storm.inc" && grep -q '^#declare Zap_Bolt = sphere' "$T/storm.inc" &&
+	grep -q '^#macro Zap_Lights()$' "$T/storm.inc" && ok "a storm's frame with no flash declares Zap_Bolt and Zap_Lights()" ||
+	bad "a storm's frame with no flash declares Zap_Bolt and Zap_Lights()"
+same=1
+for f in 50 238; do
+	build/zap storm scenes/storm.zap --frame $f -o "$T/a.inc"
+	build/zap bolt scenes/storm.zap --frame $f -o "$T/b.inc"
+	build/O0/zap bolt scenes/storm.zap --frame $f -o "$T/c.inc"
+	build/asan/zap bolt scenes/storm.zap --frame $f -o "$T/d.inc"
+	cmp -s "$T/a.inc" "$T/b.inc" && cmp -s "$T/a.inc" "$T/c.inc" && cmp -s "$T/a.inc" "$T/d.inc" || same=0
+done
+[ $same = 1 ] && ok "a storm's frames agree byte for byte across runs, commands and -O0, -O2 and sanitizer builds" ||
+	bad "a storm's frames agree byte for byte across runs, commands and -O0, -O2 and sanitizer builds"
+expect "zap storm --seed is a usage error" 2 $ZAP storm scenes/storm.zap --seed 3
+expect "zap storm --frame past the storm is a usage error" 2 $ZAP storm scenes/storm.zap --frame 301
+expect "zap storm --prefix of 18 characters is a usage error" 2 $ZAP storm scenes/storm.zap --frame 3 --prefix Abcdefghijklmnopqr
+expect "zap storm of a LIGHTNING spec is bad input" 1 $ZAP storm scenes/light.zap
+expect "zap storm with a missing look spec is an I/O error" 3 $ZAP storm tests/storm/no-look.zap
+awk 'BEGIN { printf "STORM(duration = 3000,\n"; for (i = 0; i <= 10000; i++) printf "flash = %.2f,\n", i * 0.25; print ")" }' \
+	>"$T/storm-listed.zap"
+expect "a storm of 10,001 listed flashes is bad input" 1 $ZAP storm "$T/storm-listed.zap"
+$ZAP timeline scenes/storm.zap >"$T/storm.timeline" &&
+	awk 'NR > 2 { n++; if ($4 > 0) on++ } END { exit !(n == 300 && on > 100) }' "$T/storm.timeline" &&
+	ok "zap timeline of a storm: 300 frames, flashes in more than 100" || bad "zap timeline of a storm"
+
 echo "# valgrind: full generations under memcheck, no error and no leak"
 for args in "bolt scenes/light.zap -o $T/vg.inc" "bolt scenes/figure6.zap --frame 9 -o $T/vg.inc" \
 	"timeline scenes/light.zap" "model scenes/coach.soft --bolt Zap -o $T/vg.inc" \
 	"render scenes/figure7.soft --width 32 --height 24 -o $T/vg.pfm" "bolt tests/examples/sunset.zap -o $T/vg.inc" \
-	"bolt tests/spec/terrain-text.zap -o $T/vg.inc"; do
+	"bolt tests/spec/terrain-text.zap -o $T/vg.inc" "storm scenes/storm.zap --frame 238 -o $T/vg.inc"; do
 	valgrind -q --error-exitcode=99 --leak-check=full --show-leak-kinds=all --errors-for-leak-kinds=all \
 		$ZAP $args >"$T/vg.stdout" 2>"$T/vg.err"
 	status=$?

@@ -23,6 +23,7 @@
 #include "../gen/shade.h"
 #include "../gen/spec.h"
 #include "../gen/stats.h"
+#include "../gen/storm.h"
 #include "../gen/util.h"
 
 #define PI_2 1.57079632679489661923
@@ -963,6 +964,124 @@ test_kind_curves(void)
 	}
 }
 
+/* Storms (README, "Storms"): over 200 storms (seeds 1-200, 0.8 flashes a
+ * second for 10 s), the count per storm is Poisson(8) by a chi-squared
+ * test of 9 bins (1% level: 20.09 for 8 degrees of freedom), and their
+ * times uniform over the 10 s by a Kolmogorov-Smirnov test (1% level:
+ * D sqrt(n) < 1.63); over 5 storms of 1000 s, where the window's end
+ * biases no gap, the gaps exponential at the rate by the same test; the
+ * kinds come in the mix's proportions (within 4 sd); listed flashes start
+ * at their frames; a seed gives the same flashes. */
+
+/* D sqrt(n) of n sorted values against the distribution F */
+static double
+ks(const double *x, int n, double (*F)(double))
+{
+	double d = 0;
+	int i;
+
+	for (i = 0; i < n; i++)
+		d = fmax(d, fmax(F(x[i]) - (double)i / n, (double)(i + 1) / n - F(x[i])));
+	return d * sqrt(n);
+}
+
+static double
+uniform10(double t)
+{
+	return t / 10;
+}
+
+static double
+exp08(double t)
+{
+	return 1 - exp(-0.8 * t);
+}
+static int
+gap_cmp(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+
+	return x < y ? -1 : x > y;
+}
+
+static void
+test_storm(void)
+{
+	static double times[200 * 40], gaps[STORM_MAX_FLASHES * 5];
+	double obs[9] = {0}, chi = 0, p = exp(-8.0), cum = 0, kind[4] = {0}, n = 0, w[4] = {1, 0.5, 0.5, 2};
+	int seed, nt = 0, ng = 0, k, i, same = 1;
+	char text[256];
+	Storm st, again;
+
+	for (seed = 1; seed <= 200; seed++) {
+		snprintf(text, sizeof text, "STORM(seed = %d, duration = 10, rate = 0.8, cloud_to_ground = 1, "
+		         "ground_to_cloud = 0.5, cloud_to_cloud = 0.5, cloud_to_air = 2)", seed);
+		if (storm_parse(&st, "unit", text) != ZAP_OK) {
+			printf("not ok - storm parse: %s\n", text);
+			exit(1);
+		}
+		obs[st.nflash <= 4 ? 0 : st.nflash >= 12 ? 8 : st.nflash - 4]++;
+		for (k = 0; k < st.nflash; k++) {
+			times[nt++] = st.flash[k].t;
+			kind[st.flash[k].type]++;
+			n++;
+		}
+		if (seed == 7) {
+			storm_parse(&again, "unit", text);
+			same = again.nflash == st.nflash;
+			for (k = 0; same && k < st.nflash; k++)
+				same = again.flash[k].t == st.flash[k].t && again.flash[k].seed == st.flash[k].seed &&
+				       vec_eq(again.flash[k].target, st.flash[k].target);
+			storm_free(&again);
+		}
+		storm_free(&st);
+	}
+	/* Poisson(8): bins <= 4, 5, ..., 11, >= 12 */
+	for (i = 0; i <= 11; i++) {
+		double e;
+		cum += p;
+		if (i >= 4) {
+			e = 200 * (i == 4 ? cum : p);
+			chi += (obs[i - 4] - e) * (obs[i - 4] - e) / e;
+		}
+		p *= 8.0 / (i + 1);
+	}
+	chi += (obs[8] - 200 * (1 - cum)) * (obs[8] - 200 * (1 - cum)) / (200 * (1 - cum));
+	for (seed = 1; seed <= 5; seed++) {
+		snprintf(text, sizeof text, "STORM(seed = %d, duration = 1000, rate = 0.8, fps = 1)", seed);
+		if (storm_parse(&st, "unit", text) != ZAP_OK) {
+			printf("not ok - storm parse: %s\n", text);
+			exit(1);
+		}
+		for (k = 1; k < st.nflash; k++)
+			gaps[ng++] = st.flash[k].t - st.flash[k - 1].t;
+		storm_free(&st);
+	}
+	qsort(times, (size_t)nt, sizeof *times, gap_cmp);
+	qsort(gaps, (size_t)ng, sizeof *gaps, gap_cmp);
+	check(chi < 20.09, "200 storms: flashes per storm Poisson(8), chi-squared at 1%", "chi-squared %.2f", chi);
+	check(ks(times, nt, uniform10) < 1.63, "200 storms: flash times uniform over the storm, Kolmogorov-Smirnov at 1%",
+	      "D sqrt(n) %.3f over %d flashes", ks(times, nt, uniform10), nt);
+	check(ng > 3000 && ks(gaps, ng, exp08) < 1.63, "5 storms of 1000 s: gaps exponential at the rate, "
+	      "Kolmogorov-Smirnov at 1%", "D sqrt(n) %.3f over %d gaps", ks(gaps, ng, exp08), ng);
+	for (k = 0, i = 0; k < 4; k++) {
+		double q = w[k] / 4, sd = sqrt(n * q * (1 - q));
+		i += fabs(kind[k] - n * q) > 4 * sd;
+	}
+	check(!i, "200 storms: kinds in the mix's proportions 1 : 0.5 : 0.5 : 2", "%g %g %g %g of %g", kind[0], kind[1],
+	      kind[2], kind[3], n);
+	check(same, "a storm's seed gives the same flashes", "");
+	if (storm_parse(&st, "unit", "STORM(fps = 24, duration = 5, flash = 0, flash = 0.5, flash = 4.99)") != ZAP_OK) {
+		printf("not ok - storm parse of listed flashes\n");
+		exit(1);
+	}
+	check(st.nflash == 3 && st.flash[0].start == 1 && st.flash[1].start == 13 && st.flash[2].start == 120 &&
+	      st.frames == 120, "listed flashes start at their frames (24 fps: 1, 13, 120 of 120)",
+	      "%d flashes, starts %d %d %d, %d frames", st.nflash, st.nflash > 0 ? st.flash[0].start : 0,
+	      st.nflash > 1 ? st.flash[1].start : 0, st.nflash > 2 ? st.flash[2].start : 0, st.frames);
+	storm_free(&st);
+}
+
 /* Frames: the leader reaches ground zero at leader_frames and not before;
  * a frame's bolt is its reached segments, joined, with their intensity;
  * from the contact on, nothing more appears. */
@@ -1613,6 +1732,7 @@ main(void)
 	test_lights();
 	test_curves();
 	test_kind_curves();
+	test_storm();
 	test_frames();
 	test_model();
 	test_abel_tables();

@@ -1,0 +1,2 @@
+-- a negative flash rate
+STORM(duration = 5, rate = -2)

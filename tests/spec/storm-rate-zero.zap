@@ -1,0 +1,2 @@
+-- a storm with no flashes to draw
+STORM(rate = 0)
