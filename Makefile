@@ -219,13 +219,14 @@ look: build/look-seeds.png build/look-drops.png
 STORM_CAMERA = --location 0,15,-80 --look-at 0,75,500 --angle 70
 
 # Kinds of discharge (README, "Kinds of discharge"): one still a kind
-# (scenes/types/KIND.zap, Declare=Kind=0 to 3 in scenes/types.pov, in
+# (scenes/types/KIND.zap, Declare=Kind=0 to 4 in scenes/types.pov, in
 # TYPES' order), each prefiltered for the scene's camera, side by side.
-TYPES = cloud_to_ground ground_to_cloud cloud_to_cloud cloud_to_air
+TYPES = cloud_to_ground ground_to_cloud cloud_to_cloud cloud_to_air intracloud
 KIND_cloud_to_ground = 0
 KIND_ground_to_cloud = 1
 KIND_cloud_to_cloud = 2
 KIND_cloud_to_air = 3
+KIND_intracloud = 4
 TYPES_CAMERA = --location 0,20,-230 --look-at 0,52,0 --angle 50
 build/types/%.inc: scenes/types/%.zap build/zap
 	@mkdir -p build/types
@@ -234,7 +235,7 @@ build/types/%.png: FLAGSET = fast
 build/types/%.png: scenes/types.pov build/types/%.inc build/flags/fast $(TEMPLATES)
 	$(call render,scenes/types.pov,$@,320,240,build/types,Declare=Kind=$(KIND_$*))
 build/types.png: $(TYPES:%=build/types/%.png)
-	oiiotool $^ --mosaic 4x1 -o $@.tmp.png && mv $@.tmp.png $@
+	oiiotool $^ --mosaic 5x1 -o $@.tmp.png && mv $@.tmp.png $@
 	@echo "zap: wrote $@"
 types: build/types.png
 

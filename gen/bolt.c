@@ -26,12 +26,13 @@ typedef struct {
 	int failed;        /* 0, or the exit code */
 	Vec miss;          /* aim()'s shear: where the main channel's end moves */
 	double drop;
-	/* keep: no segment ends where dot(keep_n, p) < keep_h, the real
-	 * ground; once aim()'s shear is known, keep_n is the normal before it,
-	 * so that the sheared point stays out */
+	/* keep planes: no segment ends where dot(keep_n[j], p) < keep_h[j],
+	 * below the real ground, or out of an intracloud flash's cloud; once
+	 * aim()'s shear is known, keep_n is the normal before it, so that the
+	 * sheared point stays in */
 	int keep;
-	Vec keep_n;
-	double keep_h;
+	Vec keep_n[2];
+	double keep_h[2];
 	int fade;          /* 1: the main channel thins and dims to its tip */
 } Grow;
 
@@ -208,22 +209,26 @@ limit_reached(Grow *g, int level)
 
 /* Append a segment from a along dir; clip it to the plane y = floor, or
  * with on_terrain to the terrain, and return 1 if it reaches either. A
- * bolt grown turned keeps off the real ground: a step of its main channel
- * or a branch's first that would go below it is mirrored in it, as a
- * leader turns off a surface; a later step of a branch ends the branch
- * there instead (2, nothing appended), rather than crawl along it. */
+ * bolt grown turned keeps off the real ground (and an intracloud one in
+ * its cloud): a step of its main channel or a branch's first that would
+ * cross a keep plane is mirrored in it, as a leader turns off a surface; a
+ * later step of a branch ends the branch there instead (2, nothing
+ * appended), rather than crawl along it. */
 static int
 add_segment(Grow *g, Segment *proto, Vec a, Vec dir, double len, double floor_y, int on_terrain)
 {
 	Bolt *b = g->b;
 	Segment *sg;
-	int hit = 0;
+	int hit = 0, j;
 	double u;
 
-	if (g->keep && vec_dot(g->keep_n, vec_add(a, vec_scale(dir, len))) < g->keep_h && vec_dot(dir, g->keep_n) < 0) {
-		if (proto->level > 0 && proto->pos > 0)
-			return 2;
-		dir = vec_sub(dir, vec_scale(g->keep_n, 2 * vec_dot(dir, g->keep_n) / vec_dot(g->keep_n, g->keep_n)));
+	for (j = 0; j < g->keep; j++) {
+		Vec n = g->keep_n[j];
+		if (vec_dot(n, vec_add(a, vec_scale(dir, len))) < g->keep_h[j] && vec_dot(dir, n) < 0) {
+			if (proto->level > 0 && proto->pos > 0)
+				return 2;
+			dir = vec_sub(dir, vec_scale(n, 2 * vec_dot(dir, n) / vec_dot(n, n)));
+		}
 	}
 	if (grow_array((void **)&b->seg, &b->capseg, b->nseg + 1, (int)g->s->max_segments, sizeof *b->seg) < 0) {
 		warnf("out of memory at %d segments", b->nseg);
@@ -551,8 +556,13 @@ grow_turned(Bolt *b, const Spec *s)
 	gs.has_terrain = 0;
 	gs.aim = 1;
 	how.keep = 1;
-	how.keep_n = up_undo(&t, vec(0, 1, 0));
-	how.keep_h = s->ground - s->seed_point.y;
+	how.keep_n[0] = up_undo(&t, vec(0, 1, 0));
+	how.keep_h[0] = (s->type == TYPE_INTRACLOUD ? s->cloud_base : s->ground) - s->seed_point.y;
+	if (s->type == TYPE_INTRACLOUD) {
+		how.keep = 2;
+		how.keep_n[1] = vec_scale(how.keep_n[0], -1);
+		how.keep_h[1] = s->seed_point.y - s->cloud_top;
+	}
 	how.fade = s->type == TYPE_CLOUD_TO_AIR;
 	rc = grow(b, &gs, &how);
 	if (rc != ZAP_OK)
@@ -561,9 +571,11 @@ grow_turned(Bolt *b, const Spec *s)
 		Segment *sg = &b->seg[i];
 		sg->a = vec_add(s->seed_point, up_apply(&t, sg->a));
 		sg->b = vec_add(s->seed_point, up_apply(&t, sg->b));
-		/* the aim's shear may move a point a hair below the ground */
-		sg->a.y = fmax(sg->a.y, s->ground);
-		sg->b.y = fmax(sg->b.y, s->ground);
+		/* the aim's shear may move a main channel's point a hair out */
+		sg->a.y = fmax(sg->a.y, s->type == TYPE_INTRACLOUD ? s->cloud_base : s->ground);
+		sg->b.y = fmax(sg->b.y, s->type == TYPE_INTRACLOUD ? s->cloud_base : s->ground);
+		if (s->type == TYPE_INTRACLOUD)
+			sg->a.y = fmin(sg->a.y, s->cloud_top), sg->b.y = fmin(sg->b.y, s->cloud_top);
 	}
 	for (i = 0; i < b->nchan; i++)
 		b->chan[i].dir = up_apply(&t, b->chan[i].dir);
@@ -586,6 +598,7 @@ static int
 grow(Bolt *b, const Spec *s, const Grow *how)
 {
 	Grow g = *how;
+	int j;
 
 	g.b = b, g.s = s, g.drop = 1;
 	memset(b, 0, sizeof *b);
@@ -595,8 +608,8 @@ grow(Bolt *b, const Spec *s, const Grow *how)
 		g.miss.y = 0;
 		g.drop = s->seed_point.y - s->target.y;
 		/* dot(n, aimed(p)) = dot(n', p) for the seed at the origin */
-		if (g.keep)
-			g.keep_n = vec_sub(g.keep_n, vec(0, vec_dot(g.keep_n, g.miss) / g.drop, 0));
+		for (j = 0; j < g.keep; j++)
+			g.keep_n[j] = vec_sub(g.keep_n[j], vec(0, vec_dot(g.keep_n[j], g.miss) / g.drop, 0));
 		if (s->has_terrain)
 			stop_main(&g);
 	}

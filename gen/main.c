@@ -303,19 +303,21 @@ is_soft(const char *path)
 	return n > 5 && !strcmp(path + n - 5, ".soft");
 }
 
-/* Whether the file holds a storm; unreadable, it is left to the spec's
- * loader to say so. */
+/* Whether the file holds a storm, from its first 64 KiB, quietly:
+ * unreadable or not text, it is left to the spec's loader to say so. */
 static int
 is_storm(const char *path)
 {
-	char *text;
-	int yes;
+	static char head[65537];
+	FILE *f = fopen(path, "rb");
+	size_t n;
 
-	if (read_text(path, 1 << 20, &text) != ZAP_OK)
+	if (!f)
 		return 0;
-	yes = storm_is(text);
-	free(text);
-	return yes;
+	n = fread(head, 1, sizeof head - 1, f);
+	fclose(f);
+	head[n] = '\0';
+	return strlen(head) == n && storm_is(head);
 }
 
 /* zap storm (the flashes, or with --frame that frame's include), and

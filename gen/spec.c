@@ -18,7 +18,8 @@ static const char *const branching_words[] = {"random", "controlled", NULL};
 static const char *const stroke_words[] = {"sinusoid", "strokes", NULL};
 static const char *const glow_words[] = {"segments", "channel", NULL};
 static const char *const style_words[] = {"paper", "photo", NULL};
-static const char *const type_words[] = {"cloud_to_ground", "ground_to_cloud", "cloud_to_cloud", "cloud_to_air", NULL};
+const char *const spec_type_words[] = {"cloud_to_ground", "ground_to_cloud", "cloud_to_cloud", "cloud_to_air", "intracloud",
+                                      NULL};
 
 #define F(name, type, member, lo, hi, open, what) \
 	{name, type, offsetof(Spec, member), lo, hi, open, what, NULL}
@@ -43,7 +44,9 @@ static const Field fields[] = {
 	F("branch_probability", T_REAL, branch_probability, 0, 1, 0, "branch probability p0"),
 	/* named extensions */
 	F("target", T_POINT, target, -INF, INF, 0, "ground zero (default: below seed_point)"),
-	FW("type", type, type_words, "cloud_to_ground | ground_to_cloud | cloud_to_cloud | cloud_to_air"),
+	FW("type", type, spec_type_words, "cloud_to_ground | ground_to_cloud | cloud_to_cloud | cloud_to_air | intracloud"),
+	F("cloud_base", T_REAL, cloud_base, -INF, INF, 0, "intracloud: the cloud's bottom (default: a tenth of the way below)"),
+	F("cloud_top", T_REAL, cloud_top, -INF, INF, 0, "intracloud: the cloud's top (default: a tenth of the way above)"),
 	FW("branching", branching, branching_words, "random | controlled"),
 	F("branch_growth", T_REAL, branch_growth, 0, 100, 0, "p = p0 (1 + growth t)"),
 	F("max_depth", T_INT, max_depth, 0, 16, 0, "deepest branch level"),
@@ -375,6 +378,43 @@ load_terrain(Lexer *lx, Spec *s, const int *line, const int *col, int target_giv
 
 static int finish_spec(Lexer *lx, Spec *s, const int *line, const int *col);
 
+/* An intracloud flash's cloud, the heights it stays between: by default a
+ * tenth of the way below the lower of its ends and above the higher, the
+ * bottom never below halfway down to the ground. No other kind has one. */
+static int
+check_cloud(Lexer *lx, Spec *s, const int *line, const int *col)
+{
+	int cb = field_index(offsetof(Spec, cloud_base)), ct = field_index(offsetof(Spec, cloud_top)), sp = 0;
+	double L = vec_len(vec_sub(s->target, s->seed_point));
+	double lo = fmin(s->seed_point.y, s->target.y), hi = fmax(s->seed_point.y, s->target.y);
+
+	if (s->type != TYPE_INTRACLOUD) {
+		if (line[cb] || line[ct]) {
+			int at = line[cb] ? cb : ct;
+			lex_error(lx, line[at], col[at], "expected %s only with type = intracloud, found type = %s",
+			         fields[at].name, spec_type_words[s->type]);
+			return -1;
+		}
+		return 0;
+	}
+	if (!line[cb])
+		s->cloud_base = fmax(lo - 0.1 * L, (s->ground + lo) / 2);
+	if (!line[ct])
+		s->cloud_top = hi + 0.1 * L;
+	if (!(s->cloud_base > s->ground)) {
+		lex_error(lx, line[cb], col[cb], "expected cloud_base above the ground (%g), found %g", s->ground,
+		         s->cloud_base);
+		return -1;
+	}
+	if (!(s->cloud_base <= lo && s->cloud_top >= hi)) {
+		int at = line[cb] && s->cloud_base > lo ? cb : line[ct] ? ct : sp;
+		lex_error(lx, line[at], col[at], "expected seed_point and target inside the cloud (%g to %g high), "
+		         "found them %g to %g high", s->cloud_base, s->cloud_top, lo, hi);
+		return -1;
+	}
+	return 0;
+}
+
 /* The points of a discharge that is not cloud-to-ground (zap's space, y
  * up): their defaults (an upward bolt rises the default bolt's drop of 95;
  * the others reach as far as their seed is high) and where each kind may
@@ -384,7 +424,7 @@ check_kind(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 {
 	int sp = 0, tg = F_TARGET, ty = field_index(offsetof(Spec, type));
 	int seed_given = line[sp] != 0, up = line[field_index(offsetof(Spec, up))];
-	const char *h = up ? "height along up" : "y", *kind = type_words[s->type];
+	const char *h = up ? "height along up" : "y", *kind = spec_type_words[s->type];
 	double rise = 95, above = s->seed_point.y - s->ground;
 
 	if (line[field_index(offsetof(Spec, terrain_file))]) {
@@ -413,15 +453,16 @@ check_kind(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 			return -1;
 		}
 	} else {
-		/* in the air: sideways between clouds, or down into clear air */
+		/* in the air: sideways between clouds or within one, or down
+		 * into clear air */
 		if (!(above > 0)) {
 			lex_error(lx, line[sp], col[sp], "expected seed_point above the ground (%s > %g), found %s = %g", h,
 			         s->ground, h, s->seed_point.y);
 			return -1;
 		}
 		if (!target_given)
-			s->target = vec_add(s->seed_point, s->type == TYPE_CLOUD_TO_CLOUD ? vec(above, 0, 0)
-			                                                                : vec(0.4 * above, -0.5 * above, 0));
+			s->target = vec_add(s->seed_point, s->type == TYPE_CLOUD_TO_AIR ? vec(0.4 * above, -0.5 * above, 0)
+			                                                              : vec(above, 0, 0));
 		if (!(s->target.y > s->ground)) {
 			lex_error(lx, line[tg], col[tg], "expected target in the air for type = %s (%s > %g), found %s = %g",
 			         kind, h, s->ground, h, s->target.y);
@@ -438,6 +479,8 @@ check_kind(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 		         s->seed_point.z, s->target.z);
 		return -1;
 	}
+	if (check_cloud(lx, s, line, col) < 0)
+		return -1;
 	return finish_spec(lx, s, line, col);
 }
 
@@ -478,6 +521,8 @@ check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 	}
 	if (s->type != TYPE_CLOUD_TO_GROUND)
 		return check_kind(lx, s, line, col, target_given);
+	if (check_cloud(lx, s, line, col) < 0)
+		return -1;
 	if (!target_given)
 		s->target = vec(s->seed_point.x, s->ground, s->seed_point.z);
 	s->aim = target_given;
@@ -550,6 +595,10 @@ override(Spec *s, const SpecOverride *o, int *line)
 		s->up = o->up, line[field_index(offsetof(Spec, up))] = -1;
 	if (o->has_type)
 		s->type = o->type, line[field_index(offsetof(Spec, type))] = -1;
+	if (o->has_cloud) {
+		s->cloud_base = o->cloud_base, line[field_index(offsetof(Spec, cloud_base))] = -1;
+		s->cloud_top = o->cloud_top, line[field_index(offsetof(Spec, cloud_top))] = -1;
+	}
 }
 
 int

@@ -13,7 +13,8 @@ enum { BRANCH_RANDOM, BRANCH_CONTROLLED };
 enum { GLOW_SEGMENTS, GLOW_CHANNEL };
 enum { STYLE_PAPER, STYLE_PHOTO };
 /* the discharge's kind (README, "Kinds of discharge") */
-enum { TYPE_CLOUD_TO_GROUND, TYPE_GROUND_TO_CLOUD, TYPE_CLOUD_TO_CLOUD, TYPE_CLOUD_TO_AIR };
+enum { TYPE_CLOUD_TO_GROUND, TYPE_GROUND_TO_CLOUD, TYPE_CLOUD_TO_CLOUD, TYPE_CLOUD_TO_AIR, TYPE_INTRACLOUD, NTYPES };
+extern const char *const spec_type_words[];   /* the type field's words, by TYPE_ */
 
 typedef struct {
 	double lo, hi;
@@ -36,6 +37,7 @@ typedef struct {
 	/* named extensions */
 	Vec target;                      /* ground zero; where the main channel ends */
 	int type;                        /* TYPE_CLOUD_TO_GROUND, ... */
+	double cloud_base, cloud_top;    /* intracloud: the cloud it stays in, heights */
 	Vec up;                          /* the scene's up, unit; zap grows with y up */
 	int branching;                   /* BRANCH_RANDOM or BRANCH_CONTROLLED */
 	double branch_growth;
@@ -74,9 +76,9 @@ enum { ZAP_OK = 0, ZAP_EINPUT = 1, ZAP_EUSAGE = 2, ZAP_EIO = 3 };
 /* Values from the command line (zap bolt --target X,Y,Z, ...), each as if
  * the spec gave it, in place of the spec's own. */
 typedef struct {
-	int has_target, has_seed_point, has_ground, has_up, has_type;
+	int has_target, has_seed_point, has_ground, has_up, has_type, has_cloud;
 	Vec target, seed_point, up;
-	double ground;
+	double ground, cloud_base, cloud_top;
 	int type;
 } SpecOverride;
 

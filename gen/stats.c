@@ -220,18 +220,19 @@ shape_write(FILE *f, const Bolt *b, const Spec *s, int json)
 
 /* What a kind other than cloud-to-ground must hold: nothing below the
  * ground, the main channel ending on its target, nothing past the plane
- * through the target across the flash's way (an upward bolt's cloud). */
+ * through the target across the flash's way (an upward bolt's cloud), an
+ * intracloud flash inside its cloud. */
 static void
 kind_write(FILE *f, const Bolt *b, const Spec *s, int json)
 {
-	static const char *const names[] = {"cloud_to_ground", "ground_to_cloud", "cloud_to_cloud", "cloud_to_air"};
 	Vec way = vec_unit(vec_sub(s->target, s->seed_point));
-	double low = INFINITY, past = -INFINITY, miss;
+	double low = INFINITY, high = -INFINITY, past = -INFINITY, miss;
 	int i, tips = 0;
 
 	for (i = 0; i < b->nseg; i++) {
 		const Segment *g = &b->seg[i];
 		low = fmin(low, fmin(g->a.y, g->b.y) - s->ground);
+		high = fmax(high, fmax(g->a.y, g->b.y));
 		past = fmax(past, fmax(vec_dot(vec_sub(g->a, s->target), way), vec_dot(vec_sub(g->b, s->target), way)));
 	}
 	for (i = 0; i < b->nchan; i++)
@@ -240,11 +241,19 @@ kind_write(FILE *f, const Bolt *b, const Spec *s, int json)
 	if (json)
 		fprintf(f, "  \"type\": \"%s\",\n  \"lowest_above_ground\": %.6g,\n  \"tips_on_ground\": %d,\n"
 		           "  \"main_end_from_target\": %.6g,\n  \"past_target_plane\": %.6g,\n",
-		        names[s->type], low, tips, miss, past);
+		        spec_type_words[s->type], low, tips, miss, past);
 	else
 		fprintf(f, "type                         %s\nlowest_above_ground          %9.4f\ntips_on_ground               %d\n"
 		           "main_end_from_target         %9.4f\npast_target_plane            %9.4f\n",
-		        names[s->type], low, tips, miss, past);
+		        spec_type_words[s->type], low, tips, miss, past);
+	/* intracloud: how far inside its cloud it keeps, at its lowest and
+	 * highest (both >= 0) */
+	if (s->type == TYPE_INTRACLOUD && json)
+		fprintf(f, "  \"above_cloud_base\": %.6g,\n  \"below_cloud_top\": %.6g,\n", low + s->ground - s->cloud_base,
+		        s->cloud_top - high);
+	else if (s->type == TYPE_INTRACLOUD)
+		fprintf(f, "above_cloud_base             %9.4f\nbelow_cloud_top              %9.4f\n",
+		        low + s->ground - s->cloud_base, s->cloud_top - high);
 }
 
 void

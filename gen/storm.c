@@ -18,7 +18,6 @@
 /* stream ids: the flash times, and each flash's kind, place and seed */
 enum { STREAM_TIMES = 1, STREAM_FLASHES = 2 };
 
-static const char *const kinds[] = {"cloud_to_ground", "ground_to_cloud", "cloud_to_cloud", "cloud_to_air"};
 
 #define S(name, type, member, lo, hi, open, what) \
 	{name, type, offsetof(Storm, member), lo, hi, open, what, NULL}
@@ -34,6 +33,7 @@ static const Field fields[] = {
 	S("ground_to_cloud", T_REAL, weight[1], 0, 1e6, 0, ""),
 	S("cloud_to_cloud", T_REAL, weight[2], 0, 1e6, 0, ""),
 	S("cloud_to_air", T_REAL, weight[3], 0, 1e6, 0, ""),
+	S("intracloud", T_REAL, weight[4], 0, 1e6, 0, ""),
 	S("lights", T_INT, lights, 1, 10000, 0, "line lights in a frame at most, all flashes'"),
 	S("spec", T_STRING, spec_file, 0, 0, 0, "the flashes' look: a LIGHTNING spec beside the storm"),
 	S("flash", T_REAL, at[0], 0, 3600, 0, "a listed flash's time, seconds (repeatable)"),
@@ -88,10 +88,10 @@ place(const Storm *st, Flash *fl, int k)
 	int i;
 
 	rng_init(&r, (uint64_t)st->seed, STREAM_FLASHES + 2 * (uint64_t)k);
-	for (i = 0; i < 4; i++)
+	for (i = 0; i < NTYPES; i++)
 		total += st->weight[i];
 	u = rng_uniform(&r) * total;
-	for (i = 0; i < 3 && u >= st->weight[i]; i++)
+	for (i = 0; i < NTYPES - 1 && u >= st->weight[i]; i++)
 		u -= st->weight[i];
 	while (st->weight[i] == 0)   /* a rounding step past the last weight */
 		i--;
@@ -114,6 +114,11 @@ place(const Storm *st, Flash *fl, int k)
 	case TYPE_CLOUD_TO_CLOUD:
 		fl->seed_point = vec(x, c - between(&r, 0.05, 0.2) * H, z);
 		fl->target = vec(clampd(x + L * cos(phi), st->box_min.x, st->box_max.x), c - between(&r, 0.05, 0.2) * H,
+		                 clampd(z + L * sin(phi), st->box_min.z, st->box_max.z));
+		break;
+	case TYPE_INTRACLOUD:   /* in the cloud: from its base c up to c + 0.4 H */
+		fl->seed_point = vec(x, c + between(&r, 0.1, 0.3) * H, z);
+		fl->target = vec(clampd(x + L * cos(phi), st->box_min.x, st->box_max.x), c + between(&r, 0.1, 0.3) * H,
 		                 clampd(z + L * sin(phi), st->box_min.z, st->box_max.z));
 		break;
 	default:
@@ -217,8 +222,8 @@ parse(Storm *st, const char *file, const char *text)
 			;
 		if (i == NFIELDS || !lex_is_punct(&ahead.tok, '=')) {
 			lex_error(&lx, at.line, at.col, "expected a storm field (seed, duration, fps, rate, box_min, box_max, "
-			          "cloud_to_ground, ground_to_cloud, cloud_to_cloud, cloud_to_air, lights, spec, flash = ...), "
-			          "found %s", lex_found(&at));
+			          "cloud_to_ground, ground_to_cloud, cloud_to_cloud, cloud_to_air, intracloud, lights, spec, "
+			          "flash = ...), found %s", lex_found(&at));
 			return ZAP_EINPUT;
 		}
 		if (line[i] && i != F_FLASH) {
@@ -260,10 +265,11 @@ parse(Storm *st, const char *file, const char *text)
 		lex_error(&lx, lx.tok.line, lx.tok.col, "expected end of file after ')', found %s", lex_found(&lx.tok));
 		return ZAP_EINPUT;
 	}
-	for (k = 0; k < 4; k++)
+	for (k = 0; k < NTYPES; k++)
 		total += st->weight[k];
 	if (!(total > 0)) {
-		k = line[6] ? 6 : line[7] ? 7 : line[8] ? 8 : 9;
+		for (k = 6; k < 6 + NTYPES - 1 && !line[k]; k++)
+			;
 		lex_error(&lx, line[k], col[k], "expected a kind of weight above 0 in the mix, found none");
 		return ZAP_EINPUT;
 	}
@@ -340,9 +346,14 @@ storm_flash_spec(const Storm *st, int k, Spec *s)
 	o.seed_point = fl->seed_point;
 	o.ground = st->box_min.y;
 	o.type = fl->type;
+	if (fl->type == TYPE_INTRACLOUD) {
+		o.has_cloud = 1;
+		o.cloud_base = st->box_max.y;
+		o.cloud_top = st->box_max.y + 0.4 * (st->box_max.y - st->box_min.y);
+	}
 	rc = spec_parse_with(s, st->look_path, st->look, &o);
 	if (rc != ZAP_OK) {
-		locf(st->file, 0, 0, "flash %d (%s) of the storm cannot grow from %s", k + 1, kinds[fl->type],
+		locf(st->file, 0, 0, "flash %d (%s) of the storm cannot grow from %s", k + 1, spec_type_words[fl->type],
 		     st->look_path);
 		return rc;
 	}
@@ -575,7 +586,7 @@ storm_list(FILE *f, const Storm *st)
 	for (k = 0; k < st->nflash; k++) {
 		const Flash *fl = &st->flash[k];
 		fprintf(f, "%d %d %d %s %.0f %.10g,%.10g,%.10g %.10g,%.10g,%.10g\n", k + 1, fl->start, fl->frames,
-		        kinds[fl->type], fl->seed, fl->seed_point.x, fl->seed_point.y, fl->seed_point.z, fl->target.x,
+		        spec_type_words[fl->type], fl->seed, fl->seed_point.x, fl->seed_point.y, fl->seed_point.z, fl->target.x,
 		        fl->target.y, fl->target.z);
 	}
 }

@@ -28,7 +28,7 @@ typedef struct {
 	/* the fields */
 	double seed, duration, fps, rate, lights;
 	Vec box_min, box_max;       /* the ground is box_min.y, the cloud box_max.y */
-	double weight[4];           /* of cloud_to_ground, ground_to_cloud, ... */
+	double weight[NTYPES];      /* of cloud_to_ground, ground_to_cloud, ... */
 	char spec_file[LEX_STRING_MAX];
 	double at[STORM_MAX_FLASHES];   /* listed flashes' times, seconds */
 	int nat;

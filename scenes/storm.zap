@@ -1,10 +1,10 @@
 -- make anim SCENE=storm (scenes/storm.pov): a storm of ten seconds, its
--- flashes a Poisson process of 0.9 a second (seed 4 gives ten, of every
+-- flashes a Poisson process of 0.9 a second (seed 8 gives ten, of every
 -- kind) over a box 600 wide and 500 deep, the cloud base 150 up; each
 -- flash the photographic defaults (no spec = "..."), at most 32 line
 -- lights a frame in all (README, "Storms").
 STORM(
-  seed = 4,
+  seed = 8,
   duration = 10,
   rate = 0.9,
   box_min = POINT{-300, 0, 200},
@@ -13,5 +13,6 @@ STORM(
   ground_to_cloud = 0.3,
   cloud_to_cloud = 0.6,
   cloud_to_air = 0.4,
+  intracloud = 0.5,
   lights = 32,
 )

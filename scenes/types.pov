@@ -1,6 +1,6 @@
 // File: types.pov
 // Description: make types: one kind of discharge a still, Declare=Kind=0
-//   to 3 (KIND.inc, from scenes/types/KIND.zap), all under one cloud base
+//   to 4 (KIND.inc, from scenes/types/KIND.zap), all under one cloud base
 //   at height 96 over flat ground at night, seen from the same camera; the
 //   upward bolt leaves the top of a mast.
 #version 3.7;
@@ -12,7 +12,8 @@ global_settings { assumed_gamma 1.0 }
   #case (1) #include "ground_to_cloud.inc" #break
   #case (2) #include "cloud_to_cloud.inc" #break
   #case (3) #include "cloud_to_air.inc" #break
-  #else #error "types.pov: expected Kind 0 to 3"
+  #case (4) #include "intracloud.inc" #break
+  #else #error "types.pov: expected Kind 0 to 4"
 #end
 #declare Mast = (Kind = 1);
 // make prefilters the bolt for this camera (the Makefile's TYPES_CAMERA)

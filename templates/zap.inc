@@ -442,7 +442,8 @@
 // Base, an opaque plane that hides the bolt above it and that the bolt's
 // lights light like any surface, glowing from inside around the point
 // above Seed, out to about Size, in Colour times the flash's intensity.
-// It casts no shadow: the channel inside the cloud lights what is below.
+// It casts no shadow: the channel inside the cloud lights what is below,
+// and the base itself from above, as a cloud is lit from within.
 // Put the seed point a little above Base, so the bolt comes out of it.
 // Input:  Base    the cloud base's height, e.g. Zap_Start[0].y - 80
 //         Seed    where the leader starts, e.g. Zap_Start[0]
@@ -465,6 +466,9 @@
       finish { ambient 0 emission 1 diffuse 0 }
     }
     no_shadow
+    // lit from behind too: the channel inside the cloud, above its base,
+    // lights it from within (an intracloud flash is seen only so)
+    double_illuminate
   }
 #end
 

@@ -56,8 +56,9 @@ types-cloud_to_ground:scenes/types.pov:96:72:Declare=Kind=0
 types-ground_to_cloud:scenes/types.pov:96:72:Declare=Kind=1
 types-cloud_to_cloud:scenes/types.pov:96:72:Declare=Kind=2
 types-cloud_to_air:scenes/types.pov:96:72:Declare=Kind=3
-storm-048:scenes/storm.pov:96:72:Declare=Zap_Frame=48
-storm-244:scenes/storm.pov:96:72:Declare=Zap_Frame=244"
+types-intracloud:scenes/types.pov:96:72:Declare=Kind=4
+storm-031:scenes/storm.pov:96:72:Declare=Zap_Frame=31
+storm-150:scenes/storm.pov:96:72:Declare=Zap_Frame=150"
 
 # the models and Figure 6's frames 6 (before the contact) and 8 (at it)
 golden_includes() {
@@ -70,11 +71,11 @@ golden_includes() {
 		$ZAP bolt tests/examples/landscape.zap -o "$T/landscape.inc" &&
 		$ZAP bolt tests/examples/fog.zap -o "$T/fog.inc" &&
 		$ZAP bolt tests/examples/sunset.zap -o "$T/sunset.inc" &&
-		for k in cloud_to_ground ground_to_cloud cloud_to_cloud cloud_to_air; do
+		for k in cloud_to_ground ground_to_cloud cloud_to_cloud cloud_to_air intracloud; do
 			$ZAP bolt scenes/types/$k.zap -o "$T/$k.inc" || return 1
 		done &&
-		$ZAP bolt scenes/storm.zap --frame 48 -o "$T/storm-048.inc" &&
-		$ZAP bolt scenes/storm.zap --frame 244 -o "$T/storm-244.inc"
+		$ZAP bolt scenes/storm.zap --frame 31 -o "$T/storm-031.inc" &&
+		$ZAP bolt scenes/storm.zap --frame 150 -o "$T/storm-150.inc"
 }
 
 if [ "${1:-}" = --goldens ]; then
@@ -454,38 +455,6 @@ st=$?
 	bad "a bolt past 50,000 segments is written with a warning naming segment_length" "exit $st: $(cat "$T/big.err")"
 cat "$T/big.err" >>"$T/stderr"
 rm -f "$T/big.inc"
-# Every message in gen/ is one the suite triggers: each format, made a
-# pattern, matches a case file's message or a line the suite saw on
-# standard error. Left out: running out of memory past the first
-# allocation (one such failure is triggered above), and the rename and
-# fdopen failures and an unreadable /proc/self/exe that no test can force.
-awk '/[^a-z_](warnf|locf|lex_error|usage_error)\(/ { want = 1 }
-	want && /"/ { s = $0; sub(/^[^"]*"/, "", s); sub(/".*/, "", s); print FILENAME ": " s; want = 0 }' gen/*.c |
-	grep -v ': out of memory\|cannot rename\|cannot find where zap is installed\|: %s$' | sort -u >"$M/formats"
-cat tests/spec/*.err tests/model/*.err "$T/stderr" >"$M/seen"
-missing=""
-while IFS= read -r line; do
-	re=$(printf '%s' "${line#*: }" | sed 's/%[-+ #0-9.*]*\(zu\|[sdgf]\)/@ANY@/g; s/[][\.*^$]/\\&/g; s/@ANY@/.*/g')
-	grep -q -- "$re" "$M/seen" || missing="$missing
-$line"
-done <"$M/formats"
-[ -z "$missing" ] && ok "each of the $(wc -l <"$M/formats") message formats in gen/ is triggered by the suite" ||
-	bad "each message format in gen/ is triggered by the suite" "not triggered:$missing"
-
-echo "# determinism: the same spec and seed give the same bytes"
-same=1
-for spec in scenes/light.zap scenes/figure2.zap tests/spec/named-fields.zap scenes/default.zap; do
-	for s in 1 2 3; do
-		build/zap bolt $spec --seed $s -o "$T/a.inc"
-		build/zap bolt $spec --seed $s -o "$T/b.inc"
-		build/O0/zap bolt $spec --seed $s -o "$T/c.inc"
-		build/asan/zap bolt $spec --seed $s -o "$T/d.inc"
-		cmp -s "$T/a.inc" "$T/b.inc" && cmp -s "$T/a.inc" "$T/c.inc" && cmp -s "$T/a.inc" "$T/d.inc" || same=0
-	done
-done
-[ $same = 1 ] && ok "two runs, -O0, -O2 and sanitizer builds agree byte for byte" ||
-	bad "two runs, -O0, -O2 and sanitizer builds agree byte for byte"
-
 echo "# storms (README, \"Storms\"): a frame holds exactly the flashes alive at it"
 # zap storm's list gives each flash's start and length; every frame of
 # scenes/storm.zap must declare those alive and no other, place each in
@@ -509,7 +478,8 @@ done
 [ "$nf" = 300 ] && [ -z "$bad_frames" ] && [ "$(grep -c '^[0-9]' "$T/storm.list")" -ge 8 ] &&
 	ok "scenes/storm.zap: each of its 300 frames holds exactly the flashes alive at it, at most 32 lights (most $most)" ||
 	bad "scenes/storm.zap: each frame holds exactly the flashes alive at it, at most 32 lights" "$nf frames;$bad_frames"
-awk '!/^#/ { k[$4]++ } END { exit !(k["cloud_to_ground"] && k["ground_to_cloud"] && k["cloud_to_cloud"] && k["cloud_to_air"]) }' \
+awk '!/^#/ { k[$4]++ } END { exit !(k["cloud_to_ground"] && k["ground_to_cloud"] && k["cloud_to_cloud"] && k["cloud_to_air"] &&
+	k["intracloud"]) }' \
 	"$T/storm.list" && ok "scenes/storm.zap has a flash of every kind" || bad "scenes/storm.zap has a flash of every kind"
 # three flashes at once, 16 lights each wanted, 20 in all allowed: the
 # brightest takes 16 and the next 4
@@ -544,8 +514,40 @@ awk 'BEGIN { printf "STORM(duration = 3000,\n"; for (i = 0; i <= 10000; i++) pri
 	>"$T/storm-listed.zap"
 expect "a storm of 10,001 listed flashes is bad input" 1 $ZAP storm "$T/storm-listed.zap"
 $ZAP timeline scenes/storm.zap >"$T/storm.timeline" &&
-	awk 'NR > 2 { n++; if ($4 > 0) on++ } END { exit !(n == 300 && on > 100) }' "$T/storm.timeline" &&
+	awk '!/^#/ { n++; if ($4 > 0) on++ } END { exit !(n == 300 && on > 100) }' "$T/storm.timeline" &&
 	ok "zap timeline of a storm: 300 frames, flashes in more than 100" || bad "zap timeline of a storm"
+
+# Every message in gen/ is one the suite triggers: each format, made a
+# pattern, matches a case file's message or a line the suite saw on
+# standard error. Left out: running out of memory past the first
+# allocation (one such failure is triggered above), and the rename and
+# fdopen failures and an unreadable /proc/self/exe that no test can force.
+awk '/[^a-z_](warnf|locf|lex_error|usage_error)\(/ { want = 1 }
+	want && /"/ { s = $0; sub(/^[^"]*"/, "", s); sub(/".*/, "", s); print FILENAME ": " s; want = 0 }' gen/*.c |
+	grep -v ': out of memory\|cannot rename\|cannot find where zap is installed\|: %s$' | sort -u >"$M/formats"
+cat tests/spec/*.err tests/model/*.err "$T/stderr" >"$M/seen"
+missing=""
+while IFS= read -r line; do
+	re=$(printf '%s' "${line#*: }" | sed 's/%[-+ #0-9.*]*\(zu\|[sdgf]\)/@ANY@/g; s/[][\.*^$]/\\&/g; s/@ANY@/.*/g')
+	grep -q -- "$re" "$M/seen" || missing="$missing
+$line"
+done <"$M/formats"
+[ -z "$missing" ] && ok "each of the $(wc -l <"$M/formats") message formats in gen/ is triggered by the suite" ||
+	bad "each message format in gen/ is triggered by the suite" "not triggered:$missing"
+
+echo "# determinism: the same spec and seed give the same bytes"
+same=1
+for spec in scenes/light.zap scenes/figure2.zap tests/spec/named-fields.zap scenes/default.zap; do
+	for s in 1 2 3; do
+		build/zap bolt $spec --seed $s -o "$T/a.inc"
+		build/zap bolt $spec --seed $s -o "$T/b.inc"
+		build/O0/zap bolt $spec --seed $s -o "$T/c.inc"
+		build/asan/zap bolt $spec --seed $s -o "$T/d.inc"
+		cmp -s "$T/a.inc" "$T/b.inc" && cmp -s "$T/a.inc" "$T/c.inc" && cmp -s "$T/a.inc" "$T/d.inc" || same=0
+	done
+done
+[ $same = 1 ] && ok "two runs, -O0, -O2 and sanitizer builds agree byte for byte" ||
+	bad "two runs, -O0, -O2 and sanitizer builds agree byte for byte"
 
 echo "# valgrind: full generations under memcheck, no error and no leak"
 for args in "bolt scenes/light.zap -o $T/vg.inc" "bolt scenes/figure6.zap --frame 9 -o $T/vg.inc" \

@@ -252,8 +252,9 @@ test_width_life(void)
  * the paper's style and the photographic one: nothing below the ground,
  * the main channel from seed_point to target, no tip on the ground for
  * the kinds that end in the air, nothing of an upward bolt past the cloud
- * (the plane through its target across its way), and section 4's rules
- * for every branch; cloud-to-air's main channel thins and dims, w = l w0. */
+ * (the plane through its target across its way), nothing of an
+ * intracloud flash out of its cloud, and section 4's rules for every
+ * branch; cloud-to-air's main channel thins and dims, w = l w0. */
 static void
 test_kinds(void)
 {
@@ -262,6 +263,9 @@ test_kinds(void)
 		"type = cloud_to_cloud, seed_point = POINT{-30, 50, 0}, ground = 0, target = POINT{30, 45, 10}",
 		"type = cloud_to_air, seed_point = POINT{0, 50, 0}, ground = 0, target = POINT{15, 20, 0}",
 		"type = cloud_to_air, seed_point = POINT{0, 50, 0}, ground = 0, flat = 1",
+		"type = intracloud, seed_point = POINT{-30, 50, 0}, ground = 0, target = POINT{30, 54, 10}",
+		"type = intracloud, seed_point = POINT{-30, 50, 0}, ground = 0, target = POINT{30, 50, 0}, "
+		"cloud_base = 48, cloud_top = 53",
 	};
 	char text[320], name[320];
 	int k, seed, style;
@@ -286,6 +290,8 @@ test_kinds(void)
 					const Segment *g = &b.seg[i], *p = g->parent >= 0 ? &b.seg[g->parent] : NULL;
 					below += g->a.y <= s.ground || g->b.y <= s.ground;
 					past += s.type == TYPE_GROUND_TO_CLOUD && vec_dot(vec_sub(g->b, s.target), way) > 1e-9;
+					past += s.type == TYPE_INTRACLOUD && (fmin(g->a.y, g->b.y) < s.cloud_base ||
+					                                      fmax(g->a.y, g->b.y) > s.cloud_top);
 					if (g->level == 0 && s.type == TYPE_CLOUD_TO_AIR)
 						bad_main += !(g->life >= 0.1 && g->life <= 1 && (!p || g->life <= p->life)) ||
 						            !vec_eq(g->w, vec_scale(s.w, g->life));
@@ -306,10 +312,11 @@ test_kinds(void)
 				bolt_free(&b);
 			}
 			snprintf(name, sizeof name, "%s, %s, seeds 1-50: nothing on or below the ground, "
-			         "seed_point to target, nothing past an upward bolt's cloud, section 4's w and l",
+			         "seed_point to target, nothing past an upward bolt's cloud nor out of an intracloud one's, "
+			         "section 4's w and l",
 			         specs[k], style ? "photo" : "paper");
 			check(!below && !tips && !past && !ends && !bad_main && !bad_next && !bad_seed && n > 50, name,
-			      "%d below, %d tips on the ground, %d past the cloud, %d ends off, main %d, branch segments %d, "
+			      "%d below, %d tips on the ground, %d past or out of the cloud, %d ends off, main %d, branch segments %d, "
 			      "branch seeds %d wrong, %d branches", below, tips, past, ends, bad_main, bad_next, bad_seed, n);
 		}
 }
@@ -937,11 +944,11 @@ test_curves(void)
 static void
 test_kind_curves(void)
 {
-	static const char *const kinds[] = {"ground_to_cloud", "cloud_to_cloud", "cloud_to_air"};
+	static const char *const kinds[] = {"ground_to_cloud", "cloud_to_cloud", "cloud_to_air", "intracloud"};
 	char text[160], name[200];
 	int k, f;
 
-	for (k = 0; k < 3; k++) {
+	for (k = 0; k < 4; k++) {
 		Spec s;
 		int apart = 0, early = 0, rose = 0, low = 0;
 		double peak = 1;
@@ -1008,14 +1015,14 @@ static void
 test_storm(void)
 {
 	static double times[200 * 40], gaps[STORM_MAX_FLASHES * 5];
-	double obs[9] = {0}, chi = 0, p = exp(-8.0), cum = 0, kind[4] = {0}, n = 0, w[4] = {1, 0.5, 0.5, 2};
+	double obs[9] = {0}, chi = 0, p = exp(-8.0), cum = 0, kind[NTYPES] = {0}, n = 0, w[NTYPES] = {1, 0.5, 0.5, 1.5, 0.5};
 	int seed, nt = 0, ng = 0, k, i, same = 1;
 	char text[256];
 	Storm st, again;
 
 	for (seed = 1; seed <= 200; seed++) {
 		snprintf(text, sizeof text, "STORM(seed = %d, duration = 10, rate = 0.8, cloud_to_ground = 1, "
-		         "ground_to_cloud = 0.5, cloud_to_cloud = 0.5, cloud_to_air = 2)", seed);
+		         "ground_to_cloud = 0.5, cloud_to_cloud = 0.5, cloud_to_air = 1.5, intracloud = 0.5)", seed);
 		if (storm_parse(&st, "unit", text) != ZAP_OK) {
 			printf("not ok - storm parse: %s\n", text);
 			exit(1);
@@ -1064,12 +1071,12 @@ test_storm(void)
 	      "D sqrt(n) %.3f over %d flashes", ks(times, nt, uniform10), nt);
 	check(ng > 3000 && ks(gaps, ng, exp08) < 1.63, "5 storms of 1000 s: gaps exponential at the rate, "
 	      "Kolmogorov-Smirnov at 1%", "D sqrt(n) %.3f over %d gaps", ks(gaps, ng, exp08), ng);
-	for (k = 0, i = 0; k < 4; k++) {
+	for (k = 0, i = 0; k < NTYPES; k++) {
 		double q = w[k] / 4, sd = sqrt(n * q * (1 - q));
 		i += fabs(kind[k] - n * q) > 4 * sd;
 	}
-	check(!i, "200 storms: kinds in the mix's proportions 1 : 0.5 : 0.5 : 2", "%g %g %g %g of %g", kind[0], kind[1],
-	      kind[2], kind[3], n);
+	check(!i, "200 storms: kinds in the mix's proportions 1 : 0.5 : 0.5 : 1.5 : 0.5", "%g %g %g %g %g of %g", kind[0],
+	      kind[1], kind[2], kind[3], kind[4], n);
 	check(same, "a storm's seed gives the same flashes", "");
 	if (storm_parse(&st, "unit", "STORM(fps = 24, duration = 5, flash = 0, flash = 0.5, flash = 4.99)") != ZAP_OK) {
 		printf("not ok - storm parse of listed flashes\n");
