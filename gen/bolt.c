@@ -535,6 +535,24 @@ stop_main(Grow *g)
 
 static int grow(Bolt *b, const Spec *s, const Grow *how);
 
+/* y mirrored into [lo, hi] (hi may be infinite), as often as it takes. The
+ * main channel's steps keep off the planes before aim()'s shear, which
+ * can move its points across them by as much as its miss: every point is
+ * mirrored back, a continuous map, so joints stay joined. */
+static double
+fold(double y, double lo, double hi)
+{
+	double span = 2 * (hi - lo), u;
+
+	if (y >= lo && y <= hi)
+		return y;
+	if (!isfinite(hi))
+		return 2 * lo - y;
+	u = fmod(y - lo, span);
+	u = u < 0 ? u + span : u;
+	return lo + (u <= span / 2 ? u : span - u);
+}
+
 /* A kind that is not cloud-to-ground grows as one in a frame whose down
  * is the way from seed_point to target (the seed at the origin, the target
  * on the plane the main channel stops at), kept off the real ground, and
@@ -547,7 +565,8 @@ grow_turned(Bolt *b, const Spec *s)
 	Turn t = up_turn(vec_scale(way, -1 / L));
 	Spec gs = *s;
 	Grow how = {0};
-	int rc, i;
+	int rc, i, cloud = s->type == TYPE_INTRACLOUD;
+	double lo = cloud ? s->cloud_base : s->ground, hi = cloud ? s->cloud_top : INFINITY;
 
 	gs.seed_point = vec(0, 0, 0);
 	gs.target = vec(0, -L, 0);
@@ -571,11 +590,8 @@ grow_turned(Bolt *b, const Spec *s)
 		Segment *sg = &b->seg[i];
 		sg->a = vec_add(s->seed_point, up_apply(&t, sg->a));
 		sg->b = vec_add(s->seed_point, up_apply(&t, sg->b));
-		/* the aim's shear may move a main channel's point a hair out */
-		sg->a.y = fmax(sg->a.y, s->type == TYPE_INTRACLOUD ? s->cloud_base : s->ground);
-		sg->b.y = fmax(sg->b.y, s->type == TYPE_INTRACLOUD ? s->cloud_base : s->ground);
-		if (s->type == TYPE_INTRACLOUD)
-			sg->a.y = fmin(sg->a.y, s->cloud_top), sg->b.y = fmin(sg->b.y, s->cloud_top);
+		sg->a.y = fold(sg->a.y, lo, hi);
+		sg->b.y = fold(sg->b.y, lo, hi);
 	}
 	for (i = 0; i < b->nchan; i++)
 		b->chan[i].dir = up_apply(&t, b->chan[i].dir);

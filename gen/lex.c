@@ -410,9 +410,9 @@ lex_store(Lexer *lx, const Field *f, const Value *v, void *base)
 			/* "a or b", "a, b or c", ... */
 			char all[256] = "";
 			size_t n = 0;
-			for (i = 0; w[i]; i++)
-				n += (size_t)snprintf(all + n, n < sizeof all ? sizeof all - n : 0, "%s%s",
-				                      i == 0 ? "" : w[i + 1] ? ", " : " or ", w[i]);
+			for (i = 0; w[i] && n < sizeof all; i++)
+				n += (size_t)snprintf(all + n, sizeof all - n, "%s%s", i == 0 ? "" : w[i + 1] ? ", " : " or ",
+				                      w[i]);
 			lex_error(lx, v->word.line, v->word.col, "expected %s %s, found %s", f->name, all,
 			         lex_found(&v->word));
 		}

@@ -328,7 +328,7 @@ run_storm(const Args *a)
 	Storm st;
 	Out out;
 	Pixel px = {0};
-	int rc, frame = a->frame > 0 ? (int)a->frame : 1;
+	int rc, frame;
 
 	if (a->seed >= 0 || a->over.has_target || a->over.has_seed_point || a->over.has_ground || a->over.has_up ||
 	    a->split > 1 || a->frame_view.x > 0)
@@ -337,6 +337,9 @@ run_storm(const Args *a)
 	if (strlen(a->prefix) > 17)
 		return usage_error("expected a storm's --prefix of at most 17 characters (each flash's is PREFIX_F<k>), "
 		                   "found '%s'", a->prefix);
+	if (!strcmp(a->cmd, "storm") && a->frame <= 0 && (strcmp(a->out, "-") || a->cam_given || strcmp(a->prefix, "Zap")))
+		return usage_error("%s", "expected --frame N with -o, --prefix or camera options (zap storm alone lists the "
+		                         "flashes)");
 	if ((rc = storm_load(&st, a->spec)) != ZAP_OK)
 		return rc;
 	if (!strcmp(a->cmd, "timeline") || (!strcmp(a->cmd, "storm") && a->frame <= 0)) {
@@ -351,13 +354,14 @@ run_storm(const Args *a)
 		}
 		return rc;
 	}
-	if (frame > st.frames) {
+	if (a->frame > st.frames) {
 		char buf[160];
-		snprintf(buf, sizeof buf, "expected --frame from 1 to %d (the frames of %.80s), found %d", st.frames, a->spec,
-		         frame);
+		snprintf(buf, sizeof buf, "expected --frame from 1 to %d (the frames of %.80s), found %.0f", st.frames, a->spec,
+		         a->frame);
 		storm_free(&st);
 		return usage_error("%s", buf);
 	}
+	frame = a->frame > 0 ? (int)a->frame : 1;   /* zap bolt STORM alone: frame 1 */
 	if (a->cam_given)
 		px.on = 1, px.cam = a->cam;
 	rc = out_open(&out, a->out);

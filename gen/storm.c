@@ -1,4 +1,5 @@
 /* Storms; see storm.h and the README's "Storms". */
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -109,7 +110,8 @@ place(const Storm *st, Flash *fl, int k)
 		break;
 	case TYPE_GROUND_TO_CLOUD:
 		fl->seed_point = vec(x, g, z);
-		fl->target = vec(x + 0.1 * L * cos(phi), c, z + 0.1 * L * sin(phi));
+		fl->target = vec(clampd(x + 0.1 * L * cos(phi), st->box_min.x, st->box_max.x), c,
+		                 clampd(z + 0.1 * L * sin(phi), st->box_min.z, st->box_max.z));
 		break;
 	case TYPE_CLOUD_TO_CLOUD:
 		fl->seed_point = vec(x, c - between(&r, 0.05, 0.2) * H, z);
@@ -157,7 +159,8 @@ draw_flashes(Storm *st)
 			break;
 		st->flash[n].t = t;
 		st->flash[n].start = (int)floor(t * st->fps) + 1;
-		n++;
+		/* a flash in the last part of a frame past the storm's last */
+		n += st->flash[n].start <= st->frames;
 	}
 	st->nflash = n;
 	for (k = 0; k < n; k++) {
@@ -179,18 +182,26 @@ read_look(Storm *st)
 {
 	const char *slash = strrchr(st->file, '/');
 
+	int n;
+
 	if (!st->spec_file[0]) {
-		snprintf(st->look_path, sizeof st->look_path, "%s", st->file);
+		snprintf(st->look_path, sizeof st->look_path, "%.*s", (int)(sizeof st->look_path - 1), st->file);
 		st->look = malloc(sizeof "LIGHTNING()");
-		if (!st->look)
+		if (!st->look) {
+			warnf("out of memory reading a storm");
 			return ZAP_EIO;
+		}
 		strcpy(st->look, "LIGHTNING()");
 		return ZAP_OK;
 	}
 	if (st->spec_file[0] != '/' && slash)
-		snprintf(st->look_path, sizeof st->look_path, "%.*s/%s", (int)(slash - st->file), st->file, st->spec_file);
+		n = snprintf(st->look_path, sizeof st->look_path, "%.*s/%s", (int)(slash - st->file), st->file, st->spec_file);
 	else
-		snprintf(st->look_path, sizeof st->look_path, "%s", st->spec_file);
+		n = snprintf(st->look_path, sizeof st->look_path, "%s", st->spec_file);
+	if (n < 0 || n >= (int)sizeof st->look_path) {   /* past any path the system opens */
+		warnf("cannot open %s: %s", st->spec_file, strerror(ENAMETOOLONG));
+		return ZAP_EIO;
+	}
 	return read_text(st->look_path, MAX_STORM_BYTES * 16, &st->look);
 }
 
@@ -293,11 +304,13 @@ parse(Storm *st, const char *file, const char *text)
 	}
 	st->frames = (int)floor(st->duration * st->fps + 0.5);
 	if (st->frames < 1) {
-		lex_error(&lx, line[1], col[1], "expected duration x fps of at least one frame, found %g", st->duration * st->fps);
+		k = line[1] ? 1 : line[2] ? 2 : 1;
+		lex_error(&lx, line[k], col[k], "expected duration x fps of at least one frame, found %g",
+		          st->duration * st->fps);
 		return ZAP_EINPUT;
 	}
-	if (read_look(st) != ZAP_OK)
-		return ZAP_EIO;
+	if ((k = read_look(st)) != ZAP_OK)
+		return k;
 	return draw_flashes(st);
 }
 
@@ -341,7 +354,8 @@ storm_flash_spec(const Storm *st, int k, Spec *s)
 
 	/* the flash's kind, points and ground in place of the look spec's,
 	 * as if it said so: its photographic sizes follow them */
-	o.has_target = o.has_seed_point = o.has_ground = o.has_type = 1;
+	o.has_target = o.has_seed_point = o.has_ground = o.has_type = o.has_up = 1;
+	o.up = vec(0, 1, 0);   /* the box is y up */
 	o.target = fl->target;
 	o.seed_point = fl->seed_point;
 	o.ground = st->box_min.y;
@@ -522,6 +536,7 @@ storm_timeline(FILE *f, const Storm *st)
 	int *peak = calloc((size_t)(st->nflash ? st->nflash : 1), sizeof *peak), last = 0, i;
 
 	if (!main || !branch || !light || !segs || !peak) {
+		warnf("out of memory for the storm's timeline");
 		rc = ZAP_EIO;
 		goto done;
 	}
@@ -540,6 +555,7 @@ storm_timeline(FILE *f, const Storm *st)
 			Bolt b;
 			int i;
 			if (anim_frame(&full, &s, fr - fl->start + 1, &b) < 0) {
+				warnf("out of memory for the storm's timeline");
 				rc = ZAP_EIO;
 				break;
 			}
@@ -567,8 +583,6 @@ storm_timeline(FILE *f, const Storm *st)
 		fprintf(f, "\n# frame main branch segments light\n");
 		for (fr = 1; fr <= nf; fr++)
 			fprintf(f, "%d %.6f %.6f %d %.6f\n", fr, main[fr], branch[fr], segs[fr], light[fr]);
-	} else if (rc == ZAP_EIO) {
-		warnf("out of memory for the storm's timeline");
 	}
 done:
 	free(main), free(branch), free(light), free(segs), free(peak);

@@ -37,7 +37,7 @@ typedef struct {
 	Flash *flash;
 	int nflash;
 	char *look;                 /* the look spec's text, and its path */
-	char look_path[LEX_STRING_MAX + 1024];
+	char look_path[4096 + LEX_STRING_MAX + 2];   /* the storm's folder, '/', spec */
 	const char *file;
 } Storm;
 
@@ -49,8 +49,8 @@ void storm_free(Storm *st);
 /* Flash k's spec: the look spec with the flash's kind, points and seed. */
 int storm_flash_spec(const Storm *st, int k, Spec *s);
 /* Frame f's include under prefix P: each flash alive at f under
- * P_F<k>, then P_Bolt, P_Lights() (at most the storm's lights in all),
- * P_Flashes and the rest (README, "Storms"). */
+ * P_F<k>, then the storm's names, P_Flashes to P_Camera, and last P_Bolt
+ * and P_Lights() (at most the storm's lights in all; README, "Storms"). */
 int storm_write_frame(FILE *f, const Storm *st, int frame, const char *P, const Pixel *px);
 int storm_timeline(FILE *f, const Storm *st);
 void storm_list(FILE *f, const Storm *st);

@@ -509,6 +509,8 @@ expect "zap storm --seed is a usage error" 2 $ZAP storm scenes/storm.zap --seed 
 expect "zap storm --frame past the storm is a usage error" 2 $ZAP storm scenes/storm.zap --frame 301
 expect "zap storm --prefix of 18 characters is a usage error" 2 $ZAP storm scenes/storm.zap --frame 3 --prefix Abcdefghijklmnopqr
 expect "zap storm of a LIGHTNING spec is bad input" 1 $ZAP storm scenes/light.zap
+expect "zap storm -o without --frame is a usage error" 2 $ZAP storm scenes/storm.zap -o "$T/x.inc"
+expect "zap storm --frame past 2^31 is a usage error" 2 $ZAP storm scenes/storm.zap --frame 4294967297
 expect "zap storm with a missing look spec is an I/O error" 3 $ZAP storm tests/storm/no-look.zap
 awk 'BEGIN { printf "STORM(duration = 3000,\n"; for (i = 0; i <= 10000; i++) printf "flash = %.2f,\n", i * 0.25; print ")" }' \
 	>"$T/storm-listed.zap"
