@@ -171,6 +171,29 @@ lex_expect_punct(Lexer *lx, int c, const char *what)
 	return 0;
 }
 
+int
+lex_item_end(Lexer *lx)
+{
+	if (lex_is_punct(&lx->tok, ',')) {
+		lex_next(lx);
+		return 0;
+	}
+	if (lex_is_punct(&lx->tok, ')'))
+		return 0;
+	lex_error(lx, lx->tok.line, lx->tok.col, "expected ',' or ')', found %s", lex_found(&lx->tok));
+	return -1;
+}
+
+int
+lex_close(Lexer *lx)
+{
+	lex_next(lx);
+	if (lx->tok.kind == TK_EOF)
+		return 0;
+	lex_error(lx, lx->tok.line, lx->tok.col, "expected end of file after ')', found %s", lex_found(&lx->tok));
+	return -1;
+}
+
 /* A number for field f, "what" describing it: "a number", "an integer". */
 static int
 lex_number(Lexer *lx, const Field *f, Value *v, const char *what)

@@ -71,6 +71,11 @@ int lex_is_punct(const Token *t, int c);
 int lex_is_word(const Token *t, const char *w);
 /* Skip the punctuation c, or say what was expected; -1 on error. */
 int lex_expect_punct(Lexer *lx, int c, const char *what);
+/* After an item of a list in parentheses: skip a ',', or stay at the ')';
+ * -1 after the error for anything else. */
+int lex_item_end(Lexer *lx);
+/* At the list's ')': skip it; the file must end there. -1 on error. */
+int lex_close(Lexer *lx);
 /* A value of f's type; lex_store checks its range and stores it at
  * base + f->off. Both -1 after printing the error. */
 int lex_value(Lexer *lx, const Field *f, Value *v);

@@ -233,12 +233,8 @@ parse_prim(Lexer *lx, Model *m, int kind)
 			          v.num[0].len, v.num[0].p);
 			return -1;
 		}
-		if (lex_is_punct(&lx->tok, ','))
-			lex_next(lx);
-		else if (!lex_is_punct(&lx->tok, ')')) {
-			lex_error(lx, lx->tok.line, lx->tok.col, "expected ',' or ')', found %s", lex_found(&lx->tok));
+		if (lex_item_end(lx) < 0)
 			return -1;
-		}
 	}
 	for (i = 0; i < NPRIMF; i++)
 		if ((kinds[kind].needs & 1u << i) && !(seen & 1u << i)) {
@@ -314,23 +310,15 @@ model_parse(Model *m, const char *file, const char *text)
 			if (lex_value(&lx, &model_fields[i], &v) < 0 || lex_store(&lx, &model_fields[i], &v, m) < 0)
 				goto bad;
 		}
-		if (lex_is_punct(&lx.tok, ','))
-			lex_next(&lx);
-		else if (!lex_is_punct(&lx.tok, ')')) {
-			lex_error(&lx, lx.tok.line, lx.tok.col, "expected ',' or ')', found %s", lex_found(&lx.tok));
+		if (lex_item_end(&lx) < 0)
 			goto bad;
-		}
 	}
 	if (m->n == 0) {
 		lex_error(&lx, lx.tok.line, lx.tok.col, "expected at least one SPHERE, ELLIPSOID or CYLINDER, found ')'");
 		goto bad;
 	}
-	lex_next(&lx);
-	if (lx.tok.kind != TK_EOF) {
-		lex_error(&lx, lx.tok.line, lx.tok.col, "expected end of file after ')', found %s",
-		          lex_found(&lx.tok));
+	if (lex_close(&lx) < 0)
 		goto bad;
-	}
 	return ZAP_OK;
 bad:
 	model_free(m);

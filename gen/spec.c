@@ -660,19 +660,11 @@ spec_parse_with(Spec *s, const char *file, const char *text, const SpecOverride 
 		col[i] = lx.tok.col;
 		if (lex_value(&lx, f, &v) < 0 || lex_store(&lx, f, &v, s) < 0)
 			return ZAP_EINPUT;
-		if (lex_is_punct(&lx.tok, ','))
-			lex_next(&lx);
-		else if (!lex_is_punct(&lx.tok, ')')) {
-			lex_error(&lx, lx.tok.line, lx.tok.col, "expected ',' or ')', found %s", lex_found(&lx.tok));
+		if (lex_item_end(&lx) < 0)
 			return ZAP_EINPUT;
-		}
 	}
-	lex_next(&lx);
-	if (lx.tok.kind != TK_EOF) {
-		lex_error(&lx, lx.tok.line, lx.tok.col, "expected end of file after ')', found %s",
-		         lex_found(&lx.tok));
+	if (lex_close(&lx) < 0)
 		return ZAP_EINPUT;
-	}
 	if (o)
 		override(s, o, line);
 	if (check_spec(&lx, s, line, col, line[F_TARGET] != 0) < 0) {

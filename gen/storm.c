@@ -264,18 +264,11 @@ parse(Storm *st, const char *file, const char *text)
 		} else if (lex_value(&lx, &fields[i], &v) < 0 || lex_store(&lx, &fields[i], &v, st) < 0) {
 			return ZAP_EINPUT;
 		}
-		if (lex_is_punct(&lx.tok, ','))
-			lex_next(&lx);
-		else if (!lex_is_punct(&lx.tok, ')')) {
-			lex_error(&lx, lx.tok.line, lx.tok.col, "expected ',' or ')', found %s", lex_found(&lx.tok));
+		if (lex_item_end(&lx) < 0)
 			return ZAP_EINPUT;
-		}
 	}
-	lex_next(&lx);
-	if (lx.tok.kind != TK_EOF) {
-		lex_error(&lx, lx.tok.line, lx.tok.col, "expected end of file after ')', found %s", lex_found(&lx.tok));
+	if (lex_close(&lx) < 0)
 		return ZAP_EINPUT;
-	}
 	for (k = 0; k < NTYPES; k++)
 		total += st->weight[k];
 	if (!(total > 0)) {
