@@ -137,7 +137,7 @@ draw_flashes(Storm *st)
 {
 	Rng r;
 	double t = 0;
-	int k, n = 0;
+	int k, n = 0, listed = 0;
 
 	st->flash = malloc(STORM_MAX_FLASHES * sizeof *st->flash);
 	if (!st->flash) {
@@ -147,9 +147,9 @@ draw_flashes(Storm *st)
 	rng_init(&r, (uint64_t)st->seed, STREAM_TIMES);
 	for (;;) {
 		if (st->nat) {
-			if (n == st->nat)
+			if (listed == st->nat)
 				break;
-			t = st->at[n];
+			t = st->at[listed++];
 		} else {
 			t += -log(1 - rng_uniform(&r)) / st->rate;
 			if (t >= st->duration)
@@ -159,7 +159,8 @@ draw_flashes(Storm *st)
 			break;
 		st->flash[n].t = t;
 		st->flash[n].start = (int)floor(t * st->fps) + 1;
-		/* a flash in the last part of a frame past the storm's last */
+		/* a flash in the last part of a frame past the storm's last
+		 * (duration x fps rounds down) is dropped */
 		n += st->flash[n].start <= st->frames;
 	}
 	st->nflash = n;

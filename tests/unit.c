@@ -1087,6 +1087,16 @@ test_storm(void)
 	      "%d flashes, starts %d %d %d, %d frames", st.nflash, st.nflash > 0 ? st.flash[0].start : 0,
 	      st.nflash > 1 ? st.flash[1].start : 0, st.nflash > 2 ? st.flash[2].start : 0, st.frames);
 	storm_free(&st);
+	/* 10.01 s at 30 fps is 300 frames: a flash at 10.005 s would start
+	 * at frame 301, and is dropped (it once looped for ever) */
+	if (storm_parse(&st, "unit", "STORM(duration = 10.01, flash = 1, flash = 10.005)") != ZAP_OK) {
+		printf("not ok - storm parse of a flash past the last frame\n");
+		exit(1);
+	}
+	check(st.nflash == 1 && st.frames == 300 && st.flash[0].start == 31,
+	      "a listed flash past the storm's last frame is dropped, the others kept",
+	      "%d flashes, %d frames", st.nflash, st.frames);
+	storm_free(&st);
 }
 
 /* Frames: the leader reaches ground zero at leader_frames and not before;
