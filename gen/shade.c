@@ -350,11 +350,10 @@ joint_text(char *buf, const char *P, Joint j)
 }
 
 /* A capsule: the points within r of segment a-b (a ball where a is b:
- * where they print alike, as POV-Ray reads them). The start sphere is
- * left out where the previous capsule's end sphere covers it: coincident
- * surfaces in a merge lose the ray's entry, and with it the media. */
+ * where they print alike, as POV-Ray reads them), with its start and
+ * end spheres where start and end say (balls_apart). */
 static void
-capsule(FILE *f, const char *P, Joint a, Joint b, double r, int start)
+capsule(FILE *f, const char *P, Joint a, Joint b, double r, int start, int end)
 {
 	char ta[96], tb[96];
 
@@ -365,7 +364,9 @@ capsule(FILE *f, const char *P, Joint a, Joint b, double r, int start)
 		if (start)
 			zprintf(f, "sphere{%s," NUM "}", ta, r);
 	}
-	zprintf(f, "sphere{%s," NUM "}\n", tb, r);
+	if (end)
+		zprintf(f, "sphere{%s," NUM "}", tb, r);
+	zprintf(f, "\n");
 }
 
 /* One term of a density: the #local P_E_k, its weight and its box. */
@@ -417,11 +418,69 @@ next_capsule(const Joint *pt, const Entry *e, const int *start, int n, int i, in
 	return cut ? *j : *j + 1;
 }
 
-/* A container capsule: links i to j, radius r on its turn. */
+/* A container capsule: links i to j, radius r on its turn; s and e
+ * whether it writes its start and end spheres. */
 typedef struct {
 	int i, j;
 	double r;
+	int s, e;
 } Capsule;
+
+/* A sphere of a container: capsule k's start (end 0) or end sphere,
+ * its centre as POV-Ray reads it. */
+typedef struct {
+	char at[64];
+	double r;
+	int k, end;
+} Ball;
+
+static int
+ball_cmp(const void *pa, const void *pb)
+{
+	const Ball *a = pa, *b = pb;
+	int d = strcmp(a->at, b->at);
+
+	if (d)
+		return d;
+	if (a->r != b->r)
+		return a->r > b->r ? -1 : 1;
+	if (a->k != b->k)
+		return a->k < b->k ? -1 : 1;
+	return a->end - b->end;
+}
+
+/* Of capsules c[0..n-1]'s spheres at one centre, only the widest (the
+ * first of equals) is written: two coincident sphere surfaces in one
+ * merge drop the media along rays through them (make verify's case
+ * 12016: a branch's start sphere on its parent run's end sphere, and one
+ * glow container dark on most rays). Returns -1 out of memory. */
+static int
+balls_apart(const Joint *pt, Capsule *c, int n)
+{
+	Ball *b = malloc((size_t)(2 * n + 1) * sizeof *b);
+	int k, m = 0;
+
+	if (!b)
+		return -1;
+	for (k = 0; k < n; k++) {
+		if (c[k].s) {
+			fmt_vec(b[m].at, pt[2 * c[k].i].v);
+			b[m].r = c[k].r, b[m].k = k, b[m++].end = 0;
+		}
+		fmt_vec(b[m].at, pt[2 * c[k].j + 1].v);
+		b[m].r = c[k].r, b[m].k = k, b[m++].end = 1;
+	}
+	qsort(b, (size_t)m, sizeof *b, ball_cmp);
+	for (k = 1; k < m; k++)
+		if (strcmp(b[k].at, b[k - 1].at) == 0) {
+			if (b[k].end)
+				c[b[k].k].e = 0;
+			else
+				c[b[k].k].s = 0;
+		}
+	free(b);
+	return 0;
+}
 
 /* Capsules c[0..n-1]; more than SHADE_BOUND in at most SHADE_BOUND
  * groups of ceil(n / groups) (the last the rest), each the intersection
@@ -432,13 +491,13 @@ typedef struct {
  * 2e-9 of its farthest coordinate, wider than the capsules, so that no
  * rounding of the printed corners and points (10 digits) cuts into them. */
 static void
-write_group(FILE *f, const char *P, const Joint *pt, const int *start, const Capsule *c, int n)
+write_group(FILE *f, const char *P, const Joint *pt, const Capsule *c, int n)
 {
 	int g, k, m, per;
 
 	if (n <= SHADE_BOUND) {
 		for (k = 0; k < n; k++)
-			capsule(f, P, pt[2 * c[k].i], pt[2 * c[k].j + 1], c[k].r, start[c[k].i]);
+			capsule(f, P, pt[2 * c[k].i], pt[2 * c[k].j + 1], c[k].r, c[k].s, c[k].e);
 		return;
 	}
 	m = (n + SHADE_BOUND - 1) / SHADE_BOUND;
@@ -459,7 +518,7 @@ write_group(FILE *f, const char *P, const Joint *pt, const int *start, const Cap
 		fmt_vec(a, lo);
 		fmt_vec(b, hi);
 		zprintf(f, "intersection{box{%s,%s}merge{\n", a, b);
-		write_group(f, P, pt, start, c + g, end - g);
+		write_group(f, P, pt, c + g, end - g);
 		zprintf(f, "}bounded_by{box{%s,%s}}}\n", a, b);
 	}
 }
@@ -480,8 +539,15 @@ write_capsules(FILE *f, const char *P, const Joint *pt, const Entry *e, const in
 		c[m].i = i;
 		i = next_capsule(pt, e, start, n, i, &c[m].j, &c[m].r);
 		c[m].r = on_turn(c[m].r, turn);
+		c[m].s = start[c[m].i] && !vec_prints_alike(pt[2 * c[m].i].v, pt[2 * c[m].j + 1].v);
+		c[m].e = 1;
 	}
-	write_group(f, P, pt, start, c, m);
+	if (balls_apart(pt, c, m) < 0) {
+		free(c);
+		warnf("out of memory writing the shading");
+		return -1;
+	}
+	write_group(f, P, pt, c, m);
 	free(c);
 	return 0;
 }
