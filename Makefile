@@ -70,16 +70,16 @@ CHECK_WORDS = ANIM_CAMERA POVFLAGS FASTFLAGS OBJECTFLAGS
 .DEFAULT_GOAL := all
 include templates/zap.mk
 
-SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/stats.c gen/pixel.c gen/starter.c gen/up.c gen/terrain.c gen/storm.c
-HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/media.h gen/stats.h gen/pixel.h gen/starter.h gen/up.h gen/terrain.h gen/storm.h gen/vec.h
-LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/pixel.c gen/stats.c gen/up.c gen/terrain.c gen/storm.c
+SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/stats.c gen/pixel.c gen/starter.c gen/up.c gen/terrain.c gen/storm.c gen/solid.c
+HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/media.h gen/stats.h gen/pixel.h gen/starter.h gen/up.h gen/terrain.h gen/storm.h gen/solid.h gen/vec.h
+LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/pixel.c gen/stats.c gen/up.c gen/terrain.c gen/storm.c gen/solid.c
 TEMPLATES = templates/zap.inc
 PACKAGES  = povray openimageio-tools ffmpeg
 SEEDS = 1 2 3 4 5 6 7 8
 
 .DELETE_ON_ERROR:
 .SECONDARY:
-.PHONY: all deps deps-test deps-fuzz fuzz fuzz-spec fuzz-model test verify goldens figure2 figure4 figure5 look types figure6 figure7 figure8 strike negative pictures install bench clean preview \
+.PHONY: all deps deps-test deps-fuzz fuzz fuzz-spec fuzz-model test verify goldens figure2 figure4 figure5 look types figure6 figure7 figure8 strike rods negative pictures install bench clean preview \
 	anim anim-includes FORCE
 
 all: build/default.$(FORMAT)
@@ -238,6 +238,21 @@ build/types.png: $(TYPES:%=build/types/%.png)
 	oiiotool $^ --mosaic 5x1 -o $@.tmp.png && mv $@.tmp.png $@
 	@echo "zap: wrote $@"
 types: build/types.png
+
+# Strike points (README, "Strike points"): scenes/rods.zap's town, seeds
+# 1 to 8, each still prefiltered for the scene's camera, on one sheet.
+RODS_SEEDS = 1 2 3 4 5 6 7 8
+RODS_CAMERA = --location 0,22,-70 --look-at 0,30,0 --angle 72
+build/rods/%/rods.inc: scenes/rods.zap build/zap
+	@mkdir -p build/rods/$*
+	build/zap bolt $< --seed $* $(RODS_CAMERA) --width 240 --height 180 -o $@
+build/rods/%.png: FLAGSET = fast
+build/rods/%.png: scenes/rods.pov build/rods/%/rods.inc build/flags/fast $(TEMPLATES)
+	$(call render,scenes/rods.pov,$@,240,180,build/rods/$*)
+build/rods.png: $(RODS_SEEDS:%=build/rods/%.png)
+	oiiotool $^ --mosaic 4x2 -o $@.tmp.png && mv $@.tmp.png $@
+	@echo "zap: wrote $@"
+rods: build/rods.png
 
 preview: build/preview.png
 

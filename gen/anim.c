@@ -115,6 +115,8 @@ anim_frame(const Bolt *full, const Spec *s, int f, Bolt *out)
 			out->nchan++;
 	}
 	out->expected_branches = full->expected_branches;
+	out->struck = full->struck;
+	out->strike = full->strike;
 	bolt_bounds(out);
 	free(map);
 	return 0;

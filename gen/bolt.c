@@ -5,13 +5,14 @@
 
 #include "bolt.h"
 #include "rng.h"
+#include "solid.h"
 #include "up.h"
 #include "util.h"
 
 /* Stream ids: the main channel's path and its branching each have their own,
  * so branch settings never move the main channel; branch k draws its shape
  * from stream 2k+3 and its own branching from 2k+4. */
-enum { STREAM_MAIN_PATH = 1, STREAM_MAIN_BRANCH = 2 };
+enum { STREAM_CONNECT = 0, STREAM_MAIN_PATH = 1, STREAM_MAIN_BRANCH = 2 };
 
 typedef struct {
 	int parent;        /* segment index */
@@ -34,6 +35,8 @@ typedef struct {
 	Vec keep_n[2];
 	double keep_h[2];
 	int fade;          /* 1: the main channel thins and dims to its tip */
+	int connected;     /* the main channel's segments from here on joined a
+	                      conductor (connect) and do not branch; else nseg */
 } Grow;
 
 /* p where aim() will put it, and back: the terrain is met where the
@@ -186,13 +189,14 @@ walk_step(Walk *w, Rng *r, const Spec *s)
 	return twist(r, s, w->dir[1]);
 }
 
-/* level: the branch level growing, 0 for the main channel */
+/* level: the branch level growing, 0 for the main channel; more: the
+ * segments about to be added */
 static int
-limit_reached(Grow *g, int level)
+limit_reached(Grow *g, int level, int more)
 {
 	const Spec *s = g->s;
 
-	if (g->b->nseg < s->max_segments)
+	if (g->b->nseg + more <= s->max_segments)
 		return 0;
 	if (level == 0)
 		locf(s->file, s->limit_line, s->limit_col,
@@ -253,6 +257,196 @@ add_segment(Grow *g, Segment *proto, Vec a, Vec dir, double len, double floor_y,
 	return hit;
 }
 
+/* Conductors and obstacles (solid.h). A step from a along d that would
+ * meet a solid turns to slide past it: its part into the solid's
+ * supporting plane at the point nearest a is taken out, what is left made
+ * a unit again and a tenth outward put in, so that for a convex solid the
+ * step stays on a's side of the plane, clear of it (a flat bolt slides in
+ * its plane). Returns -1 if d met none, -2 if turned clear of them, or
+ * a solid still met if no turn clears them all in eight rounds. */
+static int
+go_round(const Spec *s, Vec a, Vec *d, double len)
+{
+	int round, k;
+
+	for (round = 0; round <= 8; round++) {
+		int met = -1;
+		for (k = 0; k < s->nsolid; k++) {
+			Vec n, t, u, v;
+			if (!solid_hits(&s->solid[k], a, vec_add(a, vec_scale(*d, len))))
+				continue;
+			met = k;
+			n = vec_sub(a, solid_nearest(&s->solid[k], a));
+			if (s->flat)
+				n.z = 0;
+			if (round == 8 || !(vec_len(n) > 0))
+				return k;
+			/* along the plane at full length, so that a step that
+			 * meets a roof head on slides rather than bounces */
+			n = vec_unit(n);
+			t = vec_sub(*d, vec_scale(n, fmin(vec_dot(*d, n), 0)));
+			if (vec_len(t) < 1e-6) {
+				bolt_frame(n, &u, &v);
+				t = s->flat ? vec(-n.y, n.x, 0) : u;
+			}
+			*d = vec_unit(vec_add(vec_unit(t), vec_scale(n, 0.1)));
+		}
+		if (met < 0)
+			return round > 0 ? -2 : -1;
+	}
+	return -1;
+}
+
+/* How far a tip may go before a solid can matter: the distance of the
+ * nearest from where it was measured (less r for a conductor), less the
+ * tip's distance from there since; each distance is 1-Lipschitz. A step
+ * of len from a that stays inside needs no test of any solid, as most
+ * steps away from them: Figure 4 among 110 solids took 7.7 times as long
+ * testing every solid at every step. Returns the room left at a (at least
+ * the distance to the nearest), measured afresh where len does not fit. */
+typedef struct {
+	Vec at;
+	double room;
+	int set;
+} Room;
+
+static double
+room_at(const Spec *s, Room *m, Vec a, double len, double r)
+{
+	int k;
+
+	if (m->set && vec_len(vec_sub(a, m->at)) + len < m->room)
+		return m->room - vec_len(vec_sub(a, m->at));
+	m->at = a, m->set = 1, m->room = INFINITY;
+	for (k = 0; k < s->nsolid; k++)
+		m->room = fmin(m->room, solid_dist(&s->solid[k], a) - (s->solid[k].conductor ? r : 0));
+	return m->room;
+}
+
+/* The first point of a-b within r of the ground or of a conductor. The
+ * distances are 1-Lipschitz, so a step of the nearest one less r cannot
+ * pass one (sphere tracing). Sets *t, its fraction of the way; returns
+ * the solid's index, -2 for the ground, -1 for neither. */
+static int
+first_within(const Grow *g, Vec a, Vec b, double r, double *t)
+{
+	const Spec *s = g->s;
+	double L = vec_len(vec_sub(b, a)), u = 0;
+	int it, k;
+
+	for (it = 0; it < 100000; it++) {
+		Vec p = vec_add(a, vec_scale(vec_sub(b, a), u));
+		double m = p.y - ground_under(g, p);
+		int who = -2;
+		for (k = 0; k < s->nsolid; k++)
+			if (s->solid[k].conductor && solid_dist(&s->solid[k], p) < m)
+				m = solid_dist(&s->solid[k], p), who = k;
+		if (m - r <= 1e-9 * fmax(r, 1)) {
+			*t = u;
+			return who;
+		}
+		if (!(L > 0))
+			return -1;
+		u += (m - r) / L;
+		if (u > 1)
+			return -1;
+	}
+	return -1;
+}
+
+/* The strike point on conductor c for a tip at T: its point nearest T;
+ * for a flat bolt a point of it in the bolt's plane, by alternating
+ * projections onto the solid and the plane (both convex). 0 where the
+ * solid does not reach the plane. */
+static int
+strike_at(const Spec *s, const Solid *c, Vec T, Vec *S)
+{
+	Vec p = solid_nearest(c, T);
+	int i;
+
+	for (i = 0; s->flat && i < 200 && fabs(p.z - T.z) > 1e-12 * fmax(1, fabs(T.z)); i++)
+		p = solid_nearest(c, vec(p.x, p.y, T.z));
+	if (s->flat) {
+		p.z = T.z;
+		if (solid_dist(c, p) > 1e-9 * fmax(1, vec_len(p)))
+			return 0;
+	}
+	*S = p;
+	return 1;
+}
+
+/* n steps from p[0] to to: the spec's twist about the way, of equal
+ * lengths, bent in proportion along the walk to end on it. */
+static void
+walk_to(const Spec *s, Rng *r, Vec *p, Vec to, int n)
+{
+	Vec way = vec_unit(vec_sub(to, p[0])), miss;
+	double len = vec_len(vec_sub(to, p[0])) / n;
+	int i;
+
+	for (i = 1; i <= n; i++)
+		p[i] = vec_add(p[i - 1], vec_scale(twist(r, s, way), len));
+	miss = vec_sub(to, p[n]);
+	for (i = 1; i <= n; i++)
+		p[i] = vec_add(p[i], vec_scale(miss, (double)i / n));
+}
+
+/* The leader's tip T within the striking distance of conductor k, S its
+ * point nearest T: an upward connecting leader grows from S, and the two
+ * meet at J, as many steps of the spec's mean length from each (walk_to).
+ * The main channel goes on from T to J, then down the upward leader to
+ * S, its ages growing along it as the animation needs. Returns 0; 1 if a
+ * step would meet a solid (the capture waits: the leader goes on); -1
+ * out of memory or past max_segments. */
+static int
+connect(Grow *g, Segment *proto, Vec T, Vec S, int k)
+{
+	const Spec *s = g->s;
+	double mean = (s->segment_length.lo + s->segment_length.hi) / 2;
+	int n = (int)ceil(vec_len(vec_sub(S, T)) / mean), n1, n2, i, j, clear = 1;
+	Vec *p, *q, J;
+	Rng r;
+
+	n = n < 2 ? 2 : n;
+	if (limit_reached(g, 0, n))
+		return -1;
+	n1 = (n + 1) / 2, n2 = n - n1;
+	J = vec_add(T, vec_scale(vec_sub(S, T), (double)n1 / n));
+	p = malloc((size_t)(n + 2) * sizeof *p);
+	if (!p || grow_array((void **)&g->b->seg, &g->b->capseg, g->b->nseg + n, (int)s->max_segments,
+	                     sizeof *g->b->seg) < 0) {
+		free(p);
+		warnf("out of memory joining a conductor");
+		g->failed = ZAP_EIO;
+		return -1;
+	}
+	q = p + n1 + 1;
+	rng_init(&r, (uint64_t)s->seed, STREAM_CONNECT);
+	p[0] = T, q[0] = S;
+	walk_to(s, &r, p, J, n1);
+	walk_to(s, &r, q, J, n2);
+	for (i = 0; i < n1 && clear; i++)
+		for (j = 0; j < s->nsolid; j++)
+			clear &= !solid_hits(&s->solid[j], p[i], p[i + 1]);
+	for (i = 0; i < n2 && clear; i++)
+		for (j = 0; j < s->nsolid; j++)
+			clear &= (i == 0 && j == k) || !solid_hits(&s->solid[j], q[i], q[i + 1]);
+	if (clear) {
+		g->connected = g->b->nseg;
+		for (i = 0; i < n; i++) {
+			Segment *sg = &g->b->seg[g->b->nseg++];
+			*sg = *proto;
+			sg->a = i < n1 ? p[i] : q[n - i];
+			sg->b = i < n1 ? p[i + 1] : q[n - i - 1];
+			proto->parent = g->b->nseg - 1;
+			proto->pos++;
+			proto->age++;
+		}
+	}
+	free(p);
+	return !clear;
+}
+
 static int
 new_channel(Grow *g, Vec dir, int parent, double angle)
 {
@@ -294,8 +488,14 @@ grow_main(Grow *g)
 	Segment proto = {0};
 	Walk wk;
 	Rng r;
-	int ch, hit = 0;
+	int ch, hit = 0, ground = 0, k, n, clear = 1;
+	double reach = 0, t;
+	Room room = {{0, 0, 0}, 0, 0};
+	Vec slide = {0, 0, 0};
 
+	for (k = 0; k < s->nsolid; k++)
+		if (s->solid[k].conductor)
+			reach = solid_striking_distance(s->peak_current, s->metres_per_unit);
 	rng_init(&r, (uint64_t)s->seed, STREAM_MAIN_PATH);
 	walk_init(&wk, s, dir);
 	ch = new_channel(g, dir, -1, 0);
@@ -309,10 +509,29 @@ grow_main(Grow *g)
 	while (!hit) {
 		double len = rng_range(&r, s->segment_length.lo, s->segment_length.hi);
 
-		if (limit_reached(g, 0))
+		if (limit_reached(g, 0, 1))
 			return;
 		if (proto.pos > 0)
 			d = walk_step(&wk, &r, s);
+		/* a leader sliding past a solid keeps its way past it, rather
+		 * than wander over it at random, until it is clear of them all */
+		if (s->nsolid > 0) {
+			double left = room_at(s, &room, a, len, reach);
+			clear = len < left;
+			slide = left > 4 * len ? vec(0, 0, 0) : slide;
+		}
+		if (!clear && vec_len(slide) > 0)
+			d = vec_unit(vec_add(d, vec_scale(slide, 2)));
+		if (!clear && (k = go_round(s, a, &d, len)) == -2)
+			slide = d;
+		else if (!clear && k >= 0) {
+			locf(s->file, s->solid[k].line, s->solid[k].col,
+			     "expected the leader to find its way round this %s, found it trapped at <%g, %g, %g>: "
+			     "move the conductors and obstacles apart, or try another seed",
+			     s->solid[k].conductor ? "conductor" : "obstacle", a.x, a.y, a.z);
+			g->failed = ZAP_EINPUT;
+			return;
+		}
 		if (g->fade) {
 			/* cloud-to-air: w and l fall linearly to a tenth at the
 			 * tip, the fraction t of the way made */
@@ -325,6 +544,35 @@ grow_main(Grow *g)
 		hit = add_segment(g, &proto, a, d, len, s->has_terrain && !s->aim ? s->ground : s->target.y, !s->aim);
 		if (hit < 0)
 			return;
+		n = g->b->nseg;
+		/* the striking distance: the ground or a conductor, whichever
+		 * the tip comes within first (the electrogeometric model) */
+		if (reach > 0 && !ground && (!clear || a.y - ground_under(g, a) <= reach + len) &&
+		    (k = first_within(g, a, g->b->seg[n - 1].b, reach, &t)) != -1) {
+			Segment *sg = &g->b->seg[n - 1];
+			Vec T = vec_add(a, vec_scale(vec_sub(sg->b, a), t)), end = sg->b, S;
+			double L = vec_len(vec_sub(end, a));
+			int rc;
+			ground = k == -2;
+			if (!ground && strike_at(s, &s->solid[k], T, &S)) {
+				/* the segment cut at T, or dropped where T is its start */
+				if (t * L < 1e-9 * fmax(L, 1))
+					g->b->nseg--, T = a;
+				else
+					sg->b = T;
+				proto.parent = g->b->nseg - 1;
+				rc = connect(g, &proto, T, S, k);
+				if (rc < 0)
+					return;
+				if (rc == 0) {
+					int c;
+					for (c = g->b->struck = 0; c < k; c++)
+						g->b->struck += s->solid[c].conductor;
+					break;
+				}
+				g->b->nseg = n, g->b->seg[n - 1].b = end;
+			}
+		}
 		a = g->b->seg[g->b->nseg - 1].b;
 		proto.parent = g->b->nseg - 1;
 		proto.pos++;
@@ -364,7 +612,7 @@ branch_main(Grow *g)
 {
 	const Spec *s = g->s;
 	const Channel *c = &g->b->chan[0];
-	int eligible = c->count - 1, i, n, npos = 0;
+	int eligible = g->connected >= 0 ? g->connected - c->first : c->count - 1, i, n, npos = 0;
 	Pick *pk;
 	Rng r;
 
@@ -415,10 +663,12 @@ grow_branch(Grow *g, const Pending *pd)
 	const Spec *s = g->s;
 	Segment parent = g->b->seg[pd->parent], proto = {0};
 	Vec pdir = vec_unit(vec_sub(parent.b, parent.a)), u, v, dir, a = parent.b, d;
-	int k = g->b->nchan, ch, count, j, hit = 0;
+	int k = g->b->nchan, ch, count, j, hit = 0, o;
 	double beta, phi, c;
 	Walk wk;
 	Rng r, rb;
+	Room room = {{0, 0, 0}, 0, 0};
+	Vec slide = {0, 0, 0};
 
 	rng_init(&r, (uint64_t)s->seed, 2 * (uint64_t)k + 3);
 	rng_init(&rb, (uint64_t)s->seed, 2 * (uint64_t)k + 4);
@@ -448,9 +698,22 @@ grow_branch(Grow *g, const Pending *pd)
 	for (j = 0; j < count && !hit; j++) {
 		double len = rng_range(&r, s->segment_length.lo, s->segment_length.hi);
 
-		if (limit_reached(g, pd->level))
+		if (limit_reached(g, pd->level, 1))
 			return;
 		d = j == 0 ? dir : walk_step(&wk, &r, s);
+		if (s->nsolid > 0) {
+			/* past a solid as the main channel goes (grow_main) */
+			double left = room_at(s, &room, a, len, 0);
+			slide = left > 4 * len ? vec(0, 0, 0) : slide;
+			if (len >= left) {
+				if (vec_len(slide) > 0)
+					d = vec_unit(vec_add(d, vec_scale(slide, 2)));
+				if ((o = go_round(s, a, &d, len)) >= 0)
+					break;   /* no way round: the branch ends */
+				if (o == -2)
+					slide = d;
+			}
+		}
 		if (j > 0) {
 			proto.w = vec_scale(proto.w, 0.95);
 			proto.life *= 0.95;
@@ -464,6 +727,7 @@ grow_branch(Grow *g, const Pending *pd)
 			/* landing: a branch this near the ground reaches it here;
 			 * on a terrain, straight down where the bolt will stand */
 			Segment *sg = &g->b->seg[g->b->nseg - 1];
+			Vec was = sg->b;
 			if (s->has_terrain) {
 				Vec q = aimed(g, sg->b);
 				q.y = ground_under(g, sg->b);
@@ -472,6 +736,12 @@ grow_branch(Grow *g, const Pending *pd)
 				sg->b.y = s->ground;
 			}
 			hit = 1;
+			/* not through a solid: the branch ends above it */
+			for (o = 0; o < s->nsolid; o++)
+				if (solid_hits(&s->solid[o], sg->a, sg->b)) {
+					sg->b = was;
+					break;
+				}
 		}
 		a = g->b->seg[g->b->nseg - 1].b;
 		proto.parent = g->b->nseg - 1;
@@ -479,6 +749,10 @@ grow_branch(Grow *g, const Pending *pd)
 		proto.age++;
 	}
 	g->b->chan[ch].count = g->b->nseg - g->b->chan[ch].first;
+	if (g->b->chan[ch].count == 0) {
+		g->b->nchan--;   /* no way round from its first step: no branch */
+		return;
+	}
 	if (pd->level >= s->max_depth)
 		return;
 	/* a channel's last segment does not branch: it is a tip */
@@ -595,7 +869,7 @@ grow_turned(Bolt *b, const Spec *s)
 	}
 	for (i = 0; i < b->nchan; i++)
 		b->chan[i].dir = up_apply(&t, b->chan[i].dir);
-	b->seg[b->chan[0].count - 1].b = s->target;
+	b->seg[b->chan[0].count - 1].b = b->strike = s->target;
 	bolt_bounds(b);
 	return ZAP_OK;
 }
@@ -616,8 +890,9 @@ grow(Bolt *b, const Spec *s, const Grow *how)
 	Grow g = *how;
 	int j;
 
-	g.b = b, g.s = s, g.drop = 1;
+	g.b = b, g.s = s, g.drop = 1, g.connected = -1;
 	memset(b, 0, sizeof *b);
+	b->struck = -1;
 	grow_main(&g);
 	if (!g.failed && s->aim) {
 		g.miss = vec_sub(s->target, b->seg[b->chan[0].count - 1].b);
@@ -642,6 +917,7 @@ grow(Bolt *b, const Spec *s, const Grow *how)
 	}
 	if (s->aim)
 		aim(b, &g);
+	b->strike = b->seg[b->chan[0].count - 1].b;
 	bolt_bounds(b);
 	return ZAP_OK;
 }

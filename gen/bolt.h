@@ -35,6 +35,9 @@ typedef struct {
 	Channel *chan;
 	int nchan, capchan;
 	double expected_branches;  /* off the main channel, from p(t) */
+	Vec strike;                /* where the whole main channel ends */
+	int struck;                /* the conductor it ends on (its index among the
+	                              spec's conductors), or -1 */
 	Vec lo, hi;                /* bounding box of the segment ends */
 } Bolt;
 

@@ -38,7 +38,7 @@ typedef struct {
 	Affine xf;           /* T_TRANSFORM's steps, composed */
 } Value;
 
-enum { T_POINT, T_VECTOR, T_COLOUR, T_NORMAL, T_UNIFORM, T_DISC, T_REAL, T_INT, T_WORD, T_STRING, T_TRANSFORM };
+enum { T_POINT, T_VECTOR, T_COLOUR, T_NORMAL, T_UNIFORM, T_DISC, T_REAL, T_INT, T_WORD, T_STRING, T_TRANSFORM, T_SHAPE };
 /* a T_STRING holds at most this many bytes, its end included */
 #define LEX_STRING_MAX 1024
 enum { LO_OPEN = 1, HI_OPEN = 2 };

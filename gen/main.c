@@ -22,7 +22,7 @@ static const char usage[] =
 	"usage: zap bolt SPEC [-o FILE.inc] [--seed N] [--prefix NAME] [--frame N] [--split N]\n"
 	"                [--target X,Y,Z] [--seed-point X,Y,Z] [--ground H] [--scene-up X,Y,Z]\n"
 	"                [camera options | --frame-view W,H,MARGIN]\n"
-	"       zap stats SPEC [--seed N] [--json]\n"
+	"       zap stats SPEC [--seed N] [--json] [--seeds A-B [--spread R]]\n"
 	"       zap timeline SPEC [--seed N]\n"
 	"       zap model MODEL.soft [-o FILE.inc] [--prefix NAME] [--bolt NAME]\n"
 	"       zap render SPEC -o FILE.pfm [--seed N] [--split N] [camera options | --frame-view W,H,MARGIN]\n"
@@ -138,6 +138,7 @@ parse_size(const char *arg, int *n)
 typedef struct {
 	const char *cmd, *spec, *out, *prefix, *pov_camera, *bolt_prefix;
 	double seed, frame;
+	double seeds[2], spread;  /* --seeds A-B (seeds[1] < 0: not given), --spread R */
 	int json, split;
 	Camera cam;
 	int right_given;
@@ -160,6 +161,21 @@ parse_option(Args *a, const char *opt, const char *val)
 	if (!strcmp(opt, "--seed")) {
 		if (parse_seed(val, &a->seed) < 0)
 			return usage_error("expected --seed 0 .. 9007199254740991, found '%s'", val);
+		return 0;
+	}
+	if (!strcmp(opt, "--seeds") && !strcmp(a->cmd, "stats")) {
+		char lo[32], *dash = strchr(val, '-');
+		if (!dash || dash - val >= (long)sizeof lo || parse_seed(dash + 1, &a->seeds[1]) < 0 ||
+		    (memcpy(lo, val, (size_t)(dash - val)), lo[dash - val] = 0, parse_seed(lo, &a->seeds[0]) < 0) ||
+		    a->seeds[0] > a->seeds[1])
+			return usage_error("expected --seeds A-B, seeds A <= B, found '%s'", val);
+		return 0;
+	}
+	if (!strcmp(opt, "--spread") && !strcmp(a->cmd, "stats")) {
+		char *end;
+		a->spread = strtod(val, &end);
+		if (*end || end == val || !(a->spread >= 0 && a->spread <= 1e9))
+			return usage_error("expected --spread as a radius from 0 to 1e9, found '%s'", val);
 		return 0;
 	}
 	if (!strcmp(opt, "--frame") && bolt) {
@@ -432,6 +448,7 @@ main(int argc, char **argv)
 	a.prefix = NULL;
 	a.bolt_prefix = "Zap";
 	a.seed = -1;
+	a.seeds[1] = -1;
 	a.ref.channel = a.ref.glow = 1;
 	a.ref.glow_colour = vec(-1, -1, -1);
 	ref_camera_default(&a.cam, 320, 240);
@@ -512,6 +529,15 @@ main(int argc, char **argv)
 		         spec.frames, a.spec, a.frame);
 		spec_free(&spec);
 		return usage_error("%s", buf);
+	}
+	if (a.seeds[1] >= 0 || a.spread > 0) {
+		if (a.seeds[1] < 0 || strcmp(a.cmd, "stats") || a.frame > 0) {
+			spec_free(&spec);
+			return usage_error("%s", "expected --spread with --seeds, and --seeds with zap stats alone");
+		}
+		rc = stats_strikes(stdout, &spec, a.seeds[0], a.seeds[1], a.spread, a.json);
+		spec_free(&spec);
+		return rc;
 	}
 	rc = bolt_grow(&bolt, &spec);
 	spec_free(&spec);   /* the terrain: the bolt stands on it now */

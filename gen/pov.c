@@ -229,6 +229,9 @@ pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P, int frame, 
 	zprintf(f, "#declare %s_Seed_Point = %s;\n", P, buf);
 	fmt_vec(buf, s->target);
 	zprintf(f, "#declare %s_Target = %s;\n", P, buf);
+	/* where the main channel ends, on conductor P_Struck or the ground (-1) */
+	fmt_vec(buf, b->strike);
+	zprintf(f, "#declare %s_Strike_Point = %s;\n#declare %s_Struck = %d;\n", P, buf, P, b->struck);
 	zprintf(f, "#declare %s_Ground = " NUM ";\n", P, s->ground);
 	fmt_vec(buf, s->up);
 	zprintf(f, "#declare %s_Up = %s;\n", P, buf);
@@ -239,6 +242,8 @@ pov_write_bolt(FILE *f, const Bolt *b, const Spec *s, const char *P, int frame, 
 	zprintf(f, "  #declare %s_Min = Zap_L;\n", P);
 	zprintf(f, "  #declare %s_Seed_Point = %s_Place_F(%s_Seed_Point.x, %s_Seed_Point.y, %s_Seed_Point.z);\n", P, P, P, P, P);
 	zprintf(f, "  #declare %s_Target = %s_Place_F(%s_Target.x, %s_Target.y, %s_Target.z);\n", P, P, P, P, P);
+	zprintf(f, "  #declare %s_Strike_Point = %s_Place_F(%s_Strike_Point.x, %s_Strike_Point.y, %s_Strike_Point.z);\n", P,
+	        P, P, P, P);
 	zprintf(f, "  #local Zap_L = %s_Up * %s_Ground;\n", P, P);
 	zprintf(f, "  #local Zap_L = %s_Place_F(Zap_L.x, Zap_L.y, Zap_L.z);\n", P);
 	zprintf(f, "  #declare %s_Up = vnormalize(%s_Place_F(%s_Up.x, %s_Up.y, %s_Up.z) - %s_Place_F(0, 0, 0));\n", P, P, P,

@@ -72,6 +72,10 @@ static const Field fields[] = {
 	F("up", T_VECTOR, up, -INF, INF, 0, "the scene's up; ground and heights along it"),
 	F("terrain", T_STRING, terrain_file, 0, 0, 0, "a height_field's PNG, beside the spec: the ground"),
 	F("terrain_transform", T_TRANSFORM, terrain_transform, 0, 0, 0, "the height_field's scale, rotate, translate"),
+	F("conductor", T_SHAPE, solid, 0, 0, 0, "can be struck (README, \"Strike points\"); repeated"),
+	F("obstacle", T_SHAPE, solid, 0, 0, 0, "every channel goes round it; repeated"),
+	F("peak_current", T_REAL, peak_current, 1, 500, 0, "kA, for the striking distance 10 I^0.65 m"),
+	F("metres_per_unit", T_REAL, metres_per_unit, 0, INF, LO_OPEN, "the scene's scale, with conductors"),
 };
 #define NFIELDS (int)(sizeof fields / sizeof fields[0])
 #define NPAPER 14
@@ -222,6 +226,7 @@ defaults(Spec *s)
 	s->lights = 16;
 	s->light_colour = vec(-1, -1, -1);   /* unset: the channel's colour */
 	s->up = vec(0, 1, 0);
+	s->peak_current = 30;   /* a first negative stroke's median (Berger et al. 1975) */
 }
 
 /* The colour of the channel's light: eq. (1) integrated across the channel,
@@ -484,6 +489,36 @@ check_kind(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 	return finish_spec(lx, s, line, col);
 }
 
+/* Conductors and obstacles (solid.h): a cloud-to-ground leader finding
+ * its own way, the scene's scale given, the seed point outside them. */
+static int
+check_solids(Lexer *lx, Spec *s, const int *line, const int *col, int target_given)
+{
+	int mpu = field_index(offsetof(Spec, metres_per_unit)), i, any = -1;
+
+	(void)col;
+	for (i = s->nsolid - 1; i >= 0; i--)
+		any = s->solid[i].conductor ? i : any;
+	if (s->type != TYPE_CLOUD_TO_GROUND || target_given) {
+		lex_error(lx, s->solid[0].line, s->solid[0].col,
+		         "expected conductors and obstacles with a cloud_to_ground bolt and no target (the leader "
+		         "finds its own strike point), found %s", target_given ? "a target" : spec_type_words[s->type]);
+		return -1;
+	}
+	if (any >= 0 && !line[mpu]) {
+		lex_error(lx, s->solid[any].line, s->solid[any].col,
+		         "expected metres_per_unit with a conductor (the striking distance is 10 I^0.65 metres), found none");
+		return -1;
+	}
+	for (i = 0; i < s->nsolid; i++)
+		if (solid_dist(&s->solid[i], s->seed_point) <= 0) {
+			lex_error(lx, s->solid[i].line, s->solid[i].col, "expected seed_point outside every %s, found it "
+			         "inside this one", s->solid[i].conductor ? "conductor" : "obstacle");
+			return -1;
+		}
+	return 0;
+}
+
 /* Relations between fields, checked once all are known. */
 static int
 check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given)
@@ -492,6 +527,7 @@ check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 	int ms = field_index(offsetof(Spec, max_segments)), up = field_index(offsetof(Spec, up));
 	int tx = field_index(offsetof(Spec, terrain_transform));
 	const char *h = line[up] ? "height along up" : "y";   /* zap's y is the height */
+	int i, k;
 
 	if (line[ms]) {
 		s->limit_line = line[ms];
@@ -518,7 +554,16 @@ check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 		s->seed_point = up_undo(&t, s->seed_point);
 		if (target_given)
 			s->target = up_undo(&t, s->target);
+		for (i = 0; i < s->nsolid; i++) {
+			Solid *sh = &s->solid[i];
+			/* a box keeps to the scene's axes; a mast stands along up */
+			sh->c = up_undo(&t, sh->c);
+			for (k = 0; k < 3 && sh->kind == SOLID_BOX; k++)
+				sh->ax[k] = up_undo(&t, sh->ax[k]);
+		}
 	}
+	if (s->nsolid > 0 && check_solids(lx, s, line, col, target_given) < 0)
+		return -1;
 	if (s->type != TYPE_CLOUD_TO_GROUND)
 		return check_kind(lx, s, line, col, target_given);
 	if (check_cloud(lx, s, line, col) < 0)
@@ -651,6 +696,19 @@ spec_parse_with(Spec *s, const char *file, const char *text, const SpecOverride 
 			return ZAP_EINPUT;
 		}
 		i = (int)(f - fields);
+		if (f->type == T_SHAPE) {
+			/* conductors and obstacles may repeat */
+			if (s->nsolid == SOLID_MAX) {
+				lex_error(&lx, at.line, at.col, "expected at most %d conductors and obstacles, found more",
+				         SOLID_MAX);
+				return ZAP_EINPUT;
+			}
+			if (!line[i])
+				line[i] = at.line, col[i] = at.col;
+			if (solid_parse(&lx, &s->solid[s->nsolid++], *f->name == 'c') < 0 || lex_item_end(&lx) < 0)
+				return ZAP_EINPUT;
+			continue;
+		}
 		if (line[i]) {
 			lex_error(&lx, at.line, at.col, "expected each field once, found %s again (first at %d:%d)",
 			         f->name, line[i], col[i]);

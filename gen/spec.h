@@ -6,6 +6,7 @@
 #define ZAP_SPEC_H
 
 #include "lex.h"
+#include "solid.h"
 #include "terrain.h"
 #include "vec.h"
 
@@ -62,6 +63,10 @@ typedef struct {
 	double twist_scales;             /* coarser scales the twist rule also acts at */
 	double flat;                     /* 1: the bolt lies in the plane z = seed_point.z */
 	int aim;                         /* target given: the main channel ends there */
+	Solid solid[SOLID_MAX];          /* conductors and obstacles (solid.h) */
+	int nsolid;
+	double peak_current;             /* kA: the striking distance */
+	double metres_per_unit;          /* the scene's scale; 0: not given */
 	char terrain_file[LEX_STRING_MAX];  /* as written; "" for none */
 	Affine terrain_transform;        /* the height_field's, in the scene */
 	int has_terrain;                 /* terrain below read, in zap's space */

@@ -4,7 +4,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "rng.h"
 #include "stats.h"
+#include "up.h"
+#include "util.h"
 
 #define DEG (180.0 / 3.14159265358979323846)
 #define MAXLEVEL 17
@@ -256,6 +259,86 @@ kind_write(FILE *f, const Bolt *b, const Spec *s, int json)
 		        low + s->ground - s->cloud_base, s->cloud_top - high);
 }
 
+/* Where the main channel ends, in the scene's space, and on what
+ * (solid.h) */
+static void
+strike_write(FILE *f, const Bolt *b, const Spec *s, int json)
+{
+	Turn t = up_turn(s->up);
+	Vec p = up_apply(&t, b->strike);
+
+	if (json)
+		fprintf(f, "  \"strike_point\": [%.6g, %.6g, %.6g],\n  \"struck\": %d,\n", p.x, p.y, p.z, b->struck);
+	else
+		fprintf(f, "strike_point                 %.4f %.4f %.4f\nstruck                       %d%s\n", p.x, p.y, p.z,
+		        b->struck, b->struck < 0 ? " (the ground)" : "");
+}
+
+int
+stats_strikes(FILE *f, Spec *s, double first, double last, double spread, int json)
+{
+	int nc = 0, k, *hits;
+	double seed, n = last - first + 1;
+	Vec sp = s->seed_point, tg = s->target;
+
+	for (k = 0; k < s->nsolid; k++)
+		nc += s->solid[k].conductor;
+	hits = calloc((size_t)nc + 1, sizeof *hits);
+	if (!hits) {
+		warnf("out of memory counting strikes");
+		return ZAP_EIO;
+	}
+	for (seed = first; seed <= last; seed++) {
+		Bolt b;
+		int rc;
+		s->seed = seed;
+		s->seed_point = sp, s->target = tg;
+		if (spread > 0 && !s->aim) {
+			/* the flash's own stream, apart from the growth's */
+			Rng r;
+			double u, a;
+			int k, tries;
+			rng_init(&r, (uint64_t)seed, 0x5350524541ULL);
+			/* and ground zero below it; drawn again where it falls
+			 * inside a solid */
+			for (tries = 0; tries < 1000; tries++) {
+				u = spread * sqrt(rng_uniform(&r)), a = 2 * PI * rng_uniform(&r);
+				s->seed_point = vec(sp.x + u * cos(a), sp.y, s->flat ? sp.z : sp.z + u * sin(a));
+				s->target = vec(tg.x + u * cos(a), tg.y, s->flat ? tg.z : tg.z + u * sin(a));
+				for (k = 0; k < s->nsolid && solid_dist(&s->solid[k], s->seed_point) > 0; k++)
+					;
+				if (k == s->nsolid)
+					break;
+			}
+		}
+		rc = bolt_grow(&b, s);
+		if (rc != ZAP_OK) {
+			free(hits);
+			return rc;
+		}
+		hits[b.struck + 1]++;
+		bolt_free(&b);
+	}
+	s->seed_point = sp, s->target = tg;
+	if (json) {
+		fprintf(f, "{\n  \"seeds\": [%.0f, %.0f],\n  \"ground\": %d,\n  \"conductors\": [", first, last, hits[0]);
+		for (k = 0; k < nc; k++)
+			fprintf(f, "%s%d", k ? ", " : "", hits[k + 1]);
+		fprintf(f, "]\n}\n");
+	} else {
+		fprintf(f, "seeds                        %.0f-%.0f (%.0f)\n", first, last, n);
+		fprintf(f, "struck ground                %-8d %.4f\n", hits[0], hits[0] / n);
+		for (k = 0; k < nc; k++)
+			fprintf(f, "struck conductor %-4d        %-8d %.4f\n", k, hits[k + 1], hits[k + 1] / n);
+	}
+	free(hits);
+	if (fflush(f) != 0) {
+		warnf("cannot write standard output:");
+		return ZAP_EIO;
+	}
+	return ZAP_OK;
+}
+
 void
 stats_write(FILE *f, const Bolt *b, const Spec *s, int json)
 {
@@ -311,6 +394,8 @@ stats_write(FILE *f, const Bolt *b, const Spec *s, int json)
 	}
 	if (way)
 		kind_write(f, b, s, json);
+	if (s->nsolid > 0)
+		strike_write(f, b, s, json);
 	acc_write(f, "deviation_deg", &dev, json, 0);
 	acc_write(f, "turn_deg", &turn, json, 0);
 	acc_write(f, "branch_angle_deg", &angle, json, 0);

@@ -25,5 +25,10 @@ typedef struct {
 
 void stats_shape(const Bolt *b, const Spec *s, Shape *out);
 void stats_write(FILE *f, const Bolt *b, const Spec *s, int json);
+/* zap stats --seeds A-B [--spread R]: how often the ground and each
+ * conductor is struck over those seeds, each seed's seed_point moved
+ * uniformly over a disc of radius R about the spec's (across the
+ * scene's up). Returns an exit code. */
+int stats_strikes(FILE *f, Spec *s, double first, double last, double spread, int json);
 
 #endif

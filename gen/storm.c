@@ -359,7 +359,15 @@ storm_flash_spec(const Storm *st, int k, Spec *s)
 		o.cloud_base = st->box_max.y;
 		o.cloud_top = st->box_max.y + 0.4 * (st->box_max.y - st->box_min.y);
 	}
+	/* among conductors and obstacles a cloud-to-ground flash finds its
+	 * own strike point (README, "Strike points"): no target */
+	o.has_target = fl->type != TYPE_CLOUD_TO_GROUND;
 	rc = spec_parse_with(s, st->look_path, st->look, &o);
+	if (rc == ZAP_OK && !o.has_target && s->nsolid == 0) {
+		spec_free(s);
+		o.has_target = 1;
+		rc = spec_parse_with(s, st->look_path, st->look, &o);
+	}
 	if (rc != ZAP_OK) {
 		locf(st->file, 0, 0, "flash %d (%s) of the storm cannot grow from %s", k + 1, spec_type_words[fl->type],
 		     st->look_path);

@@ -62,6 +62,7 @@ up_turn_bolt(Bolt *b, Spec *s)
 	}
 	for (i = 0; i < b->nchan; i++)
 		b->chan[i].dir = up_apply(&t, b->chan[i].dir);
+	b->strike = up_apply(&t, b->strike);
 	bolt_bounds(b);
 	s->seed_point = up_apply(&t, s->seed_point);
 	s->target = up_apply(&t, s->target);

@@ -95,6 +95,27 @@ for n in 10000 100000 1000000; do
 done
 goal "memory linear in segments: KiB per segment at 1M no more than at 10k" "$kps KiB per segment" "$kps1 <= $kps10k"
 
+# Strike points: growing Figure 4 (scenes/light.zap) among 10 conductors
+# (masts on a ring round ground zero) and 100 obstacles (balls strewn
+# through its volume), and without them: zap stats --seeds, the growth
+# alone, of 1,000 bolts each, alternating.
+sed '$d' scenes/light.zap >"$B/solids.zap"
+awk 'BEGIN { srand(4); print "  metres_per_unit = 10,"
+	for (i = 0; i < 10; i++) printf "  conductor = MAST{POINT{%.3f, 1055, %.3f}, %d, 0.1},\n", 830 + 12 * cos(0.6283 * i), 3800 + 12 * sin(0.6283 * i), 2 + i % 4
+	for (i = 0; i < 100; i++) printf "  obstacle = SPHERE{POINT{%.3f, %.3f, %.3f}, 0.3},\n", 815 + 30 * rand(), 1060 + 85 * rand(), 3785 + 30 * rand()
+	print ")" }' >>"$B/solids.zap"
+ts="" tn=""
+for i in $(seq "$RUNS"); do
+	timed build/zap stats "$B/solids.zap" --seeds 1-1000
+	ts="$ts $secs"
+	timed build/zap stats scenes/light.zap --seeds 1-1000
+	tn="$tn $secs"
+done
+rs=$(ratio "$(med $ts)" "$(med $tn)")
+row "growing Figure 4 among 10 conductors and 100 obstacles, zap stats --seeds" "1,000 bolts" "$(stats $ts) s" \
+	"${rs}x the time without them ($(stats $tn) s)"
+goal "growing Figure 4 among 100 obstacles and 10 conductors at most 3 times as long as without" "${rs}x" "$rs <= 3"
+
 # Parsing: POV-Ray's parse time for the include alone and for a scene
 # that places Zap_Bolt in it (tests/bench/parse.pov), each as POV-Ray runs
 # by itself and as make runs it (POVENV), the four alternating; cheap, so

@@ -519,6 +519,98 @@ $ZAP timeline scenes/storm.zap >"$T/storm.timeline" &&
 	awk '!/^#/ { n++; if ($4 > 0) on++ } END { exit !(n == 300 && on > 100) }' "$T/storm.timeline" &&
 	ok "zap timeline of a storm: 300 frames, flashes in more than 100" || bad "zap timeline of a storm"
 
+echo "# strike points: conductors and obstacles (README, \"Strike points\")"
+# The rolling sphere's known answer: a mast of height h and radius rho on
+# flat ground draws a leader whose seed point lies within R = rho +
+# sqrt(2 r h - h^2) of it (r the striking distance): over 2,000 seeds spread
+# uniformly over a disc of radius 150, the share struck is R^2 / 150^2,
+# within 3 standard errors. A straight leader (twist 0.02), as the
+# model's answer assumes.
+for hi in "20 30" "40 30" "20 10" "40 10"; do
+	set -- $hi
+	printf 'LIGHTNING(seed_point = POINT{0, 400, 0}, ground = 0, twist = NORMAL{0.02, 0.01},\n  segment_length = UNIFORM{1, 3}, branch_probability = 0, style = paper, metres_per_unit = 1,\n  peak_current = %s, conductor = MAST{POINT{0, 0, 0}, %s, 0.5})\n' "$2" "$1" >"$T/mast.zap"
+	got=$($ZAP stats "$T/mast.zap" --seeds 1-2000 --spread 150 | awk '/^struck conductor 0/ { print $5 }')
+	awk -v h="$1" -v I="$2" -v got="$got" 'BEGIN { r = 10 * I ^ 0.65; R = 0.5 + sqrt(2 * r * h - h * h)
+		P = R * R / 150 ^ 2; s = sqrt(P * (1 - P) / 2000); d = got - P
+		printf "%.4f struck, %.4f +- %.4f expected", got, P, s; exit !(got != "" && d * d <= 9 * s * s) }' >"$T/mast.out" &&
+		ok "a mast of height $1 at $2 kA draws the rolling sphere's share of 2,000 strikes: $(cat "$T/mast.out")" ||
+		bad "a mast of height $1 at $2 kA draws the rolling sphere's share of 2,000 strikes" "$(cat "$T/mast.out")"
+done
+# Protection: a shed (a conductor box 5 high, 3 to 8 from a mast 40 high)
+# lies inside the rolling sphere's protected zone at 30 kA (r = 91.2: the
+# zone is 30 high at 8): never struck; without the mast it is.
+shed='conductor = BOX{POINT{3, 0, -2.5}, POINT{8, 5, 2.5}}'
+for mast in 'conductor = MAST{POINT{0, 0, 0}, 40, 0.5},' ''; do
+	printf 'LIGHTNING(seed_point = POINT{0, 400, 0}, ground = 0, twist = NORMAL{0.02, 0.01},\n  segment_length = UNIFORM{1, 3}, branch_probability = 0, style = paper, metres_per_unit = 1,\n  %s %s)\n' "$mast" "$shed" >"$T/shed.zap"
+	$ZAP stats "$T/shed.zap" --seeds 1-2000 --spread 150 >"$T/shed.out"
+	n=$(awk '/^struck conductor/ { k = $4 } END { print k }' "$T/shed.out")
+	if [ -n "$mast" ]; then
+		[ "$n" = 0 ] && ok "a shed in a mast's protected zone is never struck in 2,000 seeds" ||
+			bad "a shed in a mast's protected zone is never struck in 2,000 seeds" "$(cat "$T/shed.out")"
+	else
+		[ "${n:-0}" -gt 0 ] && ok "the same shed without the mast is struck ($n of 2,000)" ||
+			bad "the same shed without the mast is struck" "$(cat "$T/shed.out")"
+	fi
+done
+# Obstacles: no segment of seeds 1-200 meets one (tests/strike/clear.awk's
+# own geometry); without them some of the same bolts would.
+S="b,-8,40,-8,8,50,8;s,15,25,0,6;m,-12,0,5,60,1"
+grep -v obstacle tests/strike/obstacles.zap | sed 's/ground = 0,/ground = 0)/' >"$T/open.zap"
+meet=0 through=0 segs=0
+for s in $(seq 1 200); do
+	$ZAP bolt tests/strike/obstacles.zap --seed $s -o "$T/ob.inc" &&
+		awk -v solids="$S" -f tests/strike/clear.awk "$T/ob.inc" >"$T/ob.out" || meet=$((meet + 1))
+	segs=$((segs + $(awk '/ segments$/ { print $1 }' "$T/ob.out")))
+	$ZAP bolt "$T/open.zap" --seed $s -o "$T/ob.inc" && awk -v solids="$S" -f tests/strike/clear.awk "$T/ob.inc" >/dev/null ||
+		through=$((through + 1))
+done
+[ $meet = 0 ] && [ $through -gt 0 ] &&
+	ok "no segment of seeds 1-200 meets an obstacle ($segs segments; $through of the bolts without them would)" ||
+	bad "no segment of seeds 1-200 meets an obstacle" "$meet bolts meet one; $through would without them"
+# The joined bolt: a mast right under the seed point strikes it; its main
+# channel is one chain of equal widths and lives from the seed point
+# to P_Strike_Point, which lies on the mast (radius 0.5, from z = 0 to 20
+# at x = 5, y = 3: the spec is z up).
+printf 'LIGHTNING(seed_point = POINT{5, 3, 100}, ground = 0, up = VECTOR{0, 0, 1}, metres_per_unit = 2,\n  twist = NORMAL{0.1, 0.05}, segment_length = UNIFORM{1, 3}, branch_probability = 0.05,\n  conductor = MAST{POINT{5, 3, 0}, 20, 0.5})\n' >"$T/join.zap"
+$ZAP bolt "$T/join.zap" -o "$T/join.inc"
+awk 'BEGIN { struck = -99 } /_Struck = / { struck = $4 + 0 } /_Strike_Point = </ { sp = $4 }
+	/^#declare Zap_[A-Za-z]* = array/ { a = $2; i = 0; next } a != "" && /^}/ { a = ""; next }
+	a != "" { v[a, i++] = $0; n[a] = i }
+	END { m = 0; while (m < n["Zap_Level"] && v["Zap_Level", m] + 0 == 0) m++
+		for (i = 1; i < m; i++) if (v["Zap_Start", i] != "Zap_End[" i - 1 "],") { print "segment " i " not joined"; bad = 1 }
+		for (i = 0; i < m; i++) if (v["Zap_W", i] != v["Zap_W", 0] || v["Zap_Life", i] + 0 != 1) { print "segment " i "'"'"'s w or l"; bad = 1 }
+		e = v["Zap_End", m - 1]; sub(/,$/, "", e); s = sp; sub(/;$/, "", s)
+		same = e == s; gsub(/[<>]/, "", s); split(s, p, ",")
+		r = sqrt((p[1] - 5) ^ 2 + (p[2] - 3) ^ 2)
+		on = (p[3] >= -1e-9 && p[3] <= 20 + 1e-9 && r <= 0.5 + 1e-6) && (r >= 0.5 - 1e-6 || p[3] >= 20 - 1e-6)
+		if (struck != 0 || !on || !same) { print "struck " struck ", strike point " sp ", main end " e; bad = 1 }
+		print m " main segments"; exit bad }' "$T/join.inc" >"$T/join.out" &&
+	ok "the leader joins the mast's connecting leader: one chain, w and l kept, ending on the mast ($(tail -1 "$T/join.out"))" ||
+	bad "the leader joins the mast's connecting leader" "$(cat "$T/join.out")"
+# A straight leader that meets a roof head on (a box 80 wide under its
+# seed point) slides off it on its way, not at random over it: the main
+# channel under 1.7 times the drop, for seeds 1-5 (the way round is at
+# least 1.4). A flat bolt strikes a ball across its plane in the plane.
+printf 'LIGHTNING(seed_point = POINT{0, 100, 0}, ground = 0, twist = NORMAL{0.02, 0.01}, segment_length = UNIFORM{1, 3},\n  branch_probability = 0, style = paper, obstacle = BOX{POINT{-40, 40, -40}, POINT{40, 50, 40}})\n' >"$T/roof.zap"
+long=""
+for s in 1 2 3 4 5; do
+	l=$($ZAP stats "$T/roof.zap" --seed $s | awk '/^main channel length/ { print $4 }')
+	awk -v l="$l" 'BEGIN { exit !(l != "" && l < 170) }' || long="$long seed $s: $l;"
+done
+[ -z "$long" ] && ok "a leader meeting a roof head on slides off it (main channel under 1.7 times the drop)" ||
+	bad "a leader meeting a roof head on slides off it" "$long"
+printf 'LIGHTNING(seed_point = POINT{0, 100, 0}, ground = 0, flat = 1, metres_per_unit = 5,\n  conductor = SPHERE{POINT{10, 20, 5}, 8})\n' >"$T/flat.zap"
+$ZAP bolt "$T/flat.zap" -o "$T/flat.inc"
+off=$(awk '/_End = array/ { f = 1; next } f && /^}/ { exit } f { gsub(/[<>]/, ""); split($0, p, ","); if (p[3] + 0 != 0) n++ } END { print n + 0 }' "$T/flat.inc")
+grep -q '^#declare Zap_Struck = 0;' "$T/flat.inc" && [ "$off" = 0 ] &&
+	ok "a flat bolt strikes a ball across its plane at a point in the plane" ||
+	bad "a flat bolt strikes a ball across its plane at a point in the plane" "$off ends off the plane; $(grep _Struck "$T/flat.inc")"
+# Without conductors or obstacles nothing changes: Figure 4's segments
+# (the golden text, below) and every scene's goldens hold them.
+expect "zap stats --seeds without zap stats' spec is a usage error" 2 $ZAP stats "$T/join.zap" --spread 3
+expect "zap stats --seeds 5-2 is a usage error" 2 $ZAP stats "$T/join.zap" --seeds 5-2
+expect "zap stats --spread -1 is a usage error" 2 $ZAP stats "$T/join.zap" --seeds 1-2 --spread -1
+
 # Every message in gen/ is one the suite triggers: each format, made a
 # pattern, matches a case file's message or a line the suite saw on
 # standard error. Left out: running out of memory past the first

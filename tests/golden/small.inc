@@ -22,6 +22,8 @@
 #declare Zap_Max = <0.750685984,3,0.6587809525>;
 #declare Zap_Seed_Point = <0,3,0>;
 #declare Zap_Target = <0,0,0>;
+#declare Zap_Strike_Point = <0.4790330129,0,-0.03464126608>;
+#declare Zap_Struck = -1;
 #declare Zap_Ground = 0;
 #declare Zap_Up = <0,1,0>;
 #if (Zap_Placed)
@@ -30,6 +32,7 @@
   #declare Zap_Min = Zap_L;
   #declare Zap_Seed_Point = Zap_Place_F(Zap_Seed_Point.x, Zap_Seed_Point.y, Zap_Seed_Point.z);
   #declare Zap_Target = Zap_Place_F(Zap_Target.x, Zap_Target.y, Zap_Target.z);
+  #declare Zap_Strike_Point = Zap_Place_F(Zap_Strike_Point.x, Zap_Strike_Point.y, Zap_Strike_Point.z);
   #local Zap_L = Zap_Up * Zap_Ground;
   #local Zap_L = Zap_Place_F(Zap_L.x, Zap_L.y, Zap_L.z);
   #declare Zap_Up = vnormalize(Zap_Place_F(Zap_Up.x, Zap_Up.y, Zap_Up.z) - Zap_Place_F(0, 0, 0));
@@ -510,7 +513,7 @@ density{function{floor(min(max((y-2.358066879)/0.5204056183,0),0.99999)*1)/128}d
 [1 Zap_E_0][4.499198781 rgb 0]}}
 merge{
 cylinder{Zap_Start[2],Zap_End[2],0.062901078}sphere{Zap_Start[2],0.062901078}sphere{Zap_End[2],0.062901078}
-cylinder{Zap_Start[11],Zap_End[11],0.03072693036}sphere{Zap_Start[11],0.03072693036}sphere{Zap_End[11],0.03072693036}
+cylinder{Zap_Start[11],Zap_End[11],0.03072693036}sphere{Zap_End[11],0.03072693036}
 cylinder{Zap_Start[12],Zap_End[12],0.02837580466}sphere{Zap_End[12],0.02837580466}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<75.8985071,75.8985071,0>
 density{function{floor(min(max((y-1.891855315)/0.668008838,0),0.99999)*3)/128}density_map{
@@ -526,7 +529,7 @@ density{function{floor(min(max((y-1.891855315)/0.668008838,0),0.99999)*3)/128}de
 [1 Zap_E_0][4.499198781 rgb 0]}}
 merge{
 cylinder{Zap_Start[2],Zap_End[2],0.1436587596}sphere{Zap_Start[2],0.1436587596}sphere{Zap_End[2],0.1436587596}
-cylinder{Zap_Start[11],Zap_End[11],0.06480704356}sphere{Zap_Start[11],0.06480704356}sphere{Zap_End[11],0.06480704356}
+cylinder{Zap_Start[11],Zap_End[11],0.06480704356}sphere{Zap_End[11],0.06480704356}
 cylinder{Zap_Start[12],Zap_End[12],0.06480704356}sphere{Zap_End[12],0.06480704356}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<0,0,34.84602573>
 density{function{floor(min(max((y-1.858510421)/0.7782897882,0),0.99999)*3)/128}density_map{
@@ -557,10 +560,10 @@ density{function{floor(min(max((y-1.858510421)/0.7782897882,0),0.99999)*3)/128}d
 [1 Zap_E_0][11.20596473 rgb 0]}}
 merge{
 cylinder{Zap_Start[3],Zap_End[3],0.06353008878}sphere{Zap_Start[3],0.06353008878}sphere{Zap_End[3],0.06353008878}
-cylinder{Zap_Start[13],Zap_End[13],0.03103419966}sphere{Zap_Start[13],0.03103419966}sphere{Zap_End[13],0.03103419966}
+cylinder{Zap_Start[13],Zap_End[13],0.03103419966}sphere{Zap_End[13],0.03103419966}
 cylinder{Zap_Start[14],Zap_End[14],0.02865956271}sphere{Zap_End[14],0.02865956271}
 cylinder{Zap_Start[15],Zap_End[15],0.02646662533}sphere{Zap_End[15],0.02646662533}
-cylinder{Zap_Start[21],Zap_End[21],0.03103419966}sphere{Zap_Start[21],0.03103419966}sphere{Zap_End[21],0.03103419966}
+cylinder{Zap_Start[21],Zap_End[21],0.03103419966}sphere{Zap_End[21],0.03103419966}
 cylinder{Zap_Start[22],Zap_End[22],0.02865956271}sphere{Zap_End[22],0.02865956271}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<168.4635412,168.4635412,0>
 density{function{floor(min(max((y-1.57464)/0.7788844954,0),0.99999)*6)/128}density_map{
@@ -585,10 +588,10 @@ density{function{floor(min(max((y-1.57464)/0.7788844954,0),0.99999)*6)/128}densi
 [1 Zap_E_0][11.20596473 rgb 0]}}
 merge{
 cylinder{Zap_Start[3],Zap_End[3],0.1450953472}sphere{Zap_Start[3],0.1450953472}sphere{Zap_End[3],0.1450953472}
-cylinder{Zap_Start[13],Zap_End[13],0.065455114}sphere{Zap_Start[13],0.065455114}sphere{Zap_End[13],0.065455114}
+cylinder{Zap_Start[13],Zap_End[13],0.065455114}sphere{Zap_End[13],0.065455114}
 cylinder{Zap_Start[14],Zap_End[14],0.065455114}sphere{Zap_End[14],0.065455114}
 cylinder{Zap_Start[15],Zap_End[15],0.0604466996}sphere{Zap_End[15],0.0604466996}
-cylinder{Zap_Start[21],Zap_End[21],0.065455114}sphere{Zap_Start[21],0.065455114}sphere{Zap_End[21],0.065455114}
+cylinder{Zap_Start[21],Zap_End[21],0.065455114}sphere{Zap_End[21],0.065455114}
 cylinder{Zap_Start[22],Zap_End[22],0.065455114}sphere{Zap_End[22],0.065455114}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<0,0,77.34387824>
 density{function{floor(min(max((y-1.54233719)/0.8881233604,0),0.99999)*6)/128}density_map{
@@ -649,15 +652,15 @@ density{function{floor(min(max((y-1.514648889)/0.6550608031,0),0.99999)*1)/128}d
 merge{
 intersection{box{<-0.09284069462,0.07576556683,0.05996972631>,<0.4259421613,1.718887404,0.2882311784>}merge{
 cylinder{Zap_Start[5],Zap_End[5],0.06480704356}sphere{Zap_Start[5],0.06480704356}sphere{Zap_End[5],0.06480704356}
-cylinder{Zap_Start[16],Zap_End[16],0.03712147958}sphere{Zap_Start[16],0.03712147958}sphere{Zap_End[16],0.03712147958}
+cylinder{Zap_Start[16],Zap_End[16],0.03712147958}sphere{Zap_End[16],0.03712147958}
 cylinder{Zap_Start[17],Zap_End[17],0.03712147958}sphere{Zap_End[17],0.03712147958}
 cylinder{Zap_Start[18],Zap_End[18],0.03428106359}sphere{Zap_End[18],0.03428106359}
 cylinder{Zap_Start[19],Zap_End[19],0.03165798707}sphere{Zap_End[19],0.03165798707}
 }bounded_by{box{<-0.09284069462,0.07576556683,0.05996972631>,<0.4259421613,1.718887404,0.2882311784>}}}
 intersection{box{<-0.5461990056,-0.03168964506,0.1887281797>,<0.1472961934,0.7262136512,0.4041828503>}merge{
-cylinder{Zap_Start[23],Zap_End[23],0.03712147958}sphere{Zap_Start[23],0.03712147958}sphere{Zap_End[23],0.03712147958}
+cylinder{Zap_Start[23],Zap_End[23],0.03712147958}sphere{Zap_End[23],0.03712147958}
 cylinder{Zap_Start[24],Zap_End[24],0.03428106359}sphere{Zap_End[24],0.03428106359}
-cylinder{Zap_Start[25],Zap_End[25],0.03428106359}sphere{Zap_Start[25],0.03428106359}sphere{Zap_End[25],0.03428106359}
+cylinder{Zap_Start[25],Zap_End[25],0.03428106359}sphere{Zap_End[25],0.03428106359}
 cylinder{Zap_Start[26],Zap_End[26],0.03165798707}sphere{Zap_End[26],0.03165798707}
 }bounded_by{box{<-0.5461990056,-0.03168964506,0.1887281797>,<0.1472961934,0.7262136512,0.4041828503>}}}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<218.4783238,218.4783238,0>
@@ -694,15 +697,15 @@ density{function{floor(min(max((y--0.03162572459)/1.748071887,0),0.99999)*9)/128
 merge{
 intersection{box{<-0.1335265199,0.03507974158,-0.02331819857>,<0.5092300862,1.802175329,0.3621294122>}merge{
 cylinder{Zap_Start[5],Zap_End[5],0.1480117637}sphere{Zap_Start[5],0.1480117637}sphere{Zap_End[5],0.1480117637}
-cylinder{Zap_Start[16],Zap_End[16],0.08478114975}sphere{Zap_Start[16],0.08478114975}sphere{Zap_End[16],0.08478114975}
+cylinder{Zap_Start[16],Zap_End[16],0.08478114975}sphere{Zap_End[16],0.08478114975}
 cylinder{Zap_Start[17],Zap_End[17],0.07829396938}sphere{Zap_End[17],0.07829396938}
 cylinder{Zap_Start[18],Zap_End[18],0.07829396938}sphere{Zap_End[18],0.07829396938}
 cylinder{Zap_Start[19],Zap_End[19],0.07230316714}sphere{Zap_End[19],0.07230316714}
 }bounded_by{box{<-0.1335265199,0.03507974158,-0.02331819857>,<0.5092300862,1.802175329,0.3621294122>}}}
 intersection{box{<-0.5902559243,-0.07237547031,0.144671261>,<0.1885098557,0.7674273135,0.4448686755>}merge{
-cylinder{Zap_Start[23],Zap_End[23],0.07829396938}sphere{Zap_Start[23],0.07829396938}sphere{Zap_End[23],0.07829396938}
+cylinder{Zap_Start[23],Zap_End[23],0.07829396938}sphere{Zap_End[23],0.07829396938}
 cylinder{Zap_Start[24],Zap_End[24],0.07829396938}sphere{Zap_End[24],0.07829396938}
-cylinder{Zap_Start[25],Zap_End[25],0.07829396938}sphere{Zap_Start[25],0.07829396938}sphere{Zap_End[25],0.07829396938}
+cylinder{Zap_Start[25],Zap_End[25],0.07829396938}sphere{Zap_End[25],0.07829396938}
 cylinder{Zap_Start[26],Zap_End[26],0.07230316714}sphere{Zap_End[26],0.07230316714}
 }bounded_by{box{<-0.5902559243,-0.07237547031,0.144671261>,<0.1885098557,0.7674273135,0.4448686755>}}}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<0,0,100.3063378>
@@ -775,7 +778,7 @@ density{function{floor(min(max((y-0.2517465947)/0.6143995732,0),0.99999)*1)/128}
 merge{
 cylinder{Zap_Start[9],Zap_End[9],0.0674384694}sphere{Zap_Start[9],0.0674384694}sphere{Zap_End[9],0.0674384694}
 cylinder{Zap_Start[10],Zap_End[10],0.0674384694}sphere{Zap_End[10],0.0674384694}
-cylinder{Zap_Start[20],Zap_End[20],0.0329434283}sphere{Zap_Start[20],0.0329434283}sphere{Zap_End[20],0.0329434283}
+cylinder{Zap_Start[20],Zap_End[20],0.0329434283}sphere{Zap_End[20],0.0329434283}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<54.44891012,54.44891012,0>
 density{function{floor(min(max((y--0.06243060913)/0.5159744778,0),0.99999)*3)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2]}}}}}
@@ -791,7 +794,7 @@ density{function{floor(min(max((y--0.06243060913)/0.5159744778,0),0.99999)*3)/12
 merge{
 cylinder{Zap_Start[9],Zap_End[9],0.1422363957}sphere{Zap_Start[9],0.1422363957}sphere{Zap_End[9],0.1422363957}
 cylinder{Zap_Start[10],Zap_End[10],0.1422363957}sphere{Zap_End[10],0.1422363957}
-cylinder{Zap_Start[20],Zap_End[20],0.07523896566}sphere{Zap_Start[20],0.07523896566}sphere{Zap_End[20],0.07523896566}
+cylinder{Zap_Start[20],Zap_End[20],0.07523896566}sphere{Zap_End[20],0.07523896566}
 interior{media{Zap_Channel_Sampling emission Zap_Channel_Emission*<0,0,24.99822718>
 density{function{floor(min(max((y--0.1393666648)/0.6698465891,0),0.99999)*3)/128}density_map{
 [0 Zap_Slab_0][0.0078125 Zap_Slab_1][0.015625 Zap_Slab_2]}}}}}
