@@ -631,7 +631,7 @@ done <"$M/formats"
 
 echo "# determinism: the same spec and seed give the same bytes"
 same=1
-for spec in scenes/light.zap scenes/figure2.zap tests/spec/named-fields.zap scenes/default.zap; do
+for spec in scenes/light.zap scenes/figure2.zap tests/spec/named-fields.zap scenes/default.zap scenes/rods.zap; do
 	for s in 1 2 3; do
 		build/zap bolt $spec --seed $s -o "$T/a.inc"
 		build/zap bolt $spec --seed $s -o "$T/b.inc"
@@ -647,7 +647,7 @@ echo "# valgrind: full generations under memcheck, no error and no leak"
 for args in "bolt scenes/light.zap -o $T/vg.inc" "bolt scenes/figure6.zap --frame 9 -o $T/vg.inc" \
 	"timeline scenes/light.zap" "model scenes/coach.soft --bolt Zap -o $T/vg.inc" \
 	"render scenes/figure7.soft --width 32 --height 24 -o $T/vg.pfm" "bolt tests/examples/sunset.zap -o $T/vg.inc" \
-	"bolt tests/spec/terrain-text.zap -o $T/vg.inc" "storm scenes/storm.zap --frame 238 -o $T/vg.inc"; do
+	"bolt tests/spec/terrain-text.zap -o $T/vg.inc" "storm scenes/storm.zap --frame 238 -o $T/vg.inc" "bolt scenes/rods.zap --seed 7 -o $T/vg.inc"; do
 	valgrind -q --error-exitcode=99 --leak-check=full --show-leak-kinds=all --errors-for-leak-kinds=all \
 		$ZAP $args >"$T/vg.stdout" 2>"$T/vg.err"
 	status=$?
