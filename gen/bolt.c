@@ -323,6 +323,31 @@ room_at(const Spec *s, Room *m, Vec a, double len, double r)
 	return m->room;
 }
 
+/* A channel's step from a along *d of len past the solids (go_round),
+ * keeping the way it slides past one (*slide) until it is clear of them
+ * all, so that a leader that meets a roof head on runs off one side of it
+ * rather than wander over it; r is the room kept from conductors (the
+ * striking distance). *clear: no solid is near. Returns go_round's -2 or
+ * a solid it could not clear, else -1. */
+static int
+steer(const Spec *s, Room *room, Vec *slide, Vec a, Vec *d, double len, double r, int *clear)
+{
+	double left = room_at(s, room, a, len, r);
+	int k;
+
+	*clear = len < left;
+	if (left > 4 * len)
+		*slide = vec(0, 0, 0);
+	if (*clear)
+		return -1;
+	if (vec_len(*slide) > 0)
+		*d = vec_unit(vec_add(*d, vec_scale(*slide, 2)));
+	k = go_round(s, a, d, len);
+	if (k == -2)
+		*slide = *d;
+	return k;
+}
+
 /* The first point of a-b within r of the ground or of a conductor. The
  * distances are 1-Lipschitz, so a step of the nearest one less r cannot
  * pass one (sphere tracing). Sets *t, its fraction of the way; returns
@@ -493,9 +518,8 @@ grow_main(Grow *g)
 	Room room = {{0, 0, 0}, 0, 0};
 	Vec slide = {0, 0, 0};
 
-	for (k = 0; k < s->nsolid; k++)
-		if (s->solid[k].conductor)
-			reach = solid_striking_distance(s->peak_current, s->metres_per_unit);
+	for (k = 0; k < s->nsolid && reach == 0; k++)
+		reach = s->solid[k].conductor ? solid_striking_distance(s->peak_current, s->metres_per_unit) : 0;
 	rng_init(&r, (uint64_t)s->seed, STREAM_MAIN_PATH);
 	walk_init(&wk, s, dir);
 	ch = new_channel(g, dir, -1, 0);
@@ -513,18 +537,7 @@ grow_main(Grow *g)
 			return;
 		if (proto.pos > 0)
 			d = walk_step(&wk, &r, s);
-		/* a leader sliding past a solid keeps its way past it, rather
-		 * than wander over it at random, until it is clear of them all */
-		if (s->nsolid > 0) {
-			double left = room_at(s, &room, a, len, reach);
-			clear = len < left;
-			slide = left > 4 * len ? vec(0, 0, 0) : slide;
-		}
-		if (!clear && vec_len(slide) > 0)
-			d = vec_unit(vec_add(d, vec_scale(slide, 2)));
-		if (!clear && (k = go_round(s, a, &d, len)) == -2)
-			slide = d;
-		else if (!clear && k >= 0) {
+		if (s->nsolid > 0 && (k = steer(s, &room, &slide, a, &d, len, reach, &clear)) >= 0) {
 			locf(s->file, s->solid[k].line, s->solid[k].col,
 			     "expected the leader to find its way round this %s, found it trapped at <%g, %g, %g>: "
 			     "move the conductors and obstacles apart, or try another seed",
@@ -701,19 +714,8 @@ grow_branch(Grow *g, const Pending *pd)
 		if (limit_reached(g, pd->level, 1))
 			return;
 		d = j == 0 ? dir : walk_step(&wk, &r, s);
-		if (s->nsolid > 0) {
-			/* past a solid as the main channel goes (grow_main) */
-			double left = room_at(s, &room, a, len, 0);
-			slide = left > 4 * len ? vec(0, 0, 0) : slide;
-			if (len >= left) {
-				if (vec_len(slide) > 0)
-					d = vec_unit(vec_add(d, vec_scale(slide, 2)));
-				if ((o = go_round(s, a, &d, len)) >= 0)
-					break;   /* no way round: the branch ends */
-				if (o == -2)
-					slide = d;
-			}
-		}
+		if (s->nsolid > 0 && steer(s, &room, &slide, a, &d, len, 0, &o) >= 0)
+			break;   /* no way round: the branch ends */
 		if (j > 0) {
 			proto.w = vec_scale(proto.w, 0.95);
 			proto.life *= 0.95;
