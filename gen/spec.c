@@ -492,11 +492,10 @@ check_kind(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 /* Conductors and obstacles (solid.h): a cloud-to-ground leader finding
  * its own way, the scene's scale given, the seed point outside them. */
 static int
-check_solids(Lexer *lx, Spec *s, const int *line, const int *col, int target_given)
+check_solids(Lexer *lx, Spec *s, const int *line, int target_given)
 {
 	int mpu = field_index(offsetof(Spec, metres_per_unit)), i, any = -1;
 
-	(void)col;
 	for (i = s->nsolid - 1; i >= 0; i--)
 		any = s->solid[i].conductor ? i : any;
 	if (s->type != TYPE_CLOUD_TO_GROUND || target_given) {
@@ -562,7 +561,7 @@ check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 				sh->ax[k] = up_undo(&t, sh->ax[k]);
 		}
 	}
-	if (s->nsolid > 0 && check_solids(lx, s, line, col, target_given) < 0)
+	if (s->nsolid > 0 && check_solids(lx, s, line, target_given) < 0)
 		return -1;
 	if (s->type != TYPE_CLOUD_TO_GROUND)
 		return check_kind(lx, s, line, col, target_given);

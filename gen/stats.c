@@ -297,7 +297,7 @@ stats_strikes(FILE *f, Spec *s, double first, double last, double spread, int js
 			/* the flash's own stream, apart from the growth's */
 			Rng r;
 			double u, a;
-			int k, tries;
+			int j, tries;
 			rng_init(&r, (uint64_t)seed, 0x5350524541ULL);
 			/* and ground zero below it; drawn again where it falls
 			 * inside a solid */
@@ -305,9 +305,9 @@ stats_strikes(FILE *f, Spec *s, double first, double last, double spread, int js
 				u = spread * sqrt(rng_uniform(&r)), a = 2 * PI * rng_uniform(&r);
 				s->seed_point = vec(sp.x + u * cos(a), sp.y, s->flat ? sp.z : sp.z + u * sin(a));
 				s->target = vec(tg.x + u * cos(a), tg.y, s->flat ? tg.z : tg.z + u * sin(a));
-				for (k = 0; k < s->nsolid && solid_dist(&s->solid[k], s->seed_point) > 0; k++)
+				for (j = 0; j < s->nsolid && solid_dist(&s->solid[j], s->seed_point) > 0; j++)
 					;
-				if (k == s->nsolid)
+				if (j == s->nsolid)
 					break;
 			}
 		}
