@@ -567,11 +567,12 @@ done
 [ $meet = 0 ] && [ $through -gt 0 ] &&
 	ok "no segment of seeds 1-200 meets an obstacle ($segs segments; $through of the bolts without them would)" ||
 	bad "no segment of seeds 1-200 meets an obstacle" "$meet bolts meet one; $through would without them"
-# The joined bolt: a mast right under the seed point strikes it; its main
+# The joined bolt: a mast right under the seed point strikes it (P_Struck
+# 0: conductors are counted apart from the obstacle before it); its main
 # channel is one chain of equal widths and lives from the seed point
 # to P_Strike_Point, which lies on the mast (radius 0.5, from z = 0 to 20
 # at x = 5, y = 3: the spec is z up).
-printf 'LIGHTNING(seed_point = POINT{5, 3, 100}, ground = 0, up = VECTOR{0, 0, 1}, metres_per_unit = 2,\n  twist = NORMAL{0.1, 0.05}, segment_length = UNIFORM{1, 3}, branch_probability = 0.05,\n  conductor = MAST{POINT{5, 3, 0}, 20, 0.5})\n' >"$T/join.zap"
+printf 'LIGHTNING(seed_point = POINT{5, 3, 100}, ground = 0, up = VECTOR{0, 0, 1}, metres_per_unit = 2,\n  twist = NORMAL{0.1, 0.05}, segment_length = UNIFORM{1, 3}, branch_probability = 0.05,\n  obstacle = SPHERE{POINT{60, 60, 50}, 3}, conductor = MAST{POINT{5, 3, 0}, 20, 0.5})\n' >"$T/join.zap"
 $ZAP bolt "$T/join.zap" -o "$T/join.inc"
 awk 'BEGIN { struck = -99 } /_Struck = / { struck = $4 + 0 } /_Strike_Point = </ { sp = $4 }
 	/^#declare Zap_[A-Za-z]* = array/ { a = $2; i = 0; next } a != "" && /^}/ { a = ""; next }
