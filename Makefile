@@ -243,12 +243,12 @@ types: build/types.png
 # 1 to 8, each still prefiltered for the scene's camera, on one sheet.
 RODS_SEEDS = 1 2 3 4 5 6 7 8
 RODS_CAMERA = --location 0,22,-70 --look-at 0,30,0 --angle 72
-build/rods/%/rods.inc: scenes/rods.zap build/zap
+build/rods/%/rods.inc: scenes/rods.zap scenes/tree.soft build/zap
 	@mkdir -p build/rods/$*
 	build/zap bolt $< --seed $* $(RODS_CAMERA) --width 240 --height 180 -o $@
 build/rods/%.png: FLAGSET = fast
-build/rods/%.png: scenes/rods.pov build/rods/%/rods.inc build/flags/fast $(TEMPLATES)
-	$(call render,scenes/rods.pov,$@,240,180,build/rods/$*)
+build/rods/%.png: scenes/rods.pov build/rods/%/rods.inc build/tree.inc build/flags/fast $(TEMPLATES)
+	$(call render,scenes/rods.pov,$@,240,180,build/rods/$*,+Lbuild)
 build/rods.png: $(RODS_SEEDS:%=build/rods/%.png)
 	oiiotool $^ --mosaic 4x2 -o $@.tmp.png && mv $@.tmp.png $@
 	@echo "zap: wrote $@"

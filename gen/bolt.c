@@ -578,9 +578,10 @@ grow_main(Grow *g)
 				if (rc < 0)
 					return;
 				if (rc == 0) {
+					/* the conductor's item: a model's primitives are one */
 					int c;
-					for (c = g->b->struck = 0; c < k; c++)
-						g->b->struck += s->solid[c].conductor;
+					for (c = 0, g->b->struck = -1; c <= k; c++)
+						g->b->struck += s->solid[c].conductor && !s->solid[c].more;
 					break;
 				}
 				g->b->nseg = n, g->b->seg[n - 1].b = end;

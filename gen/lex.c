@@ -16,7 +16,7 @@ const char *const lex_ctor_names[] = {
 	[T_UNIFORM] = "UNIFORM{lo, hi}", [T_DISC] = "DISC_UNIFORM{lo, hi}",
 	[T_REAL] = "a number", [T_INT] = "an integer", [T_WORD] = "a word",
 	[T_STRING] = "a \"file name\"", [T_TRANSFORM] = "TRANSFORM{scale VECTOR{...}, ...}",
-	[T_SHAPE] = "MAST{}|SPHERE{}|BOX{}",
+	[T_SHAPE] = "MAST{}|SPHERE{}|BOX{}|MODEL{}",
 };
 
 void

@@ -1,10 +1,14 @@
 /* Conductors and obstacles: their spec syntax and exact geometry; see
  * solid.h. */
+#include <errno.h>
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "lex.h"
+#include "model.h"
 #include "solid.h"
+#include "util.h"
 
 static const Field base_f = {"the shape's point", T_POINT, 0, -INF, INF, 0, "", NULL};
 
@@ -30,8 +34,88 @@ point_of(Lexer *lx, Vec *out)
 	return 0;
 }
 
+/* A model's primitive whose strength c is above the threshold k, as the
+ * solid its field alone bounds: c F = k at sqrt(1 - sqrt(k / c)) of its
+ * reach. Where primitives blend, the model's surface stands outside these;
+ * a weaker or negative primitive adds none. 0 if it adds none. */
+static int
+prim_solid(const Prim *p, double k, Solid *s)
+{
+	double f;
+	int i;
+
+	if (!(p->strength > k))
+		return 0;
+	f = sqrt(1 - sqrt(k / p->strength));
+	switch (p->kind) {
+	case PRIM_SPHERE:
+		s->kind = SOLID_SPHERE, s->c = p->centre, s->h = vec_scale(vec(1, 1, 1), f * p->radius);
+		break;
+	case PRIM_CYLINDER:
+		s->kind = SOLID_CAPSULE, s->c = p->start, s->ax[0] = vec_unit(vec_sub(p->end, p->start));
+		s->h = vec(f * p->radius, vec_len(vec_sub(p->end, p->start)), 0);
+		break;
+	default:
+		/* row i of the model's matrix is radius i times axis i */
+		s->kind = SOLID_ELLIPSOID, s->c = p->centre;
+		s->h = vec_scale(p->radii, f);
+		for (i = 0; i < 3; i++)
+			s->ax[i] = vec_unit(vec(p->m[i][0], p->m[i][1], p->m[i][2]));
+	}
+	return 1;
+}
+
+/* MODEL{"file.soft"}, the lexer past MODEL: its primitives' solids. */
+static int
+model_solids(Lexer *lx, Solid *s, int room, Token at)
+{
+	static const Field name_f = {"MODEL", T_STRING, 0, 0, 0, 0, "", NULL};
+	char name[LEX_STRING_MAX], path[2 * LEX_STRING_MAX];
+	Token file;
+	Solid base = *s, t;
+	Value v;
+	Model m;
+	FILE *f;
+	int i, n = 0;
+
+	if (lex_expect_punct(lx, '{', "'{'") < 0)
+		return -1;
+	file = lx->tok;
+	if (lex_value(lx, &name_f, &v) < 0 || lex_store(lx, &name_f, &v, name) < 0)
+		return -1;
+	path_beside(path, sizeof path, lx->file, name);
+	if (!(f = fopen(path, "rb"))) {
+		lex_error(lx, file.line, file.col, "expected a readable .soft model, found '%s', which cannot be "
+		          "opened: %s", path, strerror(errno));
+		return -1;
+	}
+	fclose(f);
+	if (model_load(&m, path) != 0)
+		return -1;
+	for (i = 0; i < m.n; i++) {
+		t = base;
+		t.more = n > 0;
+		if (!prim_solid(&m.prim[i], m.threshold, &t))
+			continue;
+		if (n == room) {
+			lex_error(lx, at.line, at.col, "expected at most %d conductors and obstacles (a model's "
+			          "primitives count one each), found more", SOLID_MAX);
+			model_free(&m);
+			return -1;
+		}
+		s[n++] = t;
+	}
+	model_free(&m);
+	if (n == 0) {
+		lex_error(lx, file.line, file.col, "expected a model with a primitive of strength above its threshold "
+		          "(its surface), found none in '%s'", path);
+		return -1;
+	}
+	return lex_expect_punct(lx, '}', "'}'") < 0 ? -1 : n;
+}
+
 int
-solid_parse(Lexer *lx, Solid *s, int conductor)
+solid_parse(Lexer *lx, Solid *s, int room, int conductor)
 {
 	Token at = lx->tok;
 	Vec p, q;
@@ -47,10 +131,13 @@ solid_parse(Lexer *lx, Solid *s, int conductor)
 		s->kind = SOLID_SPHERE;
 	else if (lex_is_word(&at, "BOX"))
 		s->kind = SOLID_BOX;
-	else {
-		lex_error(lx, at.line, at.col, "expected MAST{POINT{x, y, z}, height, radius}, SPHERE{POINT{x, y, z}, radius} "
-		          "or BOX{POINT{x, y, z}, POINT{x, y, z}} for %s, found %s", conductor ? "conductor" : "obstacle",
-		          lex_found(&at));
+	else if (lex_is_word(&at, "MODEL")) {
+		lex_next(lx);
+		return model_solids(lx, s, room, at);
+	} else {
+		lex_error(lx, at.line, at.col, "expected MAST{POINT{x, y, z}, height, radius}, SPHERE{POINT{x, y, z}, radius}, "
+		          "BOX{POINT{x, y, z}, POINT{x, y, z}} or MODEL{\"file.soft\"} for %s, found %s",
+		          conductor ? "conductor" : "obstacle", lex_found(&at));
 		return -1;
 	}
 	lex_next(lx);
@@ -78,7 +165,7 @@ solid_parse(Lexer *lx, Solid *s, int conductor)
 			return -1;
 		}
 	}
-	return lex_expect_punct(lx, '}', "'}'");
+	return lex_expect_punct(lx, '}', "'}'") < 0 ? -1 : 1;
 }
 
 /* p in the shape's own frame: a box's centre and axes; a mast's base
@@ -97,6 +184,50 @@ world(const Solid *s, Vec q)
 	return vec_add(s->c, vec_add(vec_scale(s->ax[0], q.x), vec_add(vec_scale(s->ax[1], q.y), vec_scale(s->ax[2], q.z))));
 }
 
+/* A capsule's axis point nearest p. */
+static Vec
+axis_nearest(const Solid *s, Vec p)
+{
+	double t = fmin(fmax(vec_dot(vec_sub(p, s->c), s->ax[0]), 0), s->h.y);
+
+	return vec_add(s->c, vec_scale(s->ax[0], t));
+}
+
+/* The point nearest y (local, outside) on the ellipsoid of semi-axes e:
+ * x_i = e_i^2 y_i / (t + e_i^2) for the t > 0 that puts x on it, where
+ * sum (e_i y_i / (t + e_i^2))^2 falls through 1; bisected, as it falls
+ * monotonically from above 1 at t = 0 to at most 1 at |y| max e_i. */
+static Vec
+ellipsoid_foot(Vec e, Vec y)
+{
+	double E[3] = {e.x, e.y, e.z}, Y[3] = {fabs(y.x), fabs(y.y), fabs(y.z)}, S[3] = {y.x, y.y, y.z}, x[3];
+	double lo = 0, hi = vec_len(y) * fmax(e.x, fmax(e.y, e.z)), t = hi, g;
+	int it, i;
+
+	for (it = 0; it < 160; it++) {
+		t = (lo + hi) / 2;
+		for (g = 0, i = 0; i < 3; i++)
+			g += (E[i] * Y[i] / (t + E[i] * E[i])) * (E[i] * Y[i] / (t + E[i] * E[i]));
+		if (g > 1)
+			lo = t;
+		else
+			hi = t;
+	}
+	for (i = 0; i < 3; i++)
+		x[i] = copysign(E[i] * E[i] * Y[i] / (hi + E[i] * E[i]), S[i]);
+	return vec(x[0], x[1], x[2]);
+}
+
+static double
+ellipsoid_dist(const Solid *s, Vec q)
+{
+	Vec u = vec(q.x / s->h.x, q.y / s->h.y, q.z / s->h.z);
+
+	if (vec_dot(u, u) <= 1)
+		return (vec_len(u) - 1) * fmin(s->h.x, fmin(s->h.y, s->h.z));
+	return vec_len(vec_sub(q, ellipsoid_foot(s->h, q)));
+}
+
 double
 solid_dist(const Solid *s, Vec p)
 {
@@ -106,6 +237,10 @@ solid_dist(const Solid *s, Vec p)
 	switch (s->kind) {
 	case SOLID_SPHERE:
 		return vec_len(q) - s->h.x;
+	case SOLID_CAPSULE:
+		return vec_len(vec_sub(p, axis_nearest(s, p))) - s->h.x;
+	case SOLID_ELLIPSOID:
+		return ellipsoid_dist(s, q);
 	case SOLID_MAST:
 		r = hypot(q.x, q.z);
 		dr = r - s->h.x;
@@ -129,6 +264,12 @@ solid_nearest(const Solid *s, Vec p)
 	switch (s->kind) {
 	case SOLID_SPHERE:
 		return world(s, vec_scale(q, s->h.x / vec_len(q)));
+	case SOLID_CAPSULE: {
+		Vec o = axis_nearest(s, p);
+		return vec_add(o, vec_scale(vec_unit(vec_sub(p, o)), s->h.x));
+	}
+	case SOLID_ELLIPSOID:
+		return world(s, ellipsoid_foot(s->h, q));
 	case SOLID_MAST:
 		r = hypot(q.x, q.z);
 		if (r > s->h.x)
@@ -158,6 +299,42 @@ slab(double o, double d, double lo, double hi, double *t0, double *t1)
 	return *t0 <= *t1;
 }
 
+static double
+clamp01(double t)
+{
+	return fmin(fmax(t, 0), 1);
+}
+
+/* The squared distance between segments p1-q1 and p2-q2 (Ericson,
+ * Real-Time Collision Detection, 5.1.9). */
+static double
+seg_seg_dist2(Vec p1, Vec q1, Vec p2, Vec q2)
+{
+	Vec d1 = vec_sub(q1, p1), d2 = vec_sub(q2, p2), r = vec_sub(p1, p2), w;
+	double a = vec_dot(d1, d1), e = vec_dot(d2, d2), f = vec_dot(d2, r), c, b, den, u = 0, t = 0;
+
+	if (a == 0 && e == 0)
+		return vec_dot(r, r);
+	if (a == 0) {
+		t = clamp01(f / e);
+	} else {
+		c = vec_dot(d1, r);
+		if (e == 0) {
+			u = clamp01(-c / a);
+		} else {
+			b = vec_dot(d1, d2), den = a * e - b * b;
+			u = den != 0 ? clamp01((b * f - c * e) / den) : 0;
+			t = (b * u + f) / e;
+			if (t < 0)
+				t = 0, u = clamp01(-c / a);
+			else if (t > 1)
+				t = 1, u = clamp01((b - c) / a);
+		}
+	}
+	w = vec_sub(vec_add(p1, vec_scale(d1, u)), vec_add(p2, vec_scale(d2, t)));
+	return vec_dot(w, w);
+}
+
 int
 solid_hits(const Solid *s, Vec a, Vec b)
 {
@@ -167,6 +344,14 @@ solid_hits(const Solid *s, Vec a, Vec b)
 	switch (s->kind) {
 	case SOLID_SPHERE:
 		return vec_seg_dist2(s->c, a, b) <= s->h.x * s->h.x;
+	case SOLID_CAPSULE:
+		return seg_seg_dist2(a, b, s->c, vec_add(s->c, vec_scale(s->ax[0], s->h.y))) <= s->h.x * s->h.x;
+	case SOLID_ELLIPSOID: {
+		/* in the frame where it is the unit ball */
+		Vec e = vec(1 / s->h.x, 1 / s->h.y, 1 / s->h.z);
+		Vec u = vec(o.x * e.x, o.y * e.y, o.z * e.z), v = vec(d.x * e.x, d.y * e.y, d.z * e.z);
+		return vec_seg_dist2(vec(0, 0, 0), u, vec_add(u, v)) <= 1;
+	}
 	case SOLID_BOX:
 		return slab(o.x, d.x, -s->h.x, s->h.x, &t0, &t1) && slab(o.y, d.y, -s->h.y, s->h.y, &t0, &t1) &&
 		       slab(o.z, d.z, -s->h.z, s->h.z, &t0, &t1);

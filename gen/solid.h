@@ -1,8 +1,9 @@
 /*
 ** Where lightning strikes (README, "Strike points"): the spec's
 ** conductors, which a leader within the striking distance is drawn to,
-** and obstacles, which every channel goes round. Three solid shapes,
-** convex each: a vertical mast, a sphere and a box.
+** and obstacles, which every channel goes round. Convex shapes: a
+** vertical mast, a sphere and a box, and a .soft model's primitives as a
+** sphere, a capsule or an ellipsoid each.
 */
 #ifndef ZAP_SOLID_H
 #define ZAP_SOLID_H
@@ -10,23 +11,27 @@
 #include "lex.h"
 #include "vec.h"
 
-enum { SOLID_MAST, SOLID_SPHERE, SOLID_BOX };
+enum { SOLID_MAST, SOLID_SPHERE, SOLID_BOX, SOLID_CAPSULE, SOLID_ELLIPSOID };
 #define SOLID_MAX 256   /* conductors and obstacles in one spec */
 
 typedef struct {
-	int kind;          /* SOLID_MAST, SOLID_SPHERE or SOLID_BOX */
+	int kind;          /* SOLID_MAST ... SOLID_ELLIPSOID */
 	int conductor;     /* 1: it can be struck; 0: an obstacle */
-	Vec c;             /* a mast's base centre; a sphere's or box's centre */
-	Vec ax[3];         /* a box's axes (unit) in zap's space */
-	Vec h;             /* a box's half sides; a mast's radius, height; a sphere's radius */
+	int more;          /* 1: a model's primitive after its first, the same item */
+	Vec c;             /* a mast's base centre; a capsule's start; else the centre */
+	Vec ax[3];         /* a box's or ellipsoid's axes, a capsule's ax[0] (unit) */
+	Vec h;             /* half sides; semi-axes; a mast's radius, height, radius;
+	                      a capsule's radius, length; a sphere's radius */
 	int line, col;     /* where the spec gives it */
 } Solid;
 
 /* After "conductor =" or "obstacle =": MAST{POINT{x, y, z}, height,
- * radius}, SPHERE{POINT{x, y, z}, radius} or BOX{POINT{x, y, z},
- * POINT{x, y, z}} (two opposite corners). -1 after the error. */
-int solid_parse(Lexer *lx, Solid *s, int conductor);
-/* The signed distance from p to the shape (below 0 inside). */
+ * radius}, SPHERE{POINT{x, y, z}, radius}, BOX{POINT{x, y, z}, POINT{x,
+ * y, z}} (two opposite corners) or MODEL{"file.soft"} (beside the spec),
+ * into at most room solids. Returns how many, or -1 after the error. */
+int solid_parse(Lexer *lx, Solid *s, int room, int conductor);
+/* The distance from p to the shape; below 0 inside (an ellipsoid's is
+ * then only a bound). */
 double solid_dist(const Solid *s, Vec p);
 /* The shape's point nearest p (p itself inside). */
 Vec solid_nearest(const Solid *s, Vec p);

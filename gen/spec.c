@@ -347,17 +347,14 @@ static int
 load_terrain(Lexer *lx, Spec *s, const int *line, const int *col, int target_given)
 {
 	int tf = field_index(offsetof(Spec, terrain_file)), sp = 0;
-	const char *slash = strrchr(s->file, '/'), *why;
+	const char *why;
 	char path[2 * LEX_STRING_MAX];
 	Turn t = up_turn(s->up);
 	Affine undo = {{t.x.x, t.y.x, t.z.x}, {t.x.y, t.y.y, t.z.y}, {t.x.z, t.y.z, t.z.z}, {0, 0, 0}};
 	Affine place = affine_then(&s->terrain_transform, &undo);
 	double y;
 
-	if (s->terrain_file[0] != '/' && slash)
-		snprintf(path, sizeof path, "%.*s/%s", (int)(slash - s->file), s->file, s->terrain_file);
-	else
-		snprintf(path, sizeof path, "%s", s->terrain_file);
+	path_beside(path, sizeof path, s->file, s->terrain_file);
 	if (terrain_load(&s->terrain, path, &place, &why) < 0) {
 		lex_error(lx, line[tf], col[tf], "expected terrain a grey or palette PNG, found '%s', which %s",
 		         path, why);
@@ -555,9 +552,10 @@ check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 			s->target = up_undo(&t, s->target);
 		for (i = 0; i < s->nsolid; i++) {
 			Solid *sh = &s->solid[i];
-			/* a box keeps to the scene's axes; a mast stands along up */
+			/* a box or a model keeps to the scene's axes; a mast
+			 * stands along up */
 			sh->c = up_undo(&t, sh->c);
-			for (k = 0; k < 3 && sh->kind == SOLID_BOX; k++)
+			for (k = 0; k < 3 && sh->kind != SOLID_MAST; k++)
 				sh->ax[k] = up_undo(&t, sh->ax[k]);
 		}
 	}
@@ -650,7 +648,7 @@ spec_parse_with(Spec *s, const char *file, const char *text, const SpecOverride 
 {
 	Lexer lx = {file, text, 1, 1, {0}};
 	int line[NFIELDS] = {0}, col[NFIELDS] = {0};
-	int npos = 0, named = 0, i;
+	int npos = 0, named = 0, i, k;
 	Value v;
 
 	defaults(s);
@@ -704,8 +702,10 @@ spec_parse_with(Spec *s, const char *file, const char *text, const SpecOverride 
 			}
 			if (!line[i])
 				line[i] = at.line, col[i] = at.col;
-			if (solid_parse(&lx, &s->solid[s->nsolid++], *f->name == 'c') < 0 || lex_item_end(&lx) < 0)
+			if ((k = solid_parse(&lx, &s->solid[s->nsolid], SOLID_MAX - s->nsolid, *f->name == 'c')) < 0 ||
+			    lex_item_end(&lx) < 0)
 				return ZAP_EINPUT;
+			s->nsolid += k;
 			continue;
 		}
 		if (line[i]) {

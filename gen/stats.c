@@ -282,7 +282,7 @@ stats_strikes(FILE *f, Spec *s, double first, double last, double spread, int js
 	Vec sp = s->seed_point, tg = s->target;
 
 	for (k = 0; k < s->nsolid; k++)
-		nc += s->solid[k].conductor;
+		nc += s->solid[k].conductor && !s->solid[k].more;
 	hits = calloc((size_t)nc + 1, sizeof *hits);
 	if (!hits) {
 		warnf("out of memory counting strikes");

@@ -181,8 +181,6 @@ draw_flashes(Storm *st)
 static int
 read_look(Storm *st)
 {
-	const char *slash = strrchr(st->file, '/');
-
 	int n;
 
 	if (!st->spec_file[0]) {
@@ -195,10 +193,7 @@ read_look(Storm *st)
 		strcpy(st->look, "LIGHTNING()");
 		return ZAP_OK;
 	}
-	if (st->spec_file[0] != '/' && slash)
-		n = snprintf(st->look_path, sizeof st->look_path, "%.*s/%s", (int)(slash - st->file), st->file, st->spec_file);
-	else
-		n = snprintf(st->look_path, sizeof st->look_path, "%s", st->spec_file);
+	n = path_beside(st->look_path, sizeof st->look_path, st->file, st->spec_file);
 	if (n < 0 || n >= (int)sizeof st->look_path) {   /* past any path the system opens */
 		warnf("cannot open %s: %s", st->spec_file, strerror(ENAMETOOLONG));
 		return ZAP_EIO;

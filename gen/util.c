@@ -76,6 +76,16 @@ at_offset(const char *buf, size_t off, int *line, int *col)
 }
 
 int
+path_beside(char *out, size_t n, const char *file, const char *name)
+{
+	const char *slash = strrchr(file, '/');
+
+	if (name[0] != '/' && slash)
+		return snprintf(out, n, "%.*s/%s", (int)(slash - file), file, name);
+	return snprintf(out, n, "%s", name);
+}
+
+int
 read_text(const char *path, size_t max, char **text)
 {
 	FILE *f = fopen(path, "rb");

@@ -21,6 +21,9 @@ void vlocf(const char *file, int line, int col, const char *fmt, va_list ap);
 /* The whole file as a NUL-terminated string; a NUL byte in it, or more
  * than max bytes, is bad input. */
 int read_text(const char *path, size_t max, char **text);
+/* name as a path beside file: a relative name is file's folder's. Returns
+ * snprintf's count, so n or more means it did not fit. */
+int path_beside(char *out, size_t n, const char *file, const char *name);
 
 /* Output that appears whole or not at all: out_open writes to a temporary
  * file beside path ("-" is standard output), out_close renames it into

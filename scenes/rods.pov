@@ -7,6 +7,7 @@
 global_settings { assumed_gamma 1.0 }
 #include "zap.inc"
 #include "rods.inc"
+#include "tree.inc"
 // make prefilters the bolt for this camera (the Makefile's RODS_CAMERA)
 #if (Zap_Prefiltered)
   camera { Zap_Camera }
@@ -27,7 +28,7 @@ light_group {
   // as scenes/rods.zap lists them
   cylinder { <-14, 0, 0>, <-14, 14, 0>, 0.25 texture { Metal } }
   cylinder { <13, 0, 4>, <13, 8, 4>, 0.25 texture { Metal } }
-  sphere { <1, 7, 8>, 3 texture { Leaf } }
+  object { Tree_Surface texture { Leaf } }
   cylinder { <1, 0, 8>, <1, 5, 8>, 0.4 texture { Bark } }
   box { <-17, 0, -3>, <-11, 8, 3> texture { Wall } }
   box { <9, 0, 0>, <17, 5, 8> texture { Wall } }

@@ -553,8 +553,11 @@ for mast in 'conductor = MAST{POINT{0, 0, 0}, 40, 0.5},' ''; do
 	fi
 done
 # Obstacles: no segment of seeds 1-200 meets one (tests/strike/clear.awk's
-# own geometry); without them some of the same bolts would.
-S="b,-8,40,-8,8,50,8;s,15,25,0,6;m,-12,0,5,60,1"
+# own geometry); without them some of the same bolts would. The model's
+# (haystack.soft) are its ellipsoid and its cylinder, at sqrt(1 - sqrt(k /
+# c)) of their reach; its weak ball has no surface.
+S="b,-8,40,-8,8,50,8;s,15,25,0,6;m,-12,0,5,60,1;$(awk 'BEGIN { f = sqrt(1 - sqrt(0.5)); g = sqrt(1 - sqrt(0.25))
+	printf "e,2,72,-1,%.12g,%.12g,%.12g,20,30,10;c,-20,20,-10,-2,30,4,%.12g", 14 * f, 6 * f, 10 * f, 5 * g }')"
 grep -v obstacle tests/strike/obstacles.zap | sed 's/ground = 0,/ground = 0)/' >"$T/open.zap"
 meet=0 through=0 segs=0
 for s in $(seq 1 200); do
@@ -567,6 +570,14 @@ done
 [ $meet = 0 ] && [ $through -gt 0 ] &&
 	ok "no segment of seeds 1-200 meets an obstacle ($segs segments; $through of the bolts without them would)" ||
 	bad "no segment of seeds 1-200 meets an obstacle" "$meet bolts meet one; $through would without them"
+# A model conductor counts once: beside a mast (conductor 0), strikes on
+# either of the haystack's shapes are conductor 1's, and there is no 2.
+printf 'LIGHTNING(seed_point = POINT{0, 100, 0}, ground = 0, metres_per_unit = 10,\n  conductor = MAST{POINT{30, 0, 0}, 10, 0.5}, conductor = MODEL{"haystack.soft"})\n' >"$T/model.zap"
+cp tests/strike/haystack.soft "$T/"
+$ZAP stats "$T/model.zap" --seeds 1-200 --spread 40 >"$T/model.out"
+awk '/^struck conductor 1 / { one = $4 } /^struck conductor 2 / { two = 1 } END { exit !(one > 0 && !two) }' "$T/model.out" &&
+	ok "a model conductor is struck as one conductor ($(awk '/^struck conductor 1 / { print $4 }' "$T/model.out") of 200)" ||
+	bad "a model conductor is struck as one conductor" "$(cat "$T/model.out")"
 # The joined bolt: a mast right under the seed point strikes it (P_Struck
 # 0: conductors are counted apart from the obstacle before it); its main
 # channel is one chain of equal widths and lives from the seed point

@@ -21,6 +21,7 @@
 #include "../gen/ref.h"
 #include "../gen/rng.h"
 #include "../gen/shade.h"
+#include "../gen/solid.h"
 #include "../gen/spec.h"
 #include "../gen/stats.h"
 #include "../gen/storm.h"
@@ -1729,6 +1730,110 @@ test_style(void)
 	      "w %g", s.w.x);
 }
 
+/* A model's ellipsoid and capsule (solid.c) against brute force: the
+ * distance the least over a fine grid of surface points, the nearest point
+ * on the surface at that distance, and a segment's hit where one of its
+ * many points lies inside (up to grazing, where the two may differ). */
+static double
+ellipsoid_grid_dist(const Solid *e, Vec p, int n)
+{
+	double best = INFINITY;
+	int i, j;
+
+	for (i = 0; i <= n; i++)
+		for (j = 0; j < 2 * n; j++) {
+			double th = PI_2 * 2 * i / n, ph = PI_2 * 2 * j / n;
+			Vec q = vec(e->h.x * sin(th) * cos(ph), e->h.y * sin(th) * sin(ph), e->h.z * cos(th));
+			Vec w = vec_add(e->c, vec_add(vec_scale(e->ax[0], q.x),
+			                              vec_add(vec_scale(e->ax[1], q.y), vec_scale(e->ax[2], q.z))));
+			best = fmin(best, vec_len(vec_sub(p, w)));
+		}
+	return best;
+}
+
+/* MODEL{} in a spec: a solid per primitive with a surface of its own,
+ * whose nearest points lie where that primitive's field (model.c, POV-Ray's
+ * blob field) is the threshold: the rotation and reach agree. */
+static void
+test_model_surfaces(void)
+{
+	Spec s;
+	Model m;
+	Rng r;
+	double worst = 0;
+	int i, j;
+
+	if (spec_parse(&s, "tests/strike/unit.zap", "LIGHTNING(seed_point = POINT{0, 100, 0}, ground = 0, "
+	               "obstacle = MODEL{\"haystack.soft\"}, style = paper)") != ZAP_OK ||
+	    model_load(&m, "tests/strike/haystack.soft") != ZAP_OK) {
+		check(0, "model solids: from a .soft", "tests/strike/haystack.soft did not load");
+		return;
+	}
+	rng_init(&r, 12, 0);
+	for (j = 0; j < s.nsolid && j < m.n; j++)
+		for (i = 0; i < 200; i++) {
+			Vec p = vec(rng_range(&r, -40, 40), rng_range(&r, 0, 100), rng_range(&r, -40, 40));
+			worst = fmax(worst, fabs(prim_field(&m.prim[j], solid_nearest(&s.solid[j], p)) - m.threshold));
+		}
+	check(s.nsolid == 2 && s.solid[1].more && worst < 1e-9, "model solids: from a .soft",
+	      "%d solids from 3 primitives (2 with surfaces), field at their nearest points off k by %g", s.nsolid, worst);
+	model_free(&m);
+	spec_free(&s);
+}
+
+static void
+test_model_solids(void)
+{
+	Solid e = {0}, c = {0};
+	Rng r;
+	double worst_d = 0, worst_on = 0, dist_cap = 0;
+	int i, k, disagree = 0, near_graze = 0, hits = 0;
+
+	e.kind = SOLID_ELLIPSOID, e.c = vec(1, 2, 3), e.h = vec(4, 1.5, 0.5);
+	e.ax[0] = vec_unit(vec(1, 1, 0)), e.ax[1] = vec_unit(vec(-1, 1, 1)), e.ax[2] = vec_cross(e.ax[0], e.ax[1]);
+	c.kind = SOLID_CAPSULE, c.c = vec(-1, 0, 2), c.ax[0] = vec_unit(vec(1, 2, -2)), c.h = vec(0.7, 3, 0);
+	rng_init(&r, 11, 0);
+	for (i = 0; i < 60; i++) {
+		Vec p = vec(rng_range(&r, -8, 10), rng_range(&r, -6, 10), rng_range(&r, -5, 11));
+		double d = solid_dist(&e, p), g;
+		Vec x = solid_nearest(&e, p), q = vec_sub(x, e.c);
+		Vec u = vec(vec_dot(q, e.ax[0]) / e.h.x, vec_dot(q, e.ax[1]) / e.h.y, vec_dot(q, e.ax[2]) / e.h.z);
+		Vec o, t;
+		if (d <= 0)
+			continue;
+		g = ellipsoid_grid_dist(&e, p, 400);
+		worst_d = fmax(worst_d, fabs(d - g) - 0.0005);  /* the grid's own error */
+		worst_on = fmax(worst_on, fmax(fabs(vec_len(u) - 1), fabs(vec_len(vec_sub(p, x)) - d)));
+		/* the capsule: the distance to its axis, less its radius */
+		for (o = c.c, g = INFINITY, k = 0; k <= 3000; k++)
+			t = vec_add(o, vec_scale(c.ax[0], c.h.y * k / 3000)), g = fmin(g, vec_len(vec_sub(p, t)) - c.h.x);
+		dist_cap = fmax(dist_cap, fabs(solid_dist(&c, p) - g));
+	}
+	check(worst_d < 1e-9 && worst_on < 1e-9, "model ellipsoid: distance and nearest point",
+	      "distance off the grid's by %g past its error; nearest point off the surface by %g", worst_d, worst_on);
+	check(dist_cap < 1e-5, "model capsule: distance", "off by %g", dist_cap);
+	for (i = 0; i < 400; i++) {
+		Vec a0 = vec(rng_range(&r, -4, 4), rng_range(&r, -2, 2), rng_range(&r, -2, 2));
+		Vec b0 = vec_add(vec_scale(a0, -rng_range(&r, 0, 1.2)), vec(rng_range(&r, -2, 2), rng_range(&r, -1, 1), rng_range(&r, -1, 1)));
+		for (k = 0; k < 2; k++) {
+			const Solid *s = k ? &c : &e;
+			Vec a = vec_add(a0, s->c), b = vec_add(b0, s->c);
+			double least = INFINITY;
+			int j, in = 0;
+			for (j = 0; j <= 20000; j++) {
+				double d = solid_dist(s, vec_add(a, vec_scale(vec_sub(b, a), j / 20000.0)));
+				in |= d <= 0, least = fmin(least, d);
+			}
+			hits += in;
+			if (in != solid_hits(s, a, b))
+				disagree += fabs(least) > 1e-3, near_graze += fabs(least) <= 1e-3;
+		}
+	}
+	check(disagree == 0 && hits > 200, "model solids: segment tests", "%d of 800 segments disagree with "
+	      "sampling away from grazing (%d hit)", disagree, hits);
+	test_model_surfaces();
+}
+
 int
 main(void)
 {
@@ -1766,5 +1871,6 @@ main(void)
 	test_style();
 	test_glow_balls();
 	test_branch_fade();
+	test_model_solids();
 	return failures ? 1 : 0;
 }
