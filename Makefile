@@ -120,6 +120,8 @@ need_file = [ -f $(1) ] && exit 0; \
 deps-test: deps
 	@$(call need,valgrind,valgrind)
 	@$(call need_file,/usr/share/povray-3.7/scenes/advanced/landscape.pov,povray-examples)
+	@$(call need,slurmctld,slurm-wlm)
+	@$(call need,munged,munge)
 
 build/zap: gen/main.c $(SRC) $(HDR) | deps
 	@mkdir -p build
@@ -429,7 +431,7 @@ $(call check_names,PREFIX $(if $(call given,DESTDIR),DESTDIR))
 install: build/zap
 	mkdir -p $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/zap/starter $(DESTDIR)$(PREFIX)/share/man/man1
 	cp build/zap $(DESTDIR)$(PREFIX)/bin/zap
-	cp $(TEMPLATES) templates/zap.mk $(DESTDIR)$(PREFIX)/share/zap/
+	cp $(TEMPLATES) templates/zap.mk templates/farm.mk templates/farm.sh $(DESTDIR)$(PREFIX)/share/zap/
 	cp $(STARTER) $(DESTDIR)$(PREFIX)/share/zap/starter/
 	cp gen/zap.1 $(DESTDIR)$(PREFIX)/share/man/man1/zap.1
 

@@ -46,6 +46,7 @@ $(foreach v,CHECK_NAMES CHECK_WORDS,$(if $(filter-out file,$(origin $(v))),\
 $(call check_names,$(CHECK_NAMES) POVRAY FLAGSET)
 $(call check_words,$(CHECK_WORDS) FLAGS_full FLAGS_fast FLAGS_objects ANIM_CAMERA ANIM_NEEDS ANIM_LIBS)
 $(call check_env,POVENV)
+include $(ZAPLIB)/farm.mk
 
 # render SCENE, OUTPUT, WIDTH, HEIGHT, LIBRARY-DIR[, MORE-OPTIONS[, FRAME]]:
 # POV-Ray with the flags FLAGSET names (full unless a target sets it)
@@ -86,7 +87,7 @@ ANIM_FLAGSET = $(if $(ANIM_VIEW),objects,full)
 # the leader's, up to the contact, then the trough after it and the next
 # three strokes), from the spec's timeline; make rebuilds this file first
 # and then reads it.
-ifneq ($(filter anim anim-includes $(ANIM_DIR)/%,$(MAKECMDGOALS)),)
+ifneq ($(filter anim anim-includes farm-status $(ANIM_DIR)/%,$(MAKECMDGOALS)),)
 -include $(ANIM_DIR)/frames.mk
 endif
 $(ANIM_DIR)/frames.mk: $(ANIM_SPEC) $(ZAP)
@@ -106,9 +107,9 @@ $(ANIM_DIR)/frames.mk: $(ANIM_SPEC) $(ZAP)
 # the frames were rendered with, each rewritten only when it changes, so
 # that a new view or size makes every frame again and new flags render
 # every frame again.
-$(ANIM_DIR)/view: FORCE
+$(ANIM_DIR)/view: $(FARM_FORCE)
 	$(call write_changed,$(ANIM_VIEW) $(ANIM_WIDTH)x$(ANIM_HEIGHT))
-$(ANIM_DIR)/flags: FORCE
+$(ANIM_DIR)/flags: $(FARM_FORCE)
 	$(call write_changed,$(FLAGS_$(ANIM_FLAGSET)))
 
 $(ANIM_DIR)/$(ANIM_INC)-%.inc: $(ANIM_SPEC) $(ANIM_DIR)/view $(ZAP)
@@ -125,6 +126,7 @@ progress = @awk -v t0="$$(cat $@.start)" -v t1="$$(date +%s.%N)" -v done="$$(ls 
 $(ANIM_DIR)/frame-%.png: FLAGSET = $(ANIM_FLAGSET)
 $(ANIM_DIR)/frame-%.png: $(ANIM_POV) $(ANIM_DIR)/$(ANIM_INC)-%.inc $(ANIM_DIR)/view $(ANIM_DIR)/flags $(ANIM_NEEDS) \
 		$(ZAPLIB)/zap.inc
+	$(if $(ZAP_FARM_DRY),@: zap-frame $*)
 	@date +%s.%N >$@.start
 	$(call render,$(ANIM_POV),$@,$(ANIM_WIDTH),$(ANIM_HEIGHT),$(ANIM_DIR),Declare=Zap_Frame=$* +L$(dir $(ANIM_POV)) $(ANIM_LIBS),$*)
 	$(progress)
@@ -144,8 +146,10 @@ $(ANIM_DIR)/sheet.png: $(ANIM_PNGS)
 	oiiotool $(ANIM_SHEET:%=$(ANIM_DIR)/frame-%.png) \
 		--mosaic $(if $(filter 8,$(words $(ANIM_SHEET))),4x2,$(words $(ANIM_SHEET))x1) -o $@.tmp.png && mv $@.tmp.png $@
 
+ifneq ($(FARM),slurm)
 anim: $(ANIM_DIR)/$(ANIM_NAME).gif $(ANIM_DIR)/$(ANIM_NAME).mp4 $(ANIM_DIR)/sheet.png
 	@echo "zap: wrote $(ANIM_DIR)/$(ANIM_NAME).gif, $(ANIM_NAME).mp4, sheet.png and $(words $(ANIM_FRAMES)) frames"
+endif
 
 # The frame includes alone, for POV-Ray's own loop (an .ini of the scene).
 anim-includes: $(ANIM_FRAMES:%=$(ANIM_DIR)/$(ANIM_INC)-%.inc)

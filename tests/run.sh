@@ -1357,6 +1357,15 @@ if [ "$(renders "$A/run2.log")" -eq 0 ]; then
 else
 	bad "a second make anim renders nothing" "$(cat "$A/run2.log")"
 fi
+# The same frames over a real one-node Slurm cluster (tests/farm.sh).
+sh tests/farm.sh "$T/farm" "$A/out" "$A/tiny.zap" >"$T/farm.out" 2>&1
+sed -n 's/^ok - /ok - farm: /p' "$T/farm.out"
+pass=$((pass + $(grep -c '^ok - ' "$T/farm.out")))
+n=$(grep -c '^not ok' "$T/farm.out")
+if [ "$n" -gt 0 ] || ! grep -q '^ok - the daemons it started are stopped' "$T/farm.out"; then
+	fail=$((fail + (n > 0 ? n : 1)))
+	grep -v '^ok - ' "$T/farm.out" | sed 's/^/FAIL - farm: /'
+fi
 sleep 1
 touch "$A/tiny.zap"
 anim "$A/out" >"$A/run3.log" 2>&1

@@ -1,0 +1,44 @@
+# farm.mk: make anim FARM=slurm (README, "Frames on a cluster"), included by
+# zap.mk. The frames make would render locally are listed by make itself
+# (a dry run), submitted as one Slurm job array whose tasks make those very
+# frame targets, then a job after it makes the GIF, the MP4 and the sheet
+# (farm.sh). make farm-status reports the frames.
+#   FARM        slurm, or nothing: render here
+#   FARM_CHUNK  frames per task (short frames amortise POV-Ray's start-up)
+#   FARM_ARGS   options for sbatch: partition, account, time
+#   FARM_CPUS   cores a task asks for: the threads POV-Ray's flags give it
+FARM       =
+FARM_CHUNK = 1
+FARM_ARGS  =
+FARM_CPUS  = $(or $(patsubst +WT%,%,$(filter +WT%,$(FLAGS_$(ANIM_FLAGSET)))),1)
+.PHONY: farm-status
+
+$(if $(filter-out slurm,$(call given,FARM)),$(error zap: expected FARM=slurm or no FARM, found FARM='$(call given,FARM)'))
+$(if $(or $(call unsafe,$(call given,FARM_CHUNK),0 1 2 3 4 5 6 7 8 9),$(filter-out 1,$(words $(call given,FARM_CHUNK))),\
+	$(filter 0%,$(call given,FARM_CHUNK))),\
+	$(error zap: expected FARM_CHUNK a whole number above 0, found '$(call given,FARM_CHUNK)'))
+$(call check_env,FARM_ARGS)
+$(call check_names,FARM_CPUS)
+ifeq ($(FARM),slurm)
+ifneq ($(filter anim,$(MAKECMDGOALS)),)
+$(if $(shell command -v sbatch),,$(error zap: FARM=slurm needs Slurm's sbatch on the PATH: apt-get install slurm-client \
+	(or the cluster's own), or add the folder that holds it to PATH))
+endif
+endif
+
+# The dry run (ZAP_FARM_DRY) takes view and flags as they stand, just
+# brought up to date, and prints ": zap-frame N" for each frame it would
+# render.
+FARM_FORCE = $(if $(ZAP_FARM_DRY),,FORCE)
+
+ifeq ($(FARM),slurm)
+anim: $(ZAP) $(ANIM_DIR)/frames.mk $(ANIM_DIR)/view $(ANIM_DIR)/flags $(ANIM_NEEDS) $(ZAPLIB)/zap.inc
+	@mkdir -p $(ANIM_DIR)/farm
+	@todo=$$(mktemp $(ANIM_DIR)/farm/todo-XXXXXX) && \
+	$(MAKE) -n --no-print-directory FARM= ZAP_FARM_DRY=1 $(ANIM_PNGS) >$$todo.dry && \
+	sed -n 's/^: zap-frame //p' $$todo.dry >$$todo && rm -f $$todo.dry && \
+	sh $(ZAPLIB)/farm.sh submit $(ANIM_DIR) $(ANIM_NAME) $(FARM_CHUNK) $(FARM_CPUS) $$todo $(FARM_ARGS)
+endif
+
+farm-status: $(ANIM_DIR)/frames.mk
+	@sh $(ZAPLIB)/farm.sh status $(ANIM_DIR) $(ANIM_FRAMES)
