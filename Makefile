@@ -3,10 +3,16 @@
 # scene; `make test` runs the whole suite. The README lists every target.
 
 CC      = cc
-CFLAGS  = -std=c11 -Wall -Wextra -Wpedantic -Werror -ffp-contract=off -O2
-SANFLAGS = -std=c11 -Wall -Wextra -Wpedantic -Werror -ffp-contract=off -O1 -g \
-           -fsanitize=address,undefined -fno-sanitize-recover=all
+# CFLAGS, CPPFLAGS and LDFLAGS are the user's to set; ZAP_CFLAGS come after
+# them whatever they say: C11, and no fused multiply-add, without which
+# builds differ in the last bits and so in their output (README,
+# "Determinism").
+CFLAGS  = -O2 -Wall -Wextra -Wpedantic -Werror
+ZAP_CFLAGS = -std=c11 -ffp-contract=off
+SANFLAGS = -O1 -g -Wall -Wextra -Wpedantic -Werror -fsanitize=address,undefined -fno-sanitize-recover=all
 LDLIBS  = -lm -pthread -lpng
+COMPILE = $(CC) $(CPPFLAGS) $(CFLAGS) $(ZAP_CFLAGS) $(LDFLAGS)
+SANITIZE = $(CC) $(CPPFLAGS) $(SANFLAGS) $(ZAP_CFLAGS) $(LDFLAGS)
 PREFIX  = /usr/local
 POVRAY  = povray
 # POV-Ray's malloc with huge pages from one arena: its parser otherwise
@@ -79,7 +85,7 @@ SEEDS = 1 2 3 4 5 6 7 8
 
 .DELETE_ON_ERROR:
 .SECONDARY:
-.PHONY: all deps deps-test deps-fuzz fuzz fuzz-spec fuzz-model test verify goldens figure2 figure4 figure5 look types figure6 figure7 figure8 strike rods negative pictures install bench clean preview \
+.PHONY: all deps deps-test deps-fuzz fuzz fuzz-spec fuzz-model test verify goldens figure2 figure4 figure5 look types figure6 figure7 figure8 strike rods negative pictures install uninstall bench clean preview \
 	anim anim-includes FORCE
 
 all: build/default.$(FORMAT)
@@ -122,36 +128,37 @@ deps-test: deps
 	@$(call need_file,/usr/share/povray-3.7/scenes/advanced/landscape.pov,povray-examples)
 	@$(call need,slurmctld,slurm-wlm)
 	@$(call need,munged,munge)
+	@$(call need,man,man-db)
 
 build/zap: gen/main.c $(SRC) $(HDR) | deps
 	@mkdir -p build
-	$(CC) $(CFLAGS) -o $@ gen/main.c $(SRC) $(LDLIBS)
+	$(COMPILE) -o $@ gen/main.c $(SRC) $(LDLIBS)
 
 # The same sources at -O0 and under the sanitizers, for the determinism and
 # memory checks in `make test`.
 build/O0/zap: gen/main.c $(SRC) $(HDR) | deps
 	@mkdir -p build/O0
-	$(CC) $(CFLAGS) -O0 -o $@ gen/main.c $(SRC) $(LDLIBS)
+	$(COMPILE) -O0 -o $@ gen/main.c $(SRC) $(LDLIBS)
 
 build/asan/zap: gen/main.c $(SRC) $(HDR) | deps
 	@mkdir -p build/asan
-	$(CC) $(SANFLAGS) -o $@ gen/main.c $(SRC) $(LDLIBS)
+	$(SANITIZE) -o $@ gen/main.c $(SRC) $(LDLIBS)
 
 build/unit: tests/unit.c $(LIB) $(HDR) | deps
 	@mkdir -p build
-	$(CC) $(CFLAGS) -o $@ tests/unit.c $(LIB) $(LDLIBS)
+	$(COMPILE) -o $@ tests/unit.c $(LIB) $(LDLIBS)
 
 build/asan/unit: tests/unit.c $(LIB) $(HDR) | deps
 	@mkdir -p build/asan
-	$(CC) $(SANFLAGS) -o $@ tests/unit.c $(LIB) $(LDLIBS)
+	$(SANITIZE) -o $@ tests/unit.c $(LIB) $(LDLIBS)
 
 build/imgcmp: tests/imgcmp.c | deps
 	@mkdir -p build
-	$(CC) $(CFLAGS) -o $@ tests/imgcmp.c $(LDLIBS)
+	$(COMPILE) -o $@ tests/imgcmp.c $(LDLIBS)
 
 build/directives: tests/directives.c | deps
 	@mkdir -p build
-	$(CC) $(CFLAGS) -o $@ tests/directives.c
+	$(COMPILE) -o $@ tests/directives.c
 
 build/light.inc: scenes/light.zap build/zap
 	build/zap bolt scenes/light.zap -o $@
@@ -435,9 +442,14 @@ install: build/zap
 	cp $(STARTER) $(DESTDIR)$(PREFIX)/share/zap/starter/
 	cp gen/zap.1 $(DESTDIR)$(PREFIX)/share/man/man1/zap.1
 
+# what install copied (the prefix's own folders stay)
+uninstall:
+	rm -f $(DESTDIR)$(PREFIX)/bin/zap $(DESTDIR)$(PREFIX)/share/man/man1/zap.1
+	rm -rf $(DESTDIR)$(PREFIX)/share/zap
+
 build/peak: tests/bench/peak.c | deps
 	@mkdir -p build
-	$(CC) $(CFLAGS) -o $@ tests/bench/peak.c
+	$(COMPILE) -o $@ tests/bench/peak.c
 
 bench: build/zap build/imgcmp build/peak
 	POVENV='$(POVENV)' sh tests/bench.sh

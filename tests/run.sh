@@ -227,9 +227,10 @@ if [ "$(id -u)" != 0 ]; then
 	chmod 755 "$F" && kept "$F/keep.inc" "a read-only directory keeps the old output"
 fi
 # /proc refuses new files even to root: a read-only target
+cp /proc/version "$T/version.was"
 expect "a read-only target is an I/O error" 3 $ZAP bolt scenes/light.zap -o /proc/version
 grep -q "^zap: cannot write /proc/version: cannot create /proc/version.tmp.*; check that the directory exists and is writable$" "$T/err" &&
-	grep -q '^Linux' /proc/version && ok "a read-only target says why and is left alone" ||
+	cmp -s /proc/version "$T/version.was" && ok "a read-only target says why and is left alone" ||
 	bad "a read-only target says why and is left alone" "$(cat "$T/err")"
 expect "a directory as the output is an I/O error" 3 $ZAP bolt scenes/light.zap -o "$F"
 # a disk that fills up part way: a file size limit, with SIGXFSZ ignored so
@@ -642,6 +643,14 @@ done <"$M/formats"
 	bad "each message format in gen/ is triggered by the suite" "not triggered:$missing"
 
 echo "# determinism: the same spec and seed give the same bytes"
+# A user's CFLAGS, CPPFLAGS and LDFLAGS reach the compiler, and C11 and
+# -ffp-contract=off come after them whatever they say.
+cmd=$(${MAKE:-make} --no-print-directory -n -B build/zap CFLAGS='-O3 -ffp-contract=fast' CPPFLAGS=-DZAP_CPP LDFLAGS=-Wl,-O1 | grep ' -o build/zap ')
+case $cmd in
+*"-DZAP_CPP -O3 -ffp-contract=fast -std=c11 -ffp-contract=off -Wl,-O1 "*)
+	ok "make CFLAGS=-O3 keeps -ffp-contract=off after it, with CPPFLAGS and LDFLAGS" ;;
+*) bad "make CFLAGS=-O3 keeps -ffp-contract=off after it" "$cmd" ;;
+esac
 same=1
 for spec in scenes/light.zap scenes/figure2.zap tests/spec/named-fields.zap scenes/default.zap scenes/rods.zap; do
 	for s in 1 2 3; do
@@ -1492,6 +1501,12 @@ else
 		"renders: $(renders "$A/flags1.log") $(renders "$A/flags2.log") $(renders "$A/flags3.log")"
 fi
 
+# The manual renders with no warning from groff.
+MANWIDTH=80 man --warnings -E UTF-8 -l gen/zap.1 >"$T/man.out" 2>"$T/man.err"
+[ ! -s "$T/man.err" ] && grep -q '^ *zap - lightning for POV-Ray' "$T/man.out" &&
+	ok "man -l gen/zap.1 renders the manual without a warning" ||
+	bad "man -l gen/zap.1 renders the manual without a warning" "$(head -5 "$T/man.err")"
+
 echo "# a scene of one's own: make install, zap new, and its folder's make"
 # installed into a prefix of its own, used from a folder outside the
 # repository: only installed files
@@ -1560,6 +1575,17 @@ if own anim -j2 >"$O/anim.log" 2>&1 && [ -s "$L/build/anim/land.gif" ] && [ -s "
 	ok "its make anim renders the $frames frames, land.gif and land.mp4"
 else
 	bad "its make anim renders the frames, land.gif and land.mp4" "$(grep -v '^GLIBC' "$O/anim.log" | tail -5)"
+fi
+# an installed farm.mk: make farm-status in the scene's folder works
+own farm-status >"$O/farm.log" 2>&1 && grep -q "^zap: $frames frames: $frames done, 0 running" "$O/farm.log" &&
+	ok "its make farm-status reports the $frames frames done" ||
+	bad "its make farm-status reports the frames done" "$(cat "$O/farm.log")"
+# uninstall takes away every file install wrote
+if ${MAKE:-make} --no-print-directory uninstall PREFIX="$P" >"$O/uninstall.log" 2>&1 && [ -d "$P/bin" ] &&
+	[ -z "$(find "$P" ! -type d)" ]; then
+	ok "make uninstall PREFIX=... removes every file make install wrote"
+else
+	bad "make uninstall PREFIX=... removes every file make install wrote" "left: $(find "$P" ! -type d | head -5)"
 fi
 rm -rf "$O"
 
