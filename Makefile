@@ -130,7 +130,7 @@ deps-test: deps
 	@$(call need,munged,munge)
 	@$(call need,man,man-db)
 
-build/zap: gen/main.c $(SRC) $(HDR) | deps
+build/zap: gen/main.c $(SRC) $(HDR) | $(if $(ZAP_FARM_TASK),,deps)
 	@mkdir -p build
 	$(COMPILE) -o $@ gen/main.c $(SRC) $(LDLIBS)
 

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "lex.h"
 #include "model.h"
@@ -73,6 +74,7 @@ model_solids(Lexer *lx, Solid *s, int room, Token at)
 	char name[LEX_STRING_MAX], path[2 * LEX_STRING_MAX];
 	Token file;
 	Solid base = *s, t;
+	struct stat st;
 	Value v;
 	Model m;
 	FILE *f;
@@ -83,10 +85,20 @@ model_solids(Lexer *lx, Solid *s, int room, Token at)
 	file = lx->tok;
 	if (lex_value(lx, &name_f, &v) < 0 || lex_store(lx, &name_f, &v, name) < 0)
 		return -1;
-	path_beside(path, sizeof path, lx->file, name);
-	if (!(f = fopen(path, "rb"))) {
-		lex_error(lx, file.line, file.col, "expected a readable .soft model, found '%s', which cannot be "
-		          "opened: %s", path, strerror(errno));
+	if (path_beside(path, sizeof path, lx->file, name) >= (int)sizeof path) {
+		lex_error(lx, file.line, file.col, "expected a .soft model's path of fewer than %d bytes beside the spec, "
+		          "found a longer one", (int)sizeof path);
+		return -1;
+	}
+	if (!(f = fopen(path, "rb")) || fstat(fileno(f), &st) < 0 || !S_ISREG(st.st_mode)) {
+		if (!f)
+			lex_error(lx, file.line, file.col, "expected a readable .soft model, found '%s', which cannot be "
+			          "opened: %s", path, strerror(errno));
+		else
+			lex_error(lx, file.line, file.col, "expected a readable .soft model, found '%s', which is not a "
+			          "regular file", path);
+		if (f)
+			fclose(f);
 		return -1;
 	}
 	fclose(f);

@@ -3,25 +3,30 @@
 # "Frames on a cluster"). Every job runs in the folder make ran in, on a
 # file system the nodes share, through the very make targets a local run
 # uses, so a frame is the same bytes wherever it is rendered.
-#   submit DIR NAME CHUNK CPUS TODO [SBATCH OPTION...]: TODO lists the
-#     frames make would render, one a line; one job array whose task k
-#     renders lines k CHUNK + 1 to (k + 1) CHUNK, then a job that makes
-#     the GIF, the MP4 and the sheet once every task has succeeded
-#   frames DIR TODO CHUNK: array task $SLURM_ARRAY_TASK_ID's frames
-#   assemble: the GIF, the MP4 and the sheet
+#   submit DIR NAME CHUNK CPUS [SBATCH OPTION...]: DIR/farm/dry-run is
+#     make's dry run of the frames; the frames it would render, one a
+#     line, go to DIR/farm/todo-XXXXXX, and one job array's task k renders
+#     lines k CHUNK + 1 to (k + 1) CHUNK of it; then a job makes the GIF,
+#     the MP4 and the sheet once every task has succeeded
+#   frames DIR TODO CHUNK VARS: array task $SLURM_ARRAY_TASK_ID's frames
+#   assemble VARS: the GIF, the MP4 and the sheet
 #   status DIR FRAME...: how many frames are done, running, pending,
 #     failed, or not submitted
 set -u
 
 # make's own variables from the command line (the part of MAKEFLAGS after
-# " -- ") reach the jobs, so they render what the user asked for; its
-# options and its job server (whose pipes stay behind) do not.
-plain_make() {
+# " -- ", in make's own quoting) reach the jobs in a file, whatever sbatch
+# exports, so they render what the user asked for; make's options and its
+# job server (whose pipes stay behind) do not.
+command_vars() {
 	m=" ${MAKEFLAGS:-}"
 	case $m in
-	*" -- "*) MAKEFLAGS="-- ${m#* -- }" ;;
-	*) MAKEFLAGS= ;;
+	*" -- "*) printf -- '-- %s\n' "${m#* -- }" ;;
+	*) echo ;;
 	esac
+}
+plain_make() {
+	MAKEFLAGS=$(cat "$1") || exit 1
 	export MAKEFLAGS
 	unset MAKELEVEL MFLAGS MAKEOVERRIDES
 }
@@ -31,22 +36,33 @@ job_id() { sed 's/;.*//'; }
 
 case ${1:-} in
 submit)
-	dir=$2 name=$3 chunk=$4 cpus=$5 todo=$6
-	shift 6
+	dir=$2 name=$3 chunk=$4 cpus=$5
+	shift 5
+	# one submission at a time: two would render the same frames at once
+	last=$(tail -n 1 "$dir/farm/jobs" 2>/dev/null | cut -d' ' -f1)
+	if [ -n "$last" ] && [ "$last" != - ] && [ -n "$(squeue -h -r -j "$last" -t PENDING,RUNNING,CONFIGURING 2>/dev/null)" ]; then
+		rm -f "$dir/farm/dry-run"
+		echo "zap: the last submission, job array $last, is still queued or running: wait for it (make farm-status) or scancel $last" >&2
+		exit 1
+	fi
+	todo=$(mktemp "$dir/farm/todo-XXXXXX") && vars="$todo.vars" &&
+		sed -n 's/^: zap-frame //p' "$dir/farm/dry-run" >"$todo" && command_vars >"$vars" || exit 1
+	rm -f "$dir/farm/dry-run"
 	n=$(grep -c . "$todo")
 	jid="" aid=""
 	if [ "$n" -gt 0 ]; then
 		tasks=$(((n + chunk - 1) / chunk))
-		jid=$(sbatch --parsable --job-name="zap-$name" --array=0-$((tasks - 1)) --cpus-per-task="$cpus" \
-			--output="$dir/farm/task-%A-%a.log" "$@" "$0" frames "$dir" "$todo" "$chunk" | job_id) || exit 1
-		[ -n "$jid" ] || exit 1
+		out=$(sbatch --parsable --job-name="zap-$name" --array=0-$((tasks - 1)) --cpus-per-task="$cpus" \
+			--output="$dir/farm/task-%A-%a.log" "$@" "$0" frames "$dir" "$todo" "$chunk" "$vars") ||
+			{ rm -f "$todo" "$vars"; exit 1; }
+		jid=$(echo "$out" | job_id)
 	fi
 	# after the array, or at once when every frame is rendered; cancelled
 	# (never run) if a task fails
-	aid=$(sbatch --parsable --job-name="zap-$name-assemble" ${jid:+--dependency=afterok:$jid} \
-		--kill-on-invalid-dep=yes --output="$dir/farm/assemble-%j.log" "$@" "$0" assemble | job_id)
+	out=$(sbatch --parsable --job-name="zap-$name-assemble" ${jid:+--dependency=afterok:$jid} \
+		--kill-on-invalid-dep=yes --output="$dir/farm/assemble-%j.log" "$@" "$0" assemble "$vars") && aid=$(echo "$out" | job_id)
 	echo "${jid:--} ${aid:--} $chunk $todo" >>"$dir/farm/jobs"
-	[ -n "$aid" ] || { echo "zap: sbatch did not take the assembly job; make anim FARM=slurm again submits it" >&2; exit 1; }
+	[ -n "$aid" ] || { echo "zap: sbatch did not take the assembly job; once the frames are done, make anim FARM=slurm again submits it" >&2; exit 1; }
 	if [ "$n" -gt 0 ]; then
 		[ "$n" = 1 ] && what="1 frame" || what="$n frames"
 		echo "zap: submitted $what as Slurm job array $jid ($tasks tasks of up to $chunk), the GIF, MP4 and sheet as job $aid after it"
@@ -58,18 +74,27 @@ submit)
 frames)
 	dir=$2 todo=$3 chunk=$4
 	k=${SLURM_ARRAY_TASK_ID:?farm.sh frames runs as a Slurm array task}
-	plain_make
+	plain_make "$5"
+	mine=$(sed -n "$((k * chunk + 1)),$((k * chunk + chunk))p" "$todo")
+	log="$dir/farm/task-${SLURM_ARRAY_JOB_ID:-0}-$k.log"
+	# cancelled or out of time: Slurm's TERM marks failed each frame not
+	# rendered since the submission (a frame being rendered is marked
+	# already, until it succeeds)
+	trap 'for f in $mine; do [ "$dir/frame-$f.png" -nt "$todo" ] || echo "$log" >"$dir/farm/failed-$f"; done; exit 143' TERM
 	st=0
-	for f in $(sed -n "$((k * chunk + 1)),$((k * chunk + chunk))p" "$todo"); do
-		rm -f "$dir/farm/failed-$f"
-		make FARM= "$dir/frame-$f.png" ||
-			{ echo "$dir/farm/task-${SLURM_ARRAY_JOB_ID:-0}-$k.log" >"$dir/farm/failed-$f"; st=1; }
+	for f in $mine; do
+		echo "$log" >"$dir/farm/failed-$f"
+		if make ZAP_FARM_TASK=1 FARM= "$dir/frame-$f.png"; then
+			rm -f "$dir/farm/failed-$f"
+		else
+			st=1
+		fi
 	done
 	exit $st
 	;;
 assemble)
-	plain_make
-	exec make FARM= anim
+	plain_make "$2"
+	exec make ZAP_FARM_TASK=1 FARM= anim
 	;;
 status)
 	dir=$2
@@ -92,10 +117,13 @@ status)
 		case $state in
 		RUNNING | PENDING | CONFIGURING | COMPLETING) echo "$state $f" ;;
 		*)
-			if [ -e "$dir/frame-$f.png" ]; then
-				echo "done $f"
-			elif [ -e "$dir/farm/failed-$f" ] || { [ -n "$state" ] && [ "$state" != COMPLETED ]; }; then
+			# a mark newer than the frame: its last render failed (the
+			# frame before it stays, out of date)
+			if [ -e "$dir/farm/failed-$f" ] && [ ! "$dir/frame-$f.png" -nt "$dir/farm/failed-$f" ] ||
+				{ [ ! -e "$dir/frame-$f.png" ] && [ -n "$state" ] && [ "$state" != COMPLETED ]; }; then
 				echo "failed $f $(cat "$dir/farm/failed-$f" 2>/dev/null)"
+			elif [ -e "$dir/frame-$f.png" ]; then
+				echo "done $f"
 			else
 				echo "unsubmitted $f"
 			fi

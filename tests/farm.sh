@@ -137,10 +137,36 @@ drain
 grep -q '^zap: every frame is rendered; submitted the GIF, MP4 and sheet as job' "$T/f1b.log" &&
 	ok "a second make anim FARM=slurm submits no frame" || bad "a second make anim FARM=slurm submits no frame" "$(cat "$T/f1b.log")"
 
-# A task that fails (POV-Ray exits 1 on frame 003): farm-status says so,
-# the assembly job never runs, and the next submission renders only 003.
 printf '#!/bin/sh\ncase "$*" in *Zap_Frame=003*) echo "frame 003 fails on purpose" >&2; exit 1 ;; esac\nexec povray "$@"\n' >"$T/badpov"
 chmod +x "$T/badpov"
+# make -n submits nothing; a submission while the last array is queued
+# stops; a frame out of date whose render fails is failed, not done.
+mk -n anim FARM=slurm ANIM_DIR="$T/f1" >"$T/dry.log" 2>&1
+[ -z "$(squeue -h)" ] && [ "$(wc -l <"$T/f1/farm/jobs")" = 2 ] && ok "make -n anim FARM=slurm submits nothing" ||
+	bad "make -n anim FARM=slurm submits nothing" "$(squeue -h; cat "$T/dry.log")"
+rm -f "$T/f1/frame-004.png"
+mk anim FARM=slurm ANIM_DIR="$T/f1" FARM_ARGS=--begin=now+3600 >"$T/held.log" 2>&1
+mk anim FARM=slurm ANIM_DIR="$T/f1" >"$T/again.log" 2>&1
+st=$?
+held=$(sed -n 's/^zap: submitted 1 frame as Slurm job array \([0-9]*\) .*/\1/p' "$T/held.log")
+[ -n "$held" ] && [ $st -ne 0 ] &&
+	grep -q "^zap: the last submission, job array $held, is still queued or running" "$T/again.log" &&
+	ok "a submission while the last array is queued stops, nothing submitted" ||
+	bad "a submission while the last array is queued stops" "$(cat "$T/held.log" "$T/again.log")"
+[ -n "$held" ] && scancel "$held"
+drain
+sleep 1
+touch "$SPEC"
+mk anim FARM=slurm ANIM_DIR="$T/f1" POVRAY="$T/badpov" >"$T/stale.log" 2>&1
+drain
+mk farm-status ANIM_DIR="$T/f1" >"$T/stale.status" 2>&1
+grep -q '^zap: 6 frames: 5 done, 0 running, 0 pending, 1 failed, 0 not submitted$' "$T/stale.status" &&
+	grep -q '^zap: frame 003 failed' "$T/stale.status" && [ -e "$T/f1/frame-003.png" ] &&
+	ok "an out-of-date frame whose render fails is failed, its old PNG kept" ||
+	bad "an out-of-date frame whose render fails is failed" "$(cat "$T/stale.log" "$T/stale.status")"
+
+# A task that fails (POV-Ray exits 1 on frame 003): farm-status says so,
+# the assembly job never runs, and the next submission renders only 003.
 mk anim FARM=slurm ANIM_DIR="$T/f2" POVRAY="$T/badpov" >"$T/f2.log" 2>&1
 drain
 mk farm-status ANIM_DIR="$T/f2" >"$T/f2.status" 2>&1

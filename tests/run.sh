@@ -620,6 +620,15 @@ grep -q '^#declare Zap_Struck = 0;' "$T/flat.inc" && [ "$off" = 0 ] &&
 	bad "a flat bolt strikes a ball across its plane at a point in the plane" "$off ends off the plane; $(grep _Struck "$T/flat.inc")"
 # Without conductors or obstacles nothing changes: Figure 4's segments
 # (the golden text, below) and every scene's goldens hold them.
+# A model's path beside a spec deep in folders, past what zap holds: an
+# error at the model's name, not a shorter path opened.
+deep=$T/$(awk 'BEGIN { for (i = 0; i < 6; i++) { for (j = 0; j < 200; j++) printf "d"; printf "/" } }')
+mkdir -p "$deep" && printf 'LIGHTNING(seed_point = POINT{0, 100, 0}, ground = 0,\n  obstacle = MODEL{"%s.soft"})\n' \
+	"$(awk 'BEGIN { for (j = 0; j < 1000; j++) printf "m" }')" >"$deep/deep.zap"
+expect "a model's path too long beside its spec is bad input" 1 $ZAP bolt "$deep/deep.zap" -o "$T/deep.inc"
+grep -q "deep.zap:2:20: expected a .soft model's path of fewer than 2048 bytes beside the spec, found a longer one$" "$T/err" &&
+	[ ! -e "$T/deep.inc" ] && ok "a model's path too long says so at the model's name" ||
+	bad "a model's path too long says so at the model's name" "$(cat "$T/err")"
 expect "zap stats --seeds without zap stats' spec is a usage error" 2 $ZAP stats "$T/join.zap" --spread 3
 expect "zap stats --seeds 5-2 is a usage error" 2 $ZAP stats "$T/join.zap" --seeds 5-2
 expect "zap stats --spread -1 is a usage error" 2 $ZAP stats "$T/join.zap" --seeds 1-2 --spread -1
