@@ -10,7 +10,7 @@ CC      = cc
 CFLAGS  = -O2 -Wall -Wextra -Wpedantic -Werror
 ZAP_CFLAGS = -std=c11 -ffp-contract=off
 SANFLAGS = -O1 -g -Wall -Wextra -Wpedantic -Werror -fsanitize=address,undefined -fno-sanitize-recover=all
-LDLIBS  = -lm -pthread -lpng
+LDLIBS  = -lm -pthread -lpng -lsndfile
 COMPILE = $(CC) $(CPPFLAGS) $(CFLAGS) $(ZAP_CFLAGS) $(LDFLAGS)
 SANITIZE = $(CC) $(CPPFLAGS) $(SANFLAGS) $(ZAP_CFLAGS) $(LDFLAGS)
 PREFIX  = /usr/local
@@ -76,16 +76,16 @@ CHECK_WORDS = ANIM_CAMERA POVFLAGS FASTFLAGS OBJECTFLAGS
 .DEFAULT_GOAL := all
 include templates/zap.mk
 
-SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/stats.c gen/pixel.c gen/starter.c gen/up.c gen/terrain.c gen/storm.c gen/solid.c
-HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/media.h gen/stats.h gen/pixel.h gen/starter.h gen/up.h gen/terrain.h gen/storm.h gen/solid.h gen/vec.h
-LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/pixel.c gen/stats.c gen/up.c gen/terrain.c gen/storm.c gen/solid.c
+SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/stats.c gen/pixel.c gen/starter.c gen/up.c gen/terrain.c gen/storm.c gen/solid.c gen/thunder.c
+HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/media.h gen/stats.h gen/pixel.h gen/starter.h gen/up.h gen/terrain.h gen/storm.h gen/solid.h gen/thunder.h gen/vec.h
+LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/pixel.c gen/stats.c gen/up.c gen/terrain.c gen/storm.c gen/solid.c gen/thunder.c
 TEMPLATES = templates/zap.inc
 PACKAGES  = povray openimageio-tools ffmpeg
 SEEDS = 1 2 3 4 5 6 7 8
 
 .DELETE_ON_ERROR:
 .SECONDARY:
-.PHONY: all deps deps-test deps-fuzz fuzz fuzz-spec fuzz-model test verify goldens figure2 figure4 figure5 look types figure6 figure7 figure8 strike rods negative pictures install uninstall bench clean preview \
+.PHONY: all deps deps-test deps-fuzz fuzz fuzz-spec fuzz-model test verify goldens figure2 figure4 figure5 look types figure6 figure7 figure8 strike rods negative pictures install uninstall bench clean preview thunder \
 	anim anim-includes FORCE
 
 all: build/default.$(FORMAT)
@@ -96,6 +96,7 @@ deps:
 	@missing=""; \
 	command -v $(CC) >/dev/null 2>&1 || missing="$$missing gcc libc6-dev"; \
 	[ -f /usr/include/png.h ] || missing="$$missing libpng-dev"; \
+	[ -f /usr/include/sndfile.h ] || missing="$$missing libsndfile1-dev"; \
 	command -v $(POVRAY) >/dev/null 2>&1 || missing="$$missing povray"; \
 	{ command -v idiff && command -v oiiotool; } >/dev/null 2>&1 || missing="$$missing openimageio-tools"; \
 	command -v ffmpeg >/dev/null 2>&1 || missing="$$missing ffmpeg"; \
@@ -264,6 +265,19 @@ build/rods.png: $(RODS_SEEDS:%=build/rods/%.png)
 rods: build/rods.png
 
 preview: build/preview.png
+
+# Thunder (README, "Thunder"): the default scene's, heard at its camera,
+# and its picture: the pressure against time over its spectrum against
+# time (ffmpeg's showwavespic and showspectrumpic; the spectrum's plot is
+# 1024 wide, 142 in from its edge, so the two share their time axis).
+build/thunder.wav: scenes/default.zap build/zap
+	build/zap thunder scenes/default.zap $(DEFAULT_CAMERA) -o $@
+build/thunder.png: build/thunder.wav
+	ffmpeg -nostdin -y -loglevel error -i $< -filter_complex \
+		"[0:a]aformat=channel_layouts=mono,showwavespic=s=1024x160:colors=white[w];color=c=black:s=1024x160[b];[b][w]overlay[o];[o]pad=width=1308:height=184:x=142:y=24:color=black[t];[0:a]showspectrumpic=s=1024x240:legend=1:fscale=log:stop=4000:color=fire[s];[t][s]vstack" \
+		-frames:v 1 $@.tmp.png && mv $@.tmp.png $@
+	@echo "zap: wrote $@ (and build/thunder.wav)"
+thunder: build/thunder.png
 
 # Figure 2: the same spec under several seeds, side by side.
 build/figure2/%/light.inc: scenes/figure2.zap build/zap

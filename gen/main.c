@@ -1,5 +1,6 @@
 /* zap: the command line. */
 #include <errno.h>
+#include <sndfile.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,6 +16,7 @@
 #include "starter.h"
 #include "storm.h"
 #include "stats.h"
+#include "thunder.h"
 #include "up.h"
 #include "util.h"
 
@@ -29,6 +31,8 @@ static const char usage[] =
 	"                  [--media] [--no-glow] [--no-channel] [--glow-colour R,G,B] [--fog DISTANCE]\n"
 	"                  [--pov-camera FILE]\n"
 	"       zap storm STORM [--frame N [-o FILE.inc] [--prefix NAME] [camera options]]\n"
+	"       zap thunder SPEC --listener X,Y,Z [-o FILE.wav] [--seed N] [--look-at X,Y,Z]\n"
+	"                   [--sample-rate N] [--peak P]\n"
 	"       zap new NAME [DIR]\n"
 	"       zap --help | --version | --library\n";
 
@@ -61,6 +65,11 @@ help(void)
 	      "  storm   a STORM(...) file's flashes, a line each; with --frame N, the\n"
 	      "          include of frame N: every flash alive then (zap bolt and zap timeline\n"
 	      "          take a storm file too)\n"
+	      "  thunder the bolt's thunder at the listener as a 16-bit WAV (README, \"Thunder\"):\n"
+	      "          each return stroke an N-wave from every segment it lights;\n"
+	      "          --look-at X,Y,Z: stereo, the listener's right from there;\n"
+	      "          --location X,Y,Z is --listener (a camera's options do);\n"
+	      "          --sample-rate (48000), --peak: the loudest sample of full scale (0.9)\n"
 	      "  new     a folder for a scene of one's own: NAME.zap, NAME.pov, NAME.ini\n"
 	      "          and a Makefile (make, make anim, make golden, make check) in DIR\n"
 	      "          (default .), none if any is there already\n"
@@ -147,6 +156,9 @@ typedef struct {
 	Vec frame_view;          /* --frame-view W,H,MARGIN; x 0: none */
 	SpecOverride over;       /* --target, --seed-point, --ground, --scene-up */
 	int cam_given;
+	ThunderOptions th;       /* zap thunder: the listener, the rate */
+	double peak;
+	int listener_given, look_given;
 } Args;
 
 /* Options that take a value; each command accepts its own. */
@@ -195,7 +207,7 @@ parse_option(Args *a, const char *opt, const char *val)
 			                   "letters, digits and '_', found '%s'", val);
 		return 0;
 	}
-	if (!strcmp(opt, "-o") && (bolt || render || model)) {
+	if (!strcmp(opt, "-o") && (bolt || render || model || !strcmp(a->cmd, "thunder"))) {
 		a->out = val;
 		return 0;
 	}
@@ -237,7 +249,34 @@ parse_option(Args *a, const char *opt, const char *val)
 			                   "found '%s'", val);
 		return 0;
 	}
-	if (!render && !bolt)
+	if (!strcmp(a->cmd, "thunder")) {
+		char *end;
+		if (!strcmp(opt, "--sample-rate")) {
+			a->th.rate = strtod(val, &end);
+			if (*end || end == val || !(a->th.rate >= 8000 && a->th.rate <= 192000) || a->th.rate != floor(a->th.rate))
+				return usage_error("expected --sample-rate as a whole number from 8000 to 192000, found '%s'", val);
+			return 0;
+		}
+		if (!strcmp(opt, "--peak")) {
+			a->peak = strtod(val, &end);
+			if (*end || end == val || !(a->peak > 0 && a->peak <= 1))
+				return usage_error("expected --peak above 0 and at most 1, found '%s'", val);
+			return 0;
+		}
+		/* a camera's other options, as make anim passes them, say nothing
+		 * of the sound */
+		if (strcmp(opt, "--listener") && strcmp(opt, "--location") && strcmp(opt, "--look-at") &&
+		    strcmp(opt, "--angle") && strcmp(opt, "--width") && strcmp(opt, "--height") && strcmp(opt, "--right") &&
+		    strcmp(opt, "--up") && strcmp(opt, "--sky"))
+			return usage_error("unknown option '%s'", opt);
+		if (!strcmp(opt, "--listener") || !strcmp(opt, "--location")) {
+			a->listener_given = 1;
+			if (parse_vec(val, &a->th.listener) < 0)
+				return usage_error("expected X,Y,Z (three numbers of magnitude at most 1e9), found '%s'", val);
+			return 0;
+		}
+		a->look_given |= !strcmp(opt, "--look-at");
+	} else if (!render && !bolt)
 		return usage_error("unknown option '%s'", opt);
 	if (strcmp(opt, "--pov-camera") && strcmp(opt, "--glow-colour") && strcmp(opt, "--fog"))
 		a->cam_given = 1;
@@ -416,6 +455,44 @@ run_model(Args *a)
 	return rc;
 }
 
+/* zap thunder: the listener and the bolt in the scene's space; stereo with
+ * the listener's right, up x the way it looks (POV-Ray's left hand). */
+static int
+write_thunder(Args *a, const Bolt *b, const Spec *s)
+{
+	Sound snd;
+	Out out;
+	int rc;
+
+	if (!(s->metres_per_unit > 0)) {
+		warnf("%s: expected metres_per_unit in the spec for zap thunder (sound crosses 343 m a second), "
+		      "found none", a->spec);
+		return ZAP_EINPUT;
+	}
+	if (a->look_given) {
+		Vec r = vec_cross(s->up, vec_sub(a->cam.look_at, a->th.listener));
+		if (!(vec_len(r) > 0))
+			return usage_error("%s", "expected --look-at off the listener's up line, found it on it");
+		a->th.right = vec_unit(r);
+	}
+	if (thunder_render(b, s, &a->th, &snd) < 0) {
+		warnf("out of memory for the thunder's samples");
+		return ZAP_EIO;
+	}
+	rc = out_open(&out, a->out);
+	if (rc == ZAP_OK) {
+		if (thunder_write_wav(out.f, &snd, a->th.rate, a->peak) < 0) {
+			warnf("cannot write the WAV: %s", sf_strerror(NULL));
+			out_abandon(&out);
+			rc = ZAP_EIO;
+		} else {
+			rc = out_close(&out);
+		}
+	}
+	free(snd.s);
+	return rc;
+}
+
 /* A bolt POV-Ray takes long to parse (about 0.3 s per 10,000 segments)
  * is written, but not silently: the warning names the fields that made it
  * so large. */
@@ -454,6 +531,8 @@ main(int argc, char **argv)
 	ref_camera_default(&a.cam, 320, 240);
 	a.cam.location = vec(0, 0, -10);
 	a.cam.look_at = vec(0, 0, 0);
+	a.th.rate = 48000;
+	a.peak = 0.9;
 	if (argc < 2)
 		return usage_error("%s", "missing command");
 	a.cmd = argv[1];
@@ -478,14 +557,15 @@ main(int argc, char **argv)
 		return starter_new(argv[2], argc == 4 ? argv[3] : ".");
 	}
 	if (strcmp(a.cmd, "bolt") && strcmp(a.cmd, "stats") && strcmp(a.cmd, "render") &&
-	    strcmp(a.cmd, "timeline") && strcmp(a.cmd, "model") && strcmp(a.cmd, "storm"))
+	    strcmp(a.cmd, "timeline") && strcmp(a.cmd, "model") && strcmp(a.cmd, "storm") && strcmp(a.cmd, "thunder"))
 		return usage_error("unknown command '%s'", a.cmd);
 	for (i = 2; i < argc; i++) {
 		const char *opt = argv[i];
 
 		if (!strcmp(opt, "--json") && !strcmp(a.cmd, "stats"))
 			a.json = 1;
-		else if (!strcmp(opt, "--orthographic") && (!strcmp(a.cmd, "render") || !strcmp(a.cmd, "bolt")))
+		else if (!strcmp(opt, "--orthographic") && (!strcmp(a.cmd, "render") || !strcmp(a.cmd, "bolt") ||
+		                                             !strcmp(a.cmd, "thunder")))
 			a.cam.orthographic = a.cam_given = 1;
 		else if (!strcmp(opt, "--no-glow") && !strcmp(a.cmd, "render"))
 			a.ref.glow = 0;
@@ -505,6 +585,8 @@ main(int argc, char **argv)
 	}
 	if (!a.spec)
 		return usage_error("%s", "missing SPEC file");
+	if (!strcmp(a.cmd, "thunder") && !a.listener_given)
+		return usage_error("%s", "expected --listener X,Y,Z (or a camera's --location) for zap thunder");
 	if (a.frame_view.x > 0 && a.cam_given)
 		return usage_error("%s", "expected --frame-view or camera options, not both");
 	if (!a.right_given)
@@ -589,6 +671,11 @@ main(int argc, char **argv)
 		return ZAP_OK;
 	}
 	up_turn_bolt(&bolt, &spec);
+	if (!strcmp(a.cmd, "thunder")) {
+		rc = write_thunder(&a, &bolt, &spec);
+		bolt_free(&bolt);
+		return rc;
+	}
 	if (a.frame_view.x > 0) {
 		pixel_frame(&a.px, &bolt, (int)a.frame_view.x, (int)a.frame_view.y, a.frame_view.z, spec.up);
 		a.cam = a.px.cam;

@@ -133,9 +133,25 @@ $(ANIM_DIR)/frame-%.png: $(ANIM_POV) $(ANIM_DIR)/$(ANIM_INC)-%.inc $(ANIM_DIR)/v
 
 ANIM_PNGS = $(ANIM_FRAMES:%=$(ANIM_DIR)/frame-%.png)
 
-$(ANIM_DIR)/$(ANIM_NAME).mp4: $(ANIM_PNGS)
+# Thunder (README, "Thunder"): THUNDER=1 puts the bolt's thunder into the
+# MP4 (AAC), heard at ANIM_CAMERA's --location, in stereo towards its
+# --look-at; the last frame is held until the sound ends.
+THUNDER =
+$(if $(filter-out 0 1,$(call given,THUNDER)),$(error zap: expected THUNDER=1, THUNDER=0 or none, found '$(call given,THUNDER)'))
+ANIM_SOUND = $(if $(filter 1,$(THUNDER)),$(ANIM_DIR)/thunder.wav)
+$(ANIM_DIR)/sound: FORCE
+	$(call write_changed,thunder $(THUNDER))
+$(ANIM_DIR)/thunder.wav: $(ANIM_SPEC) $(ANIM_DIR)/view $(ZAP)
+	$(ZAP) thunder $(ANIM_SPEC) $(ANIM_VIEW) -o $@
+
+# the seconds the last frame is held: the sound's length less the frames'
+hold = $$(ffprobe -v error -show_entries format=duration -of csv=p=0 $(1) | \
+	awk -v n=$(words $(ANIM_FRAMES)) -v fps=$(ANIM_FPS) '{ h = $$1 - n / fps; printf "%.6f", (h > 0 ? h : 0) }')
+$(ANIM_DIR)/$(ANIM_NAME).mp4: $(ANIM_PNGS) $(ANIM_SOUND) $(ANIM_DIR)/sound
 	ffmpeg -nostdin -y -loglevel error -framerate $(ANIM_FPS) -start_number 1 -i $(ANIM_DIR)/frame-%03d.png \
-		-vf "pad=ceil(iw/2)*2:ceil(ih/2)*2" -c:v libx264 -pix_fmt yuv420p -movflags +faststart $@.tmp.mp4 && \
+		$(if $(ANIM_SOUND),-i $(ANIM_SOUND)) \
+		-vf "$(if $(ANIM_SOUND),tpad=stop_mode=clone:stop_duration=$(call hold,$(ANIM_SOUND))$(comma))pad=ceil(iw/2)*2:ceil(ih/2)*2" \
+		-c:v libx264 -pix_fmt yuv420p $(if $(ANIM_SOUND),-c:a aac) -movflags +faststart $@.tmp.mp4 && \
 		mv $@.tmp.mp4 $@
 
 $(ANIM_DIR)/$(ANIM_NAME).gif: $(ANIM_PNGS)

@@ -207,6 +207,29 @@ $ZAP bolt scenes/light.zap -o "$T/s2.inc"
 ! cmp -s "$T/s5.inc" "$T/s2.inc" && grep -q '^#declare Zap_Seed = 5;' "$T/s5.inc" &&
 	ok "--seed overrides the spec's seed" || bad "--seed overrides the spec's seed"
 
+echo "# thunder: zap thunder's WAV (README, \"Thunder\"; its known answers are in tests/unit.c)"
+probe() { ffprobe -v error -show_entries "$1" -of csv=p=0 "$2" | head -1; }
+expect "zap thunder writes a WAV" 0 $ZAP thunder scenes/default.zap --listener -380,10,-1250 -o "$T/th1.wav"
+$ZAP thunder scenes/default.zap --listener -380,10,-1250 -o "$T/th2.wav"
+fmt=$(probe stream=codec_name,sample_rate,channels "$T/th1.wav") dur=$(probe format=duration "$T/th1.wav")
+[ "$fmt" = "pcm_s16le,48000,1" ] && awk -v d="$dur" 'BEGIN { exit !(d > 9.1 && d < 9.8) }' && cmp -s "$T/th1.wav" "$T/th2.wav" &&
+	ok "zap thunder: 16-bit mono at 48 kHz, 2.6 km away, lasting 9.1 to 9.8 s, the same bytes twice ($fmt, $dur s)" ||
+	bad "zap thunder: 16-bit mono at 48 kHz, the same bytes twice" "$fmt, $dur s"
+$ZAP thunder scenes/default.zap --location -380,10,-1250 --look-at -40,290,0 --angle 52 --sample-rate 22050 --peak 0.5 \
+	-o "$T/th3.wav"
+[ "$(probe stream=sample_rate,channels "$T/th3.wav")" = "22050,2" ] &&
+	ok "zap thunder with a camera's options: stereo towards --look-at, --sample-rate" ||
+	bad "zap thunder with a camera's options: stereo towards --look-at" "$(probe stream=sample_rate,channels "$T/th3.wav")"
+expect "zap thunder without a listener is a usage error" 2 $ZAP thunder scenes/default.zap -o "$T/th4.wav"
+expect "zap thunder --sample-rate 100 is a usage error" 2 $ZAP thunder scenes/default.zap --listener 0,0,0 --sample-rate 100
+expect "zap thunder --peak 2 is a usage error" 2 $ZAP thunder scenes/default.zap --listener 0,0,0 --peak 2
+expect "zap thunder --look-at straight up is a usage error" 2 $ZAP thunder scenes/default.zap --listener 0,0,0 --look-at 0,5,0
+expect "zap thunder --fog is a usage error" 2 $ZAP thunder scenes/default.zap --listener 0,0,0 --fog 3
+expect "zap thunder of a spec without metres_per_unit is bad input" 1 $ZAP thunder scenes/light.zap --listener 0,0,0 -o "$T/th4.wav"
+grep -q "^zap: scenes/light.zap: expected metres_per_unit in the spec for zap thunder" "$T/err" && [ ! -e "$T/th4.wav" ] &&
+	ok "zap thunder without metres_per_unit says so and writes nothing" ||
+	bad "zap thunder without metres_per_unit says so and writes nothing" "$(cat "$T/err")"
+
 echo "# files: bad inputs and outputs fail cleanly and lose nothing"
 F=$T/files
 mkdir -p "$F"
@@ -230,7 +253,7 @@ fi
 cp /proc/version "$T/version.was"
 expect "a read-only target is an I/O error" 3 $ZAP bolt scenes/light.zap -o /proc/version
 grep -q "^zap: cannot write /proc/version: cannot create /proc/version.tmp.*; check that the directory exists and is writable$" "$T/err" &&
-	cmp -s /proc/version "$T/version.was" && ok "a read-only target says why and is left alone" ||
+	cat /proc/version | cmp -s - "$T/version.was" && ok "a read-only target says why and is left alone" ||
 	bad "a read-only target says why and is left alone" "$(cat "$T/err")"
 expect "a directory as the output is an I/O error" 3 $ZAP bolt scenes/light.zap -o "$F"
 # a disk that fills up part way: a file size limit, with SIGXFSZ ignored so
@@ -670,14 +693,19 @@ for spec in scenes/light.zap scenes/figure2.zap tests/spec/named-fields.zap scen
 		cmp -s "$T/a.inc" "$T/b.inc" && cmp -s "$T/a.inc" "$T/c.inc" && cmp -s "$T/a.inc" "$T/d.inc" || same=0
 	done
 done
-[ $same = 1 ] && ok "two runs, -O0, -O2 and sanitizer builds agree byte for byte" ||
-	bad "two runs, -O0, -O2 and sanitizer builds agree byte for byte"
+for z in zap O0/zap asan/zap; do
+	build/$z thunder scenes/default.zap --listener -380,10,-1250 --look-at 0,300,0 -o "$T/th-$(echo $z | tr / -).wav"
+done
+cmp -s "$T/th-zap.wav" "$T/th-O0-zap.wav" && cmp -s "$T/th-zap.wav" "$T/th-asan-zap.wav" || same=0
+[ $same = 1 ] && ok "two runs, -O0, -O2 and sanitizer builds agree byte for byte (includes and thunder)" ||
+	bad "two runs, -O0, -O2 and sanitizer builds agree byte for byte (includes and thunder)"
 
 echo "# valgrind: full generations under memcheck, no error and no leak"
 for args in "bolt scenes/light.zap -o $T/vg.inc" "bolt scenes/figure6.zap --frame 9 -o $T/vg.inc" \
 	"timeline scenes/light.zap" "model scenes/coach.soft --bolt Zap -o $T/vg.inc" \
 	"render scenes/figure7.soft --width 32 --height 24 -o $T/vg.pfm" "bolt tests/examples/sunset.zap -o $T/vg.inc" \
-	"bolt tests/spec/terrain-text.zap -o $T/vg.inc" "storm scenes/storm.zap --frame 238 -o $T/vg.inc" "bolt scenes/rods.zap --seed 7 -o $T/vg.inc"; do
+	"bolt tests/spec/terrain-text.zap -o $T/vg.inc" "storm scenes/storm.zap --frame 238 -o $T/vg.inc" "bolt scenes/rods.zap --seed 7 -o $T/vg.inc" \
+	"thunder scenes/default.zap --listener -380,10,-1250 --look-at 0,300,0 -o $T/vg.wav"; do
 	valgrind -q --error-exitcode=99 --leak-check=full --show-leak-kinds=all --errors-for-leak-kinds=all \
 		$ZAP $args >"$T/vg.stdout" 2>"$T/vg.err"
 	status=$?
@@ -1461,6 +1489,20 @@ if [ "$(renders "$A/pf1.log")" -eq 6 ] && [ "$(grep -c -- "--frame 00[1-6] $cam 
 else
 	bad "make anim ANIM_CAMERA=... prefilters each frame for the camera, its mean pixel within 3%" "$far $(tail -5 "$A/pf1.log")"
 fi
+# THUNDER=1: the MP4 carries the thunder (AAC) and lasts as long as it.
+mkdir -p "$A/snd"
+sed 's/^  strokes = 2,$/  strokes = 2, metres_per_unit = 20,/' "$A/tiny.zap" >"$A/snd/tiny.zap"
+${MAKE:-make} --no-print-directory anim SCENE=tiny ANIM_POV=tests/anim/tiny.pov ANIM_SPEC="$A/snd/tiny.zap" ANIM_DIR="$A/snd/out" \
+	ANIM_WIDTH=80 ANIM_HEIGHT=60 ANIM_CAMERA="$cam" THUNDER=1 >"$A/snd.log" 2>&1
+streams=$(ffprobe -v error -show_entries stream=codec_name -of csv=p=0 "$A/snd/out/tiny.mp4" 2>&1 | tr '\n' ' ')
+vd=$(ffprobe -v error -select_streams v -show_entries stream=duration -of csv=p=0 "$A/snd/out/tiny.mp4" 2>/dev/null)
+wd=$(ffprobe -v error -show_entries format=duration -of csv=p=0 "$A/snd/out/thunder.wav" 2>/dev/null)
+[ "$streams" = "h264 aac " ] && awk -v v="$vd" -v w="$wd" 'BEGIN { exit !(w > 0.5 && v >= w - 1 / 30 && v <= w + 1 / 15) }' &&
+	ok "make anim THUNDER=1 puts the thunder into the MP4, which lasts until it ends ($vd s for $wd s of sound)" ||
+	bad "make anim THUNDER=1 puts the thunder into the MP4" "streams $streams, video $vd s, sound $wd s; $(tail -3 "$A/snd.log")"
+${MAKE:-make} --no-print-directory -n anim THUNDER=yes >"$A/snd2.log" 2>&1
+grep -q "expected THUNDER=1, THUNDER=0 or none, found 'yes'" "$A/snd2.log" && ok "make anim THUNDER=yes stops with a message" ||
+	bad "make anim THUNDER=yes stops with a message" "$(cat "$A/snd2.log")"
 anim "$A/pf" ANIM_CAMERA="$cam" >"$A/pf2.log" 2>&1
 anim "$A/pf" ANIM_CAMERA="$cam" ANIM_WIDTH=96 ANIM_HEIGHT=72 >"$A/pf3.log" 2>&1
 w96=$(grep -c '^#declare Zap_Prefilter_Width = 96;$' "$A/pf/tiny-004.inc")

@@ -25,6 +25,7 @@
 #include "../gen/spec.h"
 #include "../gen/stats.h"
 #include "../gen/storm.h"
+#include "../gen/thunder.h"
 #include "../gen/util.h"
 
 #define PI_2 1.57079632679489661923
@@ -1834,6 +1835,135 @@ test_model_solids(void)
 	test_model_surfaces();
 }
 
+/* Thunder (thunder.c) against its own documented model: a bolt of
+ * straight segments built here, heard at known distances. */
+static void
+straight_bolt(Bolt *b, Vec from, Vec to, int n)
+{
+	int i;
+
+	memset(b, 0, sizeof *b);
+	b->seg = calloc((size_t)n, sizeof *b->seg);
+	b->chan = calloc(1, sizeof *b->chan);
+	b->nseg = b->capseg = n, b->nchan = b->capchan = 1;
+	b->chan[0].count = n;
+	for (i = 0; i < n; i++) {
+		b->seg[i].a = vec_add(from, vec_scale(vec_sub(to, from), (double)i / n));
+		b->seg[i].b = vec_add(from, vec_scale(vec_sub(to, from), (double)(i + 1) / n));
+		b->seg[i].life = 1, b->seg[i].bright = 1, b->seg[i].parent = i - 1, b->seg[i].pos = i;
+	}
+}
+
+/* the first and last samples above 1e-6 of the loudest, the loudest, and
+ * the rough frequency sqrt(sum of squared differences / sum of squares)
+ * rate / (2 pi), a spectrum's second moment */
+static void
+sound_measure(const Sound *snd, double rate, long *first, long *last, double *top, double *freq)
+{
+	double d2 = 0, x2 = 0;
+	long i;
+
+	*top = 0, *first = -1, *last = -1;
+	for (i = 0; i < snd->n; i++)
+		*top = fmax(*top, fabs(snd->s[i]));
+	for (i = 0; i < snd->n; i++) {
+		if (fabs(snd->s[i]) > 1e-6 * *top) {
+			*first = *first < 0 ? i : *first;
+			*last = i;
+		}
+		x2 += (double)snd->s[i] * snd->s[i];
+		if (i > 0)
+			d2 += ((double)snd->s[i] - snd->s[i - 1]) * ((double)snd->s[i] - snd->s[i - 1]);
+	}
+	*freq = x2 > 0 ? sqrt(d2 / x2) * rate / (2 * PI) : 0;
+}
+
+static void
+test_thunder(void)
+{
+	Spec s;
+	Bolt b;
+	Sound snd;
+	ThunderOptions o = {{0, 0, 0}, {0, 0, 0}, 48000};
+	double rate = 48000, D = 1000, T = thunder_length(THUNDER_E0), top, f_near, f_far, top_end, top_side;
+	double want, got, t[8], pk[8];
+	long first, last, first2, last2;
+	int ok;
+
+	must_parse(&s, "LIGHTNING(seed_point = POINT{0, 100, 0}, ground = 0, metres_per_unit = 1, strokes = 1, "
+	               "leader_frames = 1, frames = 2)");
+	/* a 10 m segment broadside at 1 km: one N-wave, arriving at D / c to
+	 * a sample, lasting T + the smoothing 2e-6 D */
+	straight_bolt(&b, vec(-5, 0, 0), vec(5, 0, 0), 1);
+	o.listener = vec(0, 0, D);
+	thunder_render(&b, &s, &o, &snd);
+	sound_measure(&snd, rate, &first, &last, &top, &f_far);
+	want = (T + THUNDER_SMOOTH * D) * rate;
+	check(labs(first - (long)ceil(D / THUNDER_C * rate)) <= 1 && fabs((last - first + 1) - want) <= 2,
+	      "thunder: one segment broadside, D / c late, T + smoothing long",
+	      "first sample %ld (want %.1f), %ld samples long (want %.1f; T = %.3g s, R0 = %.3g m)", first,
+	      D / THUNDER_C * rate, last - first + 1, want, T, thunder_radius(THUNDER_E0));
+	free(snd.s);
+	/* nearer, the same wave carries more of its high frequencies */
+	o.listener = vec(0, 0, 100);
+	thunder_render(&b, &s, &o, &snd);
+	sound_measure(&snd, rate, &first, &last, &top, &f_near);
+	free(snd.s);
+	o.listener = vec(0, 0, 5000);
+	thunder_render(&b, &s, &o, &snd);
+	sound_measure(&snd, rate, &first, &last, &top, &f_far);
+	free(snd.s);
+	check(f_far < 0.5 * f_near, "thunder: more distance, less high frequency",
+	      "rough frequency %.0f Hz at 100 m, %.0f Hz at 5 km", f_near, f_far);
+	bolt_free(&b);
+
+	/* a straight 200 m channel of 20 segments end on from 1 km below its
+	 * end rumbles for its length / c; broadside from 1 km it is shorter
+	 * and louder; the first arrival is the nearest segment's */
+	straight_bolt(&b, vec(0, 200, 0), vec(0, 0, 0), 20);
+	o.listener = vec(0, -1000, 0);
+	thunder_render(&b, &s, &o, &snd);
+	sound_measure(&snd, rate, &first, &last, &top_end, &f_far);
+	free(snd.s);
+	got = (last - first) / rate;
+	want = 200 / THUNDER_C + T + THUNDER_SMOOTH * 1200;
+	o.listener = vec(1000, 100, 0);
+	thunder_render(&b, &s, &o, &snd);
+	sound_measure(&snd, rate, &first2, &last2, &top_side, &f_far);
+	free(snd.s);
+	ok = fabs(got - want) < 0.02 * want && labs(first - (long)ceil(1000 / THUNDER_C * rate)) <= 1;
+	check(ok && (last2 - first2) / rate < 0.1 * got && top_side > 2 * top_end &&
+	          labs(first2 - (long)ceil(1000 / THUNDER_C * rate)) <= 1,
+	      "thunder: end on it rumbles for the channel's length / c, broadside it is shorter and louder",
+	      "end on %.4f s (want %.4f), first at %ld; broadside %.4f s, first at %ld; peaks %.3g and %.3g", got, want,
+	      first, (last2 - first2) / rate, first2, top_end, top_side);
+	bolt_free(&b);
+
+	/* two strokes: two claps, the second at its stroke's frame time, the
+	 * later stroke (later_strokes 0.5) with a shorter wave */
+	must_parse(&s, "LIGHTNING(seed_point = POINT{0, 100, 0}, ground = 0, metres_per_unit = 1, strokes = 2, "
+	               "return_strokes = strokes, leader_frames = 1, frames = 30, fps = 30, stroke_interval = 0.1, "
+	               "slow_motion = 1)");
+	straight_bolt(&b, vec(-5, 0, 0), vec(5, 0, 0), 1);
+	o.listener = vec(0, 0, D);
+	thunder_render(&b, &s, &o, &snd);
+	ok = thunder_strokes(&s, t, pk, 8) == 2 && fabs(t[1] - 3 / 30.0) < 1e-12 && pk[1] == 0.5;
+	{
+		long a0 = (long)ceil(D / THUNDER_C * rate), a1 = (long)ceil((t[1] + D / THUNDER_C) * rate), i, gap = 0;
+		double e = THUNDER_E0 * 0.5, len1 = (thunder_length(e) + THUNDER_SMOOTH * D) * rate;
+		for (i = a0 + (long)((T + THUNDER_SMOOTH * D) * rate) + 2; i < a1 - 1; i++)
+			gap += snd.s[i] != 0;
+		for (i = a1 + (long)len1 + 2; i < snd.n; i++)
+			gap += snd.s[i] != 0;
+		ok &= gap == 0 && snd.s[a1] != 0 && snd.s[a1 - 2] == 0;
+		check(ok, "thunder: two strokes, two claps, the second at its stroke's time",
+		      "strokes at %g s and %g s (peaks %g, %g); %ld samples sound between or after the claps", t[0], t[1],
+		      pk[0], pk[1], gap);
+	}
+	free(snd.s);
+	bolt_free(&b);
+}
+
 int
 main(void)
 {
@@ -1872,5 +2002,6 @@ main(void)
 	test_glow_balls();
 	test_branch_fade();
 	test_model_solids();
+	test_thunder();
 	return failures ? 1 : 0;
 }

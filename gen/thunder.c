@@ -1,0 +1,194 @@
+/* Thunder from the bolt's own segments; see thunder.h and the README's
+ * "Thunder". */
+#include <math.h>
+#include <sndfile.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "anim.h"
+#include "thunder.h"
+
+double
+thunder_radius(double e)
+{
+	return sqrt(e / (PI * THUNDER_P0));
+}
+
+double
+thunder_length(double e)
+{
+	return thunder_radius(e) / (0.63 * THUNDER_C);
+}
+
+int
+thunder_strokes(const Spec *s, double *t, double *peak, int most)
+{
+	int P = anim_period(s), n = 0, k;
+
+	for (k = 0; k < (int)s->strokes && k < most; k++) {
+		double f = s->leader_frames + (double)k * P;
+		if (f > s->frames)
+			break;
+		t[n] = (f - 1) / s->fps;
+		/* the timeline's peaks: later_strokes^k (the paper's sinusoid), or
+		 * later_strokes for each stroke after the first */
+		peak[n++] = s->return_strokes == STROKES_SINUSOID ? pow(s->later_strokes, k) : k ? s->later_strokes : 1;
+	}
+	return n;
+}
+
+/* The N-wave of length T from 1 down to -1, as the air smooths it over w
+ * seconds (its mean over the w before t), at t after its arrival: the
+ * difference of its integral t - t^2 / T over [t - w, t], divided by w. */
+static double
+nwave(double t, double T, double w)
+{
+	double a, b;
+
+	if (w < 1e-3 * T)
+		return t >= 0 && t < T ? 1 - 2 * t / T : 0;
+	a = fmin(fmax(t - w, 0), T), b = fmin(fmax(t, 0), T);
+	return (b - b * b / T - (a - a * a / T)) / w;
+}
+
+/* One segment's wave from stroke time t0: pieces short enough that the
+ * spread of their arrivals resolves the wave, each its share of the
+ * segment's pressure, from its point nearest the listener. */
+static void
+sound_segment(const Segment *g, double e, double t0, double mpu, const ThunderOptions *o, Sound *out)
+{
+	double R0 = thunder_radius(e), T = thunder_length(e), L = vec_len(vec_sub(g->b, g->a)) * mpu;
+	double ra = vec_len(vec_sub(g->a, o->listener)) * mpu, rb = vec_len(vec_sub(g->b, o->listener)) * mpu;
+	int n = (int)ceil(fabs(ra - rb) / THUNDER_C / (T / 4)), j, c;
+
+	n = n < 1 ? 1 : n > 4096 ? 4096 : n;
+	for (j = 0; j < n; j++) {
+		/* the piece's point nearest the listener, so that the first
+		 * sound is the nearest point's */
+		Vec pa = vec_add(g->a, vec_scale(vec_sub(g->b, g->a), (double)j / n)), e = vec_scale(vec_sub(g->b, g->a), 1.0 / n);
+		double u = vec_dot(e, e) > 0 ? fmin(fmax(vec_dot(vec_sub(o->listener, pa), e) / vec_dot(e, e), 0), 1) : 0;
+		Vec p = vec_add(pa, vec_scale(e, u)), d = vec_sub(p, o->listener);
+		double r = fmax(vec_len(d) * mpu, R0), w = THUNDER_SMOOTH * r, t = t0 + r / THUNDER_C;
+		/* cylindrical within the segment's length, spherical beyond */
+		double amp = (r <= L ? sqrt(R0 / r) : sqrt(R0 / L) * L / r) / n, gain[2] = {1, 1};
+		long i0 = (long)ceil(t * o->rate), i1 = (long)ceil((t + T + w) * o->rate), i;
+
+		if (out->channels == 2) {
+			double pan = vec_len(d) > 0 ? vec_dot(d, o->right) / vec_len(d) : 0;
+			gain[0] = sqrt((1 - pan) / 2), gain[1] = sqrt((1 + pan) / 2);
+		}
+		for (i = i0; i < i1 && i < out->n; i++) {
+			double v = amp * nwave((double)i / o->rate - t, T, w);
+			for (c = 0; c < out->channels; c++)
+				out->s[i * out->channels + c] += (float)(v * gain[c]);
+		}
+	}
+}
+
+int
+thunder_render(const Bolt *b, const Spec *s, const ThunderOptions *o, Sound *out)
+{
+	double t[64], peak[64], last = s->frames / s->fps, mpu = s->metres_per_unit;
+	int ns = thunder_strokes(s, t, peak, 64), k, i;
+
+	/* long enough for the farthest wave, smoothed, and a quarter second */
+	for (i = 0; i < b->nseg; i++) {
+		const Segment *g = &b->seg[i];
+		double r = fmax(vec_len(vec_sub(g->a, o->listener)), vec_len(vec_sub(g->b, o->listener))) * mpu;
+		double e = THUNDER_E0 * g->life;
+		last = fmax(last, (ns ? t[ns - 1] : 0) + r / THUNDER_C + thunder_length(e) + THUNDER_SMOOTH * r + 0.25);
+	}
+	out->channels = vec_len(o->right) > 0 ? 2 : 1;
+	out->n = (long)ceil(last * o->rate);
+	out->s = calloc((size_t)out->n * (size_t)out->channels, sizeof *out->s);
+	if (!out->s)
+		return -1;
+	for (k = 0; k < ns; k++) {
+		int f = (int)floor(t[k] * s->fps + 1.5);
+		for (i = 0; i < b->nseg; i++) {
+			const Segment *g = &b->seg[i];
+			double I = g->level == 0 ? peak[k] : k == 0 ? 1 : 0;
+			if (I > 0 && anim_reached(b, s, i, f))
+				sound_segment(g, THUNDER_E0 * g->life * I, t[k], mpu, o, out);
+		}
+	}
+	return 0;
+}
+
+/* libsndfile writes into memory (it seeks back to finish the header), so
+ * that the file is written whole through zap's own output. */
+typedef struct {
+	unsigned char *p;
+	sf_count_t n, cap, at;
+} Mem;
+
+static sf_count_t mem_len(void *u) { return ((Mem *)u)->n; }
+static sf_count_t mem_tell(void *u) { return ((Mem *)u)->at; }
+
+static sf_count_t
+mem_seek(sf_count_t off, int whence, void *u)
+{
+	Mem *m = u;
+
+	m->at = whence == SEEK_SET ? off : whence == SEEK_CUR ? m->at + off : m->n + off;
+	return m->at;
+}
+
+static sf_count_t
+mem_read(void *p, sf_count_t n, void *u)
+{
+	Mem *m = u;
+
+	n = m->at + n > m->n ? m->n - m->at : n;
+	memcpy(p, m->p + m->at, (size_t)n);
+	m->at += n;
+	return n;
+}
+
+static sf_count_t
+mem_write(const void *p, sf_count_t n, void *u)
+{
+	Mem *m = u;
+
+	if (m->at + n > m->cap) {
+		sf_count_t cap = 2 * (m->at + n);
+		unsigned char *q = realloc(m->p, (size_t)cap);
+		if (!q)
+			return 0;
+		m->p = q, m->cap = cap;
+	}
+	memcpy(m->p + m->at, p, (size_t)n);
+	m->at += n;
+	m->n = m->at > m->n ? m->at : m->n;
+	return n;
+}
+
+int
+thunder_write_wav(FILE *f, const Sound *out, double rate, double peak)
+{
+	SF_VIRTUAL_IO io = {mem_len, mem_seek, mem_read, mem_write, mem_tell};
+	SF_INFO info = {0};
+	Mem m = {0};
+	SNDFILE *sf;
+	double top = 0;
+	long i, n = out->n * out->channels;
+	int ok;
+
+	for (i = 0; i < n; i++)
+		top = fmax(top, fabs(out->s[i]));
+	for (i = 0; i < n && top > 0; i++)
+		out->s[i] = (float)(out->s[i] * peak / top);
+	info.samplerate = (int)rate;
+	info.channels = out->channels;
+	info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
+	if (!(sf = sf_open_virtual(&io, SFM_WRITE, &info, &m))) {
+		free(m.p);
+		return -1;
+	}
+	sf_command(sf, SFC_SET_CLIPPING, NULL, SF_TRUE);
+	ok = sf_writef_float(sf, out->s, out->n) == out->n;
+	ok &= sf_close(sf) == 0;
+	ok = ok && fwrite(m.p, 1, (size_t)m.n, f) == (size_t)m.n;
+	free(m.p);
+	return ok ? 0 : -1;
+}
