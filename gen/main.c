@@ -1,6 +1,5 @@
 /* zap: the command line. */
 #include <errno.h>
-#include <sndfile.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -462,6 +461,7 @@ write_thunder(Args *a, const Bolt *b, const Spec *s)
 {
 	Sound snd;
 	Out out;
+	double secs;
 	int rc;
 
 	if (!(s->metres_per_unit > 0)) {
@@ -475,14 +475,18 @@ write_thunder(Args *a, const Bolt *b, const Spec *s)
 			return usage_error("%s", "expected --look-at off the listener's up line, found it on it");
 		a->th.right = vec_unit(r);
 	}
-	if (thunder_render(b, s, &a->th, &snd) < 0) {
+	if ((rc = thunder_render(b, s, &a->th, &snd, &secs)) == -2) {
+		warnf("%s: expected thunder that ends within %.0f s, found %.3g s: the listener is too far from the bolt",
+		      a->spec, THUNDER_LONGEST, secs);
+		return ZAP_EINPUT;
+	}
+	if (rc < 0) {
 		warnf("out of memory for the thunder's samples");
 		return ZAP_EIO;
 	}
 	rc = out_open(&out, a->out);
 	if (rc == ZAP_OK) {
 		if (thunder_write_wav(out.f, &snd, a->th.rate, a->peak) < 0) {
-			warnf("cannot write the WAV: %s", sf_strerror(NULL));
 			out_abandon(&out);
 			rc = ZAP_EIO;
 		} else {
@@ -586,7 +590,7 @@ main(int argc, char **argv)
 	if (!a.spec)
 		return usage_error("%s", "missing SPEC file");
 	if (!strcmp(a.cmd, "thunder") && !a.listener_given)
-		return usage_error("%s", "expected --listener X,Y,Z (or a camera's --location) for zap thunder");
+		return usage_error("%s", "expected --listener X,Y,Z (or a camera's --location) for zap thunder, found none");
 	if (a.frame_view.x > 0 && a.cam_given)
 		return usage_error("%s", "expected --frame-view or camera options, not both");
 	if (!a.right_given)
@@ -598,6 +602,11 @@ main(int argc, char **argv)
 		return run_model(&a);
 	if (!strcmp(a.cmd, "storm") || ((!strcmp(a.cmd, "bolt") || !strcmp(a.cmd, "timeline")) && is_storm(a.spec)))
 		return run_storm(&a);
+	if (!strcmp(a.cmd, "thunder") && is_storm(a.spec)) {
+		warnf("%s: expected a LIGHTNING spec for zap thunder, found a STORM (a storm's thunder is not made yet)",
+		      a.spec);
+		return ZAP_EINPUT;
+	}
 	rc = spec_load(&spec, a.spec, &a.over);
 	if (rc != ZAP_OK)
 		return rc;

@@ -7,6 +7,7 @@
 
 #include "anim.h"
 #include "thunder.h"
+#include "util.h"
 
 double
 thunder_radius(double e)
@@ -17,7 +18,7 @@ thunder_radius(double e)
 double
 thunder_length(double e)
 {
-	return thunder_radius(e) / (0.63 * THUNDER_C);
+	return 0.66 * thunder_radius(e) / (0.63 * THUNDER_C);
 }
 
 int
@@ -52,16 +53,19 @@ nwave(double t, double T, double w)
 }
 
 /* One segment's wave from stroke time t0: pieces short enough that the
- * spread of their arrivals resolves the wave, each its share of the
- * segment's pressure, from its point nearest the listener. */
+ * spread of their arrivals resolves the wave (smoothed), each sounding
+ * from its point nearest the listener with the pressure of its length
+ * over THUNDER_LINE, so that however finely a channel is cut it sounds
+ * the same: sqrt(R0 / r) within THUNDER_LINE (a line's cylindrical wave),
+ * sqrt(R0 / THUNDER_LINE) THUNDER_LINE / r beyond (a point's). */
 static void
 sound_segment(const Segment *g, double e, double t0, double mpu, const ThunderOptions *o, Sound *out)
 {
 	double R0 = thunder_radius(e), T = thunder_length(e), L = vec_len(vec_sub(g->b, g->a)) * mpu;
 	double ra = vec_len(vec_sub(g->a, o->listener)) * mpu, rb = vec_len(vec_sub(g->b, o->listener)) * mpu;
-	int n = (int)ceil(fabs(ra - rb) / THUNDER_C / (T / 4)), j, c;
+	double pieces = ceil(fabs(ra - rb) / THUNDER_C / ((T + THUNDER_SMOOTH * fmin(ra, rb)) / 8));
+	int n = pieces < 1 ? 1 : pieces > 4096 ? 4096 : (int)pieces, j, c;
 
-	n = n < 1 ? 1 : n > 4096 ? 4096 : n;
 	for (j = 0; j < n; j++) {
 		/* the piece's point nearest the listener, so that the first
 		 * sound is the nearest point's */
@@ -69,8 +73,9 @@ sound_segment(const Segment *g, double e, double t0, double mpu, const ThunderOp
 		double u = vec_dot(e, e) > 0 ? fmin(fmax(vec_dot(vec_sub(o->listener, pa), e) / vec_dot(e, e), 0), 1) : 0;
 		Vec p = vec_add(pa, vec_scale(e, u)), d = vec_sub(p, o->listener);
 		double r = fmax(vec_len(d) * mpu, R0), w = THUNDER_SMOOTH * r, t = t0 + r / THUNDER_C;
-		/* cylindrical within the segment's length, spherical beyond */
-		double amp = (r <= L ? sqrt(R0 / r) : sqrt(R0 / L) * L / r) / n, gain[2] = {1, 1};
+		double amp = (r <= THUNDER_LINE ? sqrt(R0 / r) : sqrt(R0 / THUNDER_LINE) * THUNDER_LINE / r) * L /
+		             THUNDER_LINE / n;
+		double gain[2] = {1, 1};
 		long i0 = (long)ceil(t * o->rate), i1 = (long)ceil((t + T + w) * o->rate), i;
 
 		if (out->channels == 2) {
@@ -86,10 +91,10 @@ sound_segment(const Segment *g, double e, double t0, double mpu, const ThunderOp
 }
 
 int
-thunder_render(const Bolt *b, const Spec *s, const ThunderOptions *o, Sound *out)
+thunder_render(const Bolt *b, const Spec *s, const ThunderOptions *o, Sound *out, double *seconds)
 {
-	double t[64], peak[64], last = s->frames / s->fps, mpu = s->metres_per_unit;
-	int ns = thunder_strokes(s, t, peak, 64), k, i;
+	double t[100], peak[100], last = s->frames / s->fps, mpu = s->metres_per_unit;
+	int ns = thunder_strokes(s, t, peak, 100), k, i;
 
 	/* long enough for the farthest wave, smoothed, and a quarter second */
 	for (i = 0; i < b->nseg; i++) {
@@ -98,6 +103,10 @@ thunder_render(const Bolt *b, const Spec *s, const ThunderOptions *o, Sound *out
 		double e = THUNDER_E0 * g->life;
 		last = fmax(last, (ns ? t[ns - 1] : 0) + r / THUNDER_C + thunder_length(e) + THUNDER_SMOOTH * r + 0.25);
 	}
+	*seconds = last;
+	memset(out, 0, sizeof *out);
+	if (!(last <= THUNDER_LONGEST))
+		return -2;
 	out->channels = vec_len(o->right) > 0 ? 2 : 1;
 	out->n = (long)ceil(last * o->rate);
 	out->s = calloc((size_t)out->n * (size_t)out->channels, sizeof *out->s);
@@ -120,6 +129,7 @@ thunder_render(const Bolt *b, const Spec *s, const ThunderOptions *o, Sound *out
 typedef struct {
 	unsigned char *p;
 	sf_count_t n, cap, at;
+	int full;          /* a write found no memory */
 } Mem;
 
 static sf_count_t mem_len(void *u) { return ((Mem *)u)->n; }
@@ -130,8 +140,10 @@ mem_seek(sf_count_t off, int whence, void *u)
 {
 	Mem *m = u;
 
-	m->at = whence == SEEK_SET ? off : whence == SEEK_CUR ? m->at + off : m->n + off;
-	return m->at;
+	off = whence == SEEK_SET ? off : whence == SEEK_CUR ? m->at + off : m->n + off;
+	if (off < 0)
+		return -1;
+	return m->at = off;
 }
 
 static sf_count_t
@@ -139,8 +151,9 @@ mem_read(void *p, sf_count_t n, void *u)
 {
 	Mem *m = u;
 
-	n = m->at + n > m->n ? m->n - m->at : n;
-	memcpy(p, m->p + m->at, (size_t)n);
+	n = m->at >= m->n ? 0 : m->at + n > m->n ? m->n - m->at : n;
+	if (n > 0)
+		memcpy(p, m->p + m->at, (size_t)n);
 	m->at += n;
 	return n;
 }
@@ -153,10 +166,14 @@ mem_write(const void *p, sf_count_t n, void *u)
 	if (m->at + n > m->cap) {
 		sf_count_t cap = 2 * (m->at + n);
 		unsigned char *q = realloc(m->p, (size_t)cap);
-		if (!q)
+		if (!q) {
+			m->full = 1;
 			return 0;
+		}
 		m->p = q, m->cap = cap;
 	}
+	if (m->at > m->n)   /* a seek past the end: zeros between */
+		memset(m->p + m->n, 0, (size_t)(m->at - m->n));
 	memcpy(m->p + m->at, p, (size_t)n);
 	m->at += n;
 	m->n = m->at > m->n ? m->at : m->n;
@@ -182,13 +199,18 @@ thunder_write_wav(FILE *f, const Sound *out, double rate, double peak)
 	info.channels = out->channels;
 	info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
 	if (!(sf = sf_open_virtual(&io, SFM_WRITE, &info, &m))) {
+		warnf("cannot make the WAV: %s", sf_strerror(NULL));
 		free(m.p);
 		return -1;
 	}
 	sf_command(sf, SFC_SET_CLIPPING, NULL, SF_TRUE);
 	ok = sf_writef_float(sf, out->s, out->n) == out->n;
+	if (!ok)
+		warnf("cannot make the WAV: %s", m.full ? "out of memory" : sf_strerror(sf));
 	ok &= sf_close(sf) == 0;
-	ok = ok && fwrite(m.p, 1, (size_t)m.n, f) == (size_t)m.n;
+	/* what reaches f is zap's own output's to report */
+	if (ok)
+		fwrite(m.p, 1, (size_t)m.n, f);
 	free(m.p);
 	return ok ? 0 : -1;
 }

@@ -17,6 +17,8 @@
 #define THUNDER_P0 101325.0    /* Pa, the air's pressure */
 #define THUNDER_E0 1e5         /* J/m a channel dissipates in a stroke of intensity 1 */
 #define THUNDER_SMOOTH 2e-6    /* s of smoothing a metre travelled: the air's absorption */
+#define THUNDER_LINE 10.0      /* m: a channel sounds as a line within it, as a point beyond */
+#define THUNDER_LONGEST 3600.0 /* s: the longest sound zap writes */
 
 typedef struct {
 	Vec listener;      /* in the scene's space, as the bolt is */
@@ -31,8 +33,8 @@ typedef struct {
 } Sound;
 
 /* N-wave of a channel dissipating e J/m: Few's relaxation radius
- * R0 = sqrt(e / (pi p0)), and the wave's length T = R0 / (0.63 c), whose
- * spectrum peaks near Few's 0.63 c / R0. */
+ * R0 = sqrt(e / (pi p0)), and the wave's length T = 0.66 R0 / (0.63 c):
+ * an N-wave's spectrum peaks at 0.66 / T, here Few's 0.63 c / R0. */
 double thunder_radius(double e);
 double thunder_length(double e);
 
@@ -41,12 +43,13 @@ double thunder_length(double e);
  * the main channel (branches sound with the first alone). */
 int thunder_strokes(const Spec *s, double *t, double *peak, int most);
 
-/* The pressure at the listener (in units of p0), long enough for the last
- * wave to arrive and the animation to end; -1 when out of memory. */
-int thunder_render(const Bolt *b, const Spec *s, const ThunderOptions *o, Sound *out);
+/* The pressure at the listener, long enough for the last wave to arrive
+ * and the animation to end; -1 when out of memory, -2 when that would be
+ * longer than THUNDER_LONGEST (*seconds says how long). */
+int thunder_render(const Bolt *b, const Spec *s, const ThunderOptions *o, Sound *out, double *seconds);
 
-/* out as a 16-bit WAV, its loudest sample at peak of full scale. -1 when
- * libsndfile or writing fails. */
+/* out (scaled in place) as a 16-bit WAV, its loudest sample at peak of
+ * full scale. -1 after saying why, when libsndfile or memory fails. */
 int thunder_write_wav(FILE *f, const Sound *out, double rate, double peak);
 
 #endif

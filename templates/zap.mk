@@ -140,14 +140,17 @@ THUNDER =
 $(if $(filter-out 0 1,$(call given,THUNDER)),$(error zap: expected THUNDER=1, THUNDER=0 or none, found '$(call given,THUNDER)'))
 ANIM_SOUND = $(if $(filter 1,$(THUNDER)),$(ANIM_DIR)/thunder.wav)
 $(ANIM_DIR)/sound: FORCE
-	$(call write_changed,thunder $(THUNDER))
+	$(call write_changed,thunder $(if $(ANIM_SOUND),1,0))
 $(ANIM_DIR)/thunder.wav: $(ANIM_SPEC) $(ANIM_DIR)/view $(ZAP)
+	$(if $(filter --location,$(ANIM_CAMERA)),,@echo "zap: expected THUNDER=1 with a camera's --location in ANIM_CAMERA (the listener), found none" >&2; exit 1)
 	$(ZAP) thunder $(ANIM_SPEC) $(ANIM_VIEW) -o $@
 
 # the seconds the last frame is held: the sound's length less the frames'
+# (the sound first among the MP4's prerequisites, so that a spec it
+# cannot be made from stops make before the frames are rendered)
 hold = $$(ffprobe -v error -show_entries format=duration -of csv=p=0 $(1) | \
 	awk -v n=$(words $(ANIM_FRAMES)) -v fps=$(ANIM_FPS) '{ h = $$1 - n / fps; printf "%.6f", (h > 0 ? h : 0) }')
-$(ANIM_DIR)/$(ANIM_NAME).mp4: $(ANIM_PNGS) $(ANIM_SOUND) $(ANIM_DIR)/sound
+$(ANIM_DIR)/$(ANIM_NAME).mp4: $(ANIM_SOUND) $(ANIM_PNGS) $(ANIM_DIR)/sound
 	ffmpeg -nostdin -y -loglevel error -framerate $(ANIM_FPS) -start_number 1 -i $(ANIM_DIR)/frame-%03d.png \
 		$(if $(ANIM_SOUND),-i $(ANIM_SOUND)) \
 		-vf "$(if $(ANIM_SOUND),tpad=stop_mode=clone:stop_duration=$(call hold,$(ANIM_SOUND))$(comma))pad=ceil(iw/2)*2:ceil(ih/2)*2" \
@@ -163,7 +166,7 @@ $(ANIM_DIR)/sheet.png: $(ANIM_PNGS)
 		--mosaic $(if $(filter 8,$(words $(ANIM_SHEET))),4x2,$(words $(ANIM_SHEET))x1) -o $@.tmp.png && mv $@.tmp.png $@
 
 ifneq ($(FARM),slurm)
-anim: $(ANIM_DIR)/$(ANIM_NAME).gif $(ANIM_DIR)/$(ANIM_NAME).mp4 $(ANIM_DIR)/sheet.png
+anim: $(ANIM_SOUND) $(ANIM_DIR)/$(ANIM_NAME).gif $(ANIM_DIR)/$(ANIM_NAME).mp4 $(ANIM_DIR)/sheet.png
 	@echo "zap: wrote $(ANIM_DIR)/$(ANIM_NAME).gif, $(ANIM_NAME).mp4, sheet.png and $(words $(ANIM_FRAMES)) frames"
 endif
 

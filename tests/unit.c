@@ -1886,7 +1886,7 @@ test_thunder(void)
 	Sound snd;
 	ThunderOptions o = {{0, 0, 0}, {0, 0, 0}, 48000};
 	double rate = 48000, D = 1000, T = thunder_length(THUNDER_E0), top, f_near, f_far, top_end, top_side;
-	double want, got, t[8], pk[8];
+	double want, got, t[8], pk[8], secs, top16;
 	long first, last, first2, last2;
 	int ok;
 
@@ -1896,7 +1896,7 @@ test_thunder(void)
 	 * a sample, lasting T + the smoothing 2e-6 D */
 	straight_bolt(&b, vec(-5, 0, 0), vec(5, 0, 0), 1);
 	o.listener = vec(0, 0, D);
-	thunder_render(&b, &s, &o, &snd);
+	thunder_render(&b, &s, &o, &snd, &secs);
 	sound_measure(&snd, rate, &first, &last, &top, &f_far);
 	want = (T + THUNDER_SMOOTH * D) * rate;
 	check(labs(first - (long)ceil(D / THUNDER_C * rate)) <= 1 && fabs((last - first + 1) - want) <= 2,
@@ -1906,11 +1906,11 @@ test_thunder(void)
 	free(snd.s);
 	/* nearer, the same wave carries more of its high frequencies */
 	o.listener = vec(0, 0, 100);
-	thunder_render(&b, &s, &o, &snd);
+	thunder_render(&b, &s, &o, &snd, &secs);
 	sound_measure(&snd, rate, &first, &last, &top, &f_near);
 	free(snd.s);
 	o.listener = vec(0, 0, 5000);
-	thunder_render(&b, &s, &o, &snd);
+	thunder_render(&b, &s, &o, &snd, &secs);
 	sound_measure(&snd, rate, &first, &last, &top, &f_far);
 	free(snd.s);
 	check(f_far < 0.5 * f_near, "thunder: more distance, less high frequency",
@@ -1922,13 +1922,13 @@ test_thunder(void)
 	 * and louder; the first arrival is the nearest segment's */
 	straight_bolt(&b, vec(0, 200, 0), vec(0, 0, 0), 20);
 	o.listener = vec(0, -1000, 0);
-	thunder_render(&b, &s, &o, &snd);
+	thunder_render(&b, &s, &o, &snd, &secs);
 	sound_measure(&snd, rate, &first, &last, &top_end, &f_far);
 	free(snd.s);
 	got = (last - first) / rate;
 	want = 200 / THUNDER_C + T + THUNDER_SMOOTH * 1200;
 	o.listener = vec(1000, 100, 0);
-	thunder_render(&b, &s, &o, &snd);
+	thunder_render(&b, &s, &o, &snd, &secs);
 	sound_measure(&snd, rate, &first2, &last2, &top_side, &f_far);
 	free(snd.s);
 	ok = fabs(got - want) < 0.02 * want && labs(first - (long)ceil(1000 / THUNDER_C * rate)) <= 1;
@@ -1939,6 +1939,38 @@ test_thunder(void)
 	      first, (last2 - first2) / rate, first2, top_end, top_side);
 	bolt_free(&b);
 
+	/* however finely a channel is cut, it sounds the same: 200 m broadside
+	 * from 1 km in 16 segments and in 64 */
+	straight_bolt(&b, vec(0, 200, 0), vec(0, 0, 0), 16);
+	o.listener = vec(1000, 100, 0);
+	thunder_render(&b, &s, &o, &snd, &secs);
+	sound_measure(&snd, rate, &first, &last, &top16, &f_far);
+	free(snd.s);
+	bolt_free(&b);
+	straight_bolt(&b, vec(0, 200, 0), vec(0, 0, 0), 64);
+	thunder_render(&b, &s, &o, &snd, &secs);
+	sound_measure(&snd, rate, &first, &last, &top, &f_far);
+	free(snd.s);
+	bolt_free(&b);
+	check(fabs(top / top16 - 1) < 0.05, "thunder: a channel in 64 segments is as loud as in 16",
+	      "peaks %.4g and %.4g", top, top16);
+	/* stereo: a source on the listener's right (up y, looking along +z:
+	 * POV-Ray's right is +x) is louder in the right channel */
+	straight_bolt(&b, vec(300, 0, -5), vec(300, 0, 5), 1);
+	o.listener = vec(0, 0, 0), o.right = vec(1, 0, 0);
+	thunder_render(&b, &s, &o, &snd, &secs);
+	{
+		double e[2] = {0, 0};
+		long i;
+		for (i = 0; i < snd.n; i++)
+			e[0] += (double)snd.s[2 * i] * snd.s[2 * i], e[1] += (double)snd.s[2 * i + 1] * snd.s[2 * i + 1];
+		check(snd.channels == 2 && e[1] > 100 * e[0], "thunder: stereo, a source on the right in the right channel",
+		      "%d channels, energy left %.3g, right %.3g", snd.channels, e[0], e[1]);
+	}
+	free(snd.s);
+	bolt_free(&b);
+	o.right = vec(0, 0, 0);
+
 	/* two strokes: two claps, the second at its stroke's frame time, the
 	 * later stroke (later_strokes 0.5) with a shorter wave */
 	must_parse(&s, "LIGHTNING(seed_point = POINT{0, 100, 0}, ground = 0, metres_per_unit = 1, strokes = 2, "
@@ -1946,7 +1978,7 @@ test_thunder(void)
 	               "slow_motion = 1)");
 	straight_bolt(&b, vec(-5, 0, 0), vec(5, 0, 0), 1);
 	o.listener = vec(0, 0, D);
-	thunder_render(&b, &s, &o, &snd);
+	thunder_render(&b, &s, &o, &snd, &secs);
 	ok = thunder_strokes(&s, t, pk, 8) == 2 && fabs(t[1] - 3 / 30.0) < 1e-12 && pk[1] == 0.5;
 	{
 		long a0 = (long)ceil(D / THUNDER_C * rate), a1 = (long)ceil((t[1] + D / THUNDER_C) * rate), i, gap = 0;
