@@ -25,6 +25,10 @@ for c in munged slurmctld slurmd sbatch squeue sinfo; do
 done
 
 rm -rf "$T"
+mkdir -p "$T"
+# the daemons leave the folder they start in: every path they are given
+# is absolute
+T=$(cd "$T" && pwd)
 D=$T/cluster
 mkdir -p "$D/state" "$D/spool"
 chmod 755 "$T" "$D"
@@ -84,9 +88,10 @@ trap 'stop >/dev/null' EXIT
 munged --force --socket="$D/munge.sock" --key-file="$D/munge.key" --pid-file="$D/munged.pid" \
 	--log-file="$D/munged.log" --seed-file="$D/munged.seed" &&
 	slurmctld -f "$D/slurm.conf" && slurmd -f "$D/slurm.conf"
-up=""
-for i in $(seq 1 100); do
-	[ "$(sinfo -h -o %T 2>/dev/null)" = idle ] && up=1 && break
+# at most 30 s: a client that finds no controller can itself take seconds
+up="" end=$(($(date +%s) + 30))
+while [ "$(date +%s)" -lt $end ]; do
+	[ "$(timeout 5 sinfo -h -o %T 2>/dev/null)" = idle ] && up=1 && break
 	sleep 0.2
 done
 if [ -z "$up" ]; then
@@ -100,8 +105,9 @@ mk() {
 }
 # until the queue is empty (at most 5 minutes)
 drain() {
-	for i in $(seq 1 600); do
-		[ -z "$(squeue -h 2>/dev/null)" ] && return 0
+	end=$(($(date +%s) + 300))
+	while [ "$(date +%s)" -lt $end ]; do
+		q=$(timeout 10 squeue -h 2>/dev/null) && [ -z "$q" ] && return 0
 		sleep 0.5
 	done
 	return 1
