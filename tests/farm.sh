@@ -34,12 +34,13 @@ mkdir -p "$D/state" "$D/spool"
 chmod 755 "$T" "$D"
 (umask 077 && dd if=/dev/urandom of="$D/munge.key" bs=1024 count=1 2>/dev/null)
 # ports of this run's own, so that a cluster already on the machine (or
-# another run's) is left alone
+# another run's) is left alone; the node at 127.0.0.1, whether or not its
+# name resolves
 port=$((20000 + $$ % 20000))
 node=$(hostname -s)
 cat >"$D/slurm.conf" <<EOF
 ClusterName=zaptest
-SlurmctldHost=$node
+SlurmctldHost=$node(127.0.0.1)
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
@@ -62,7 +63,7 @@ SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 MpiDefault=none
 ReturnToService=2
-NodeName=$node CPUs=$(nproc) State=UNKNOWN
+NodeName=$node NodeAddr=127.0.0.1 CPUs=$(nproc) State=UNKNOWN
 PartitionName=zaptest Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 EOF
 export SLURM_CONF="$D/slurm.conf"
@@ -87,7 +88,7 @@ trap 'stop >/dev/null' EXIT
 
 munged --force --socket="$D/munge.sock" --key-file="$D/munge.key" --pid-file="$D/munged.pid" \
 	--log-file="$D/munged.log" --seed-file="$D/munged.seed" &&
-	slurmctld -f "$D/slurm.conf" && slurmd -f "$D/slurm.conf"
+	slurmctld -f "$D/slurm.conf" && slurmd -f "$D/slurm.conf" -N "$node"
 # at most 30 s: a client that finds no controller can itself take seconds
 up="" end=$(($(date +%s) + 30))
 while [ "$(date +%s)" -lt $end ]; do
