@@ -225,6 +225,14 @@ expect "zap thunder --sample-rate 100 is a usage error" 2 $ZAP thunder scenes/de
 expect "zap thunder --peak 2 is a usage error" 2 $ZAP thunder scenes/default.zap --listener 0,0,0 --peak 2
 expect "zap thunder --look-at straight up is a usage error" 2 $ZAP thunder scenes/default.zap --listener 0,0,0 --look-at 0,5,0
 expect "zap thunder --fog is a usage error" 2 $ZAP thunder scenes/default.zap --listener 0,0,0 --fog 3
+expect "zap thunder of a storm is bad input" 1 $ZAP thunder scenes/storm.zap --listener 0,0,0 -o "$T/th4.wav"
+grep -q "^zap: scenes/storm.zap: expected a LIGHTNING spec for zap thunder, found a STORM" "$T/err" && [ ! -e "$T/th4.wav" ] &&
+	ok "zap thunder of a storm says it is not made yet" || bad "zap thunder of a storm says it is not made yet" "$(cat "$T/err")"
+printf 'LIGHTNING(seed_point = POINT{0, 100, 0}, ground = 0, metres_per_unit = 1000000)\n' >"$T/far.zap"
+expect "zap thunder of a listener past an hour's sound is bad input" 1 $ZAP thunder "$T/far.zap" --listener 1e9,0,0 -o "$T/th4.wav"
+grep -q "far.zap: expected thunder that ends within 3600 s, found .* s: the listener is too far from the bolt$" "$T/err" &&
+	[ ! -e "$T/th4.wav" ] && ok "zap thunder past an hour says the listener is too far, and writes nothing" ||
+	bad "zap thunder past an hour says the listener is too far" "$(cat "$T/err")"
 expect "zap thunder of a spec without metres_per_unit is bad input" 1 $ZAP thunder scenes/light.zap --listener 0,0,0 -o "$T/th4.wav"
 grep -q "^zap: scenes/light.zap: expected metres_per_unit in the spec for zap thunder" "$T/err" && [ ! -e "$T/th4.wav" ] &&
 	ok "zap thunder without metres_per_unit says so and writes nothing" ||
