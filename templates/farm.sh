@@ -2,7 +2,7 @@
 # farm.sh: the Slurm side of make anim FARM=slurm (farm.mk; README,
 # "Frames on a cluster"). Every job runs in the folder make ran in, on a
 # file system the nodes share, through the very make targets a local run
-# uses, so a frame is the same bytes wherever it is rendered.
+# uses, so a frame has the same pixels wherever it is rendered.
 #   submit DIR NAME CHUNK CPUS [SBATCH OPTION...]: DIR/farm/dry-run is
 #     make's dry run of the frames; the frames it would render, one a
 #     line, go to DIR/farm/todo-XXXXXX, and one job array's task k renders
