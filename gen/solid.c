@@ -78,7 +78,7 @@ model_solids(Lexer *lx, Solid *s, int room, Token at)
 	Value v;
 	Model m;
 	FILE *f;
-	int i, n = 0;
+	int i, n = 0, regular;
 
 	if (lex_expect_punct(lx, '{', "'{'") < 0)
 		return -1;
@@ -90,18 +90,18 @@ model_solids(Lexer *lx, Solid *s, int room, Token at)
 		          "found a longer one", (int)sizeof path);
 		return -1;
 	}
-	if (!(f = fopen(path, "rb")) || fstat(fileno(f), &st) < 0 || !S_ISREG(st.st_mode)) {
-		if (!f)
-			lex_error(lx, file.line, file.col, "expected a readable .soft model, found '%s', which cannot be "
-			          "opened: %s", path, strerror(errno));
-		else
-			lex_error(lx, file.line, file.col, "expected a readable .soft model, found '%s', which is not a "
-			          "regular file", path);
-		if (f)
-			fclose(f);
+	if (!(f = fopen(path, "rb"))) {
+		lex_error(lx, file.line, file.col, "expected a readable .soft model, found '%s', which cannot be "
+		          "opened: %s", path, strerror(errno));
 		return -1;
 	}
+	regular = fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode);
 	fclose(f);
+	if (!regular) {
+		lex_error(lx, file.line, file.col, "expected a readable .soft model, found '%s', which is not a "
+		          "regular file", path);
+		return -1;
+	}
 	if (model_load(&m, path) != 0)
 		return -1;
 	for (i = 0; i < m.n; i++) {

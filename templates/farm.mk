@@ -15,13 +15,12 @@ FARM_CPUS  = $(or $(patsubst +WT%,%,$(filter +WT%,$(FLAGS_$(ANIM_FLAGSET)))),1)
 
 $(if $(or $(filter-out slurm,$(call given,FARM)),$(filter-out 0 1,$(words $(call given,FARM)))),\
 	$(error zap: expected FARM=slurm or no FARM, found FARM='$(call given,FARM)'))
-$(if $(or $(call unsafe,$(call given,FARM_CHUNK),0 1 2 3 4 5 6 7 8 9),$(filter-out 1,$(words $(call given,FARM_CHUNK))),\
-	$(filter 0%,$(call given,FARM_CHUNK))),\
-	$(error zap: expected FARM_CHUNK a whole number above 0, found '$(call given,FARM_CHUNK)'))
+# check_count VARS: each a whole number above 0, one word of digits
+check_count = $(foreach v,$(1),$(if $(or $(call unsafe,$(call given,$(v)),0 1 2 3 4 5 6 7 8 9),\
+	$(filter-out 1,$(words $(call given,$(v)))),$(filter 0%,$(call given,$(v)))),\
+	$(error zap: expected $(v) a whole number above 0, found '$(call given,$(v))')))
+$(call check_count,FARM_CHUNK FARM_CPUS)
 $(call check_env,FARM_ARGS)
-$(if $(or $(call unsafe,$(call given,FARM_CPUS),0 1 2 3 4 5 6 7 8 9),$(filter-out 1,$(words $(call given,FARM_CPUS))),\
-	$(filter 0%,$(call given,FARM_CPUS))),\
-	$(error zap: expected FARM_CPUS a whole number above 0, found '$(call given,FARM_CPUS)'))
 # The tasks run the folder's own Makefile without make's options: -B
 # would list every frame for tasks that then render none.
 ifeq ($(FARM),slurm)
