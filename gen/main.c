@@ -30,8 +30,8 @@ static const char usage[] =
 	"                  [--media] [--no-glow] [--no-channel] [--glow-colour R,G,B] [--fog DISTANCE]\n"
 	"                  [--pov-camera FILE]\n"
 	"       zap storm STORM [--frame N [-o FILE.inc] [--prefix NAME] [camera options]]\n"
-	"       zap thunder SPEC --listener X,Y,Z [-o FILE.wav] [--seed N] [--look-at X,Y,Z]\n"
-	"                   [--sample-rate N] [--peak P]\n"
+	"       zap thunder SPEC|STORM --listener X,Y,Z [-o FILE.wav] [--seed N] [--look-at X,Y,Z]\n"
+	"                   [--sample-rate N] [--peak P] [--or-silence]\n"
 	"       zap new NAME [DIR]\n"
 	"       zap --help | --version | --library\n";
 
@@ -68,7 +68,9 @@ help(void)
 	      "          each return stroke an N-wave from every segment it lights;\n"
 	      "          --look-at X,Y,Z: stereo, the listener's right from there;\n"
 	      "          --location X,Y,Z is --listener (a camera's options do);\n"
-	      "          --sample-rate (48000), --peak: the loudest sample of full scale (0.9)\n"
+	      "          --sample-rate (48000), --peak: the loudest sample of full scale (0.9);\n"
+	      "          a storm's is the sum of its flashes'; --or-silence: a spec without\n"
+	      "          metres_per_unit gives the animation's length of silence, not an error\n"
 	      "  new     a folder for a scene of one's own: NAME.zap, NAME.pov, NAME.ini\n"
 	      "          and a Makefile (make, make anim, make golden, make check) in DIR\n"
 	      "          (default .), none if any is there already\n"
@@ -157,7 +159,7 @@ typedef struct {
 	int cam_given;
 	ThunderOptions th;       /* zap thunder: the listener, the rate */
 	double peak;
-	int listener_given, look_given;
+	int listener_given, look_given, or_silence;
 } Args;
 
 /* Options that take a value; each command accepts its own. */
@@ -374,10 +376,63 @@ is_storm(const char *path)
 	return strlen(head) == n && storm_is(head);
 }
 
+/* zap thunder: the listener and the bolt (b and s, or the storm st's
+ * flashes) in the scene's space; stereo with the listener's right, up x
+ * the way it looks (POV-Ray's left hand). */
+static int
+write_thunder(Args *a, const Bolt *b, const Spec *s, const Storm *st)
+{
+	Sound snd;
+	Out out;
+	double secs;
+	int rc;
+
+	if (a->look_given) {
+		Vec r = vec_cross(st ? vec(0, 1, 0) : s->up, vec_sub(a->cam.look_at, a->th.listener));
+		if (!(vec_len(r) > 0))
+			return usage_error("%s", "expected --look-at off the listener's up line, found it on it");
+		a->th.right = vec_unit(r);
+	}
+	rc = st ? thunder_storm(st, &a->th, &snd, &secs)
+	        : s->metres_per_unit > 0 ? thunder_render(b, s, &a->th, &snd, &secs) : THUNDER_UNSCALED;
+	if (rc == THUNDER_UNSCALED) {
+		if (!a->or_silence) {
+			warnf("%s: expected metres_per_unit in the %s for zap thunder (sound crosses 343 m a second), "
+			      "found none", a->spec, st ? "storm or its look spec" : "spec");
+			return ZAP_EINPUT;
+		}
+		secs = st ? st->frames / st->fps : s->frames / s->fps;
+		warnf("note: %s gives no metres_per_unit, so its thunder is %.3g s of silence", a->spec, secs);
+		rc = thunder_silence(&a->th, secs, &snd);
+	}
+	if (rc == -2) {
+		warnf("%s: expected thunder that ends within %.0f s, found %.3g s: the listener is too far from the bolt",
+		      a->spec, THUNDER_LONGEST, secs);
+		return ZAP_EINPUT;
+	}
+	if (rc == -1) {
+		warnf("out of memory for the thunder's samples");
+		return ZAP_EIO;
+	}
+	if (rc != 0)   /* a flash's own error, said */
+		return rc;
+	rc = out_open(&out, a->out);
+	if (rc == ZAP_OK) {
+		if (thunder_write_wav(out.f, &snd, a->th.rate, a->peak) < 0) {
+			out_abandon(&out);
+			rc = ZAP_EIO;
+		} else {
+			rc = out_close(&out);
+		}
+	}
+	free(snd.s);
+	return rc;
+}
+
 /* zap storm (the flashes, or with --frame that frame's include), and
  * zap bolt and zap timeline of a storm file */
 static int
-run_storm(const Args *a)
+run_storm(Args *a)
 {
 	Storm st;
 	Out out;
@@ -396,6 +451,11 @@ run_storm(const Args *a)
 		                         "flashes)");
 	if ((rc = storm_load(&st, a->spec)) != ZAP_OK)
 		return rc;
+	if (!strcmp(a->cmd, "thunder")) {
+		rc = write_thunder(a, NULL, NULL, &st);
+		storm_free(&st);
+		return rc;
+	}
 	if (!strcmp(a->cmd, "timeline") || (!strcmp(a->cmd, "storm") && a->frame <= 0)) {
 		if (!strcmp(a->cmd, "timeline"))
 			rc = storm_timeline(stdout, &st);
@@ -451,49 +511,6 @@ run_model(Args *a)
 		rc = out_close(&out);
 	}
 	model_free(&m);
-	return rc;
-}
-
-/* zap thunder: the listener and the bolt in the scene's space; stereo with
- * the listener's right, up x the way it looks (POV-Ray's left hand). */
-static int
-write_thunder(Args *a, const Bolt *b, const Spec *s)
-{
-	Sound snd;
-	Out out;
-	double secs;
-	int rc;
-
-	if (!(s->metres_per_unit > 0)) {
-		warnf("%s: expected metres_per_unit in the spec for zap thunder (sound crosses 343 m a second), "
-		      "found none", a->spec);
-		return ZAP_EINPUT;
-	}
-	if (a->look_given) {
-		Vec r = vec_cross(s->up, vec_sub(a->cam.look_at, a->th.listener));
-		if (!(vec_len(r) > 0))
-			return usage_error("%s", "expected --look-at off the listener's up line, found it on it");
-		a->th.right = vec_unit(r);
-	}
-	if ((rc = thunder_render(b, s, &a->th, &snd, &secs)) == -2) {
-		warnf("%s: expected thunder that ends within %.0f s, found %.3g s: the listener is too far from the bolt",
-		      a->spec, THUNDER_LONGEST, secs);
-		return ZAP_EINPUT;
-	}
-	if (rc < 0) {
-		warnf("out of memory for the thunder's samples");
-		return ZAP_EIO;
-	}
-	rc = out_open(&out, a->out);
-	if (rc == ZAP_OK) {
-		if (thunder_write_wav(out.f, &snd, a->th.rate, a->peak) < 0) {
-			out_abandon(&out);
-			rc = ZAP_EIO;
-		} else {
-			rc = out_close(&out);
-		}
-	}
-	free(snd.s);
 	return rc;
 }
 
@@ -577,6 +594,8 @@ main(int argc, char **argv)
 			a.ref.channel = 0;
 		else if (!strcmp(opt, "--media") && !strcmp(a.cmd, "render"))
 			a.ref.media = 1;
+		else if (!strcmp(opt, "--or-silence") && !strcmp(a.cmd, "thunder"))
+			a.or_silence = 1;
 		else if (opt[0] == '-' && opt[1]) {
 			if (i + 1 >= argc)
 				return usage_error("option %s needs a value", opt);
@@ -600,13 +619,9 @@ main(int argc, char **argv)
 		a.prefix = strcmp(a.cmd, "model") ? "Zap" : "Model";
 	if (!strcmp(a.cmd, "model") || (!strcmp(a.cmd, "render") && is_soft(a.spec)))
 		return run_model(&a);
-	if (!strcmp(a.cmd, "storm") || ((!strcmp(a.cmd, "bolt") || !strcmp(a.cmd, "timeline")) && is_storm(a.spec)))
+	if (!strcmp(a.cmd, "storm") ||
+	    ((!strcmp(a.cmd, "bolt") || !strcmp(a.cmd, "timeline") || !strcmp(a.cmd, "thunder")) && is_storm(a.spec)))
 		return run_storm(&a);
-	if (!strcmp(a.cmd, "thunder") && is_storm(a.spec)) {
-		warnf("%s: expected a LIGHTNING spec for zap thunder, found a STORM (a storm's thunder is not made yet)",
-		      a.spec);
-		return ZAP_EINPUT;
-	}
 	rc = spec_load(&spec, a.spec, &a.over);
 	if (rc != ZAP_OK)
 		return rc;
@@ -681,7 +696,7 @@ main(int argc, char **argv)
 	}
 	up_turn_bolt(&bolt, &spec);
 	if (!strcmp(a.cmd, "thunder")) {
-		rc = write_thunder(&a, &bolt, &spec);
+		rc = write_thunder(&a, &bolt, &spec, NULL);
 		bolt_free(&bolt);
 		return rc;
 	}

@@ -641,6 +641,8 @@ override(Spec *s, const SpecOverride *o, int *line)
 		s->cloud_base = o->cloud_base, line[field_index(offsetof(Spec, cloud_base))] = -1;
 		s->cloud_top = o->cloud_top, line[field_index(offsetof(Spec, cloud_top))] = -1;
 	}
+	if (o->has_scale)
+		s->metres_per_unit = o->metres_per_unit, line[field_index(offsetof(Spec, metres_per_unit))] = -1;
 }
 
 int

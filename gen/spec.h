@@ -81,9 +81,9 @@ enum { ZAP_OK = 0, ZAP_EINPUT = 1, ZAP_EUSAGE = 2, ZAP_EIO = 3 };
 /* Values from the command line (zap bolt --target X,Y,Z, ...), each as if
  * the spec gave it, in place of the spec's own. */
 typedef struct {
-	int has_target, has_seed_point, has_ground, has_up, has_type, has_cloud;
+	int has_target, has_seed_point, has_ground, has_up, has_type, has_cloud, has_scale;
 	Vec target, seed_point, up;
-	double ground, cloud_base, cloud_top;
+	double ground, cloud_base, cloud_top, metres_per_unit;
 	int type;
 } SpecOverride;
 

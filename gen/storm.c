@@ -36,6 +36,7 @@ static const Field fields[] = {
 	S("cloud_to_air", T_REAL, weight[3], 0, 1e6, 0, ""),
 	S("intracloud", T_REAL, weight[4], 0, 1e6, 0, ""),
 	S("lights", T_INT, lights, 1, 10000, 0, "line lights in a frame at most, all flashes'"),
+	S("metres_per_unit", T_REAL, metres_per_unit, 0, INF, LO_OPEN, "every flash's scale (thunder, conductors)"),
 	S("spec", T_STRING, spec_file, 0, 0, 0, "the flashes' look: a LIGHTNING spec beside the storm"),
 	S("flash", T_REAL, at[0], 0, 3600, 0, "a listed flash's time, seconds (repeatable)"),
 };
@@ -229,8 +230,8 @@ parse(Storm *st, const char *file, const char *text)
 			;
 		if (i == NFIELDS || !lex_is_punct(&ahead.tok, '=')) {
 			lex_error(&lx, at.line, at.col, "expected a storm field (seed, duration, fps, rate, box_min, box_max, "
-			          "cloud_to_ground, ground_to_cloud, cloud_to_cloud, cloud_to_air, intracloud, lights, spec, "
-			          "flash = ...), found %s", lex_found(&at));
+			          "cloud_to_ground, ground_to_cloud, cloud_to_cloud, cloud_to_air, intracloud, lights, "
+			          "metres_per_unit, spec, flash = ...), found %s", lex_found(&at));
 			return ZAP_EINPUT;
 		}
 		if (line[i] && i != F_FLASH) {
@@ -349,6 +350,8 @@ storm_flash_spec(const Storm *st, int k, Spec *s)
 	o.seed_point = fl->seed_point;
 	o.ground = st->box_min.y;
 	o.type = fl->type;
+	o.has_scale = st->metres_per_unit > 0;
+	o.metres_per_unit = st->metres_per_unit;
 	if (fl->type == TYPE_INTRACLOUD) {
 		o.has_cloud = 1;
 		o.cloud_base = st->box_max.y;

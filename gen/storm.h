@@ -27,6 +27,7 @@ typedef struct {
 typedef struct {
 	/* the fields */
 	double seed, duration, fps, rate, lights;
+	double metres_per_unit;     /* every flash's scale; 0: the look spec's */
 	Vec box_min, box_max;       /* the ground is box_min.y, the cloud box_max.y */
 	double weight[NTYPES];      /* of cloud_to_ground, ground_to_cloud, ... */
 	char spec_file[LEX_STRING_MAX];

@@ -7,6 +7,7 @@
 
 #include "anim.h"
 #include "thunder.h"
+#include "up.h"
 #include "util.h"
 
 double
@@ -90,36 +91,128 @@ sound_segment(const Segment *g, double e, double t0, double mpu, const ThunderOp
 	}
 }
 
-int
-thunder_render(const Bolt *b, const Spec *s, const ThunderOptions *o, Sound *out, double *seconds)
+/* The strokes of s up to its frame upto: their count, times and peaks. */
+static int
+strokes_upto(const Spec *s, int upto, double *t, double *peak)
 {
-	double t[100], peak[100], last = s->frames / s->fps, mpu = s->metres_per_unit;
-	int ns = thunder_strokes(s, t, peak, 100), k, i;
+	int ns = thunder_strokes(s, t, peak, 100);
+
+	while (ns > 0 && (int)floor(t[ns - 1] * s->fps + 1.5) > upto)
+		ns--;
+	return ns;
+}
+
+/* The seconds from 0 until b's last wave has passed the listener, its
+ * frame 1 at t0, its strokes up to its frame upto. */
+static double
+span(const Bolt *b, const Spec *s, const ThunderOptions *o, double t0, int upto)
+{
+	double t[100], peak[100], last = 0, mpu = s->metres_per_unit;
+	int ns = strokes_upto(s, upto, t, peak), i;
 
 	/* long enough for the farthest wave, smoothed, and a quarter second */
 	for (i = 0; i < b->nseg; i++) {
 		const Segment *g = &b->seg[i];
 		double r = fmax(vec_len(vec_sub(g->a, o->listener)), vec_len(vec_sub(g->b, o->listener))) * mpu;
 		double e = THUNDER_E0 * g->life;
-		last = fmax(last, (ns ? t[ns - 1] : 0) + r / THUNDER_C + thunder_length(e) + THUNDER_SMOOTH * r + 0.25);
+		last = fmax(last, t0 + (ns ? t[ns - 1] : 0) + r / THUNDER_C + thunder_length(e) + THUNDER_SMOOTH * r + 0.25);
 	}
-	*seconds = last;
-	memset(out, 0, sizeof *out);
-	if (!(last <= THUNDER_LONGEST))
-		return -2;
-	out->channels = vec_len(o->right) > 0 ? 2 : 1;
-	out->n = (long)ceil(last * o->rate);
-	out->s = calloc((size_t)out->n * (size_t)out->channels, sizeof *out->s);
-	if (!out->s)
-		return -1;
+	return last;
+}
+
+/* b's thunder into out, its frame 1 at t0 seconds, the strokes up to its
+ * frame upto */
+static void
+add(const Bolt *b, const Spec *s, const ThunderOptions *o, double t0, int upto, Sound *out)
+{
+	double t[100], peak[100];
+	int ns = strokes_upto(s, upto, t, peak), k, i;
+
 	for (k = 0; k < ns; k++) {
 		int f = (int)floor(t[k] * s->fps + 1.5);
 		for (i = 0; i < b->nseg; i++) {
 			const Segment *g = &b->seg[i];
 			double I = g->level == 0 ? peak[k] : k == 0 ? 1 : 0;
 			if (I > 0 && anim_reached(b, s, i, f))
-				sound_segment(g, THUNDER_E0 * g->life * I, t[k], mpu, o, out);
+				sound_segment(g, THUNDER_E0 * g->life * I, t0 + t[k], s->metres_per_unit, o, out);
 		}
+	}
+}
+
+int
+thunder_silence(const ThunderOptions *o, double seconds, Sound *out)
+{
+	memset(out, 0, sizeof *out);
+	if (!(seconds <= THUNDER_LONGEST))
+		return -2;
+	out->channels = vec_len(o->right) > 0 ? 2 : 1;
+	out->n = (long)ceil(seconds * o->rate);
+	out->s = calloc((size_t)out->n * (size_t)out->channels, sizeof *out->s);
+	return out->s ? 0 : -1;
+}
+
+int
+thunder_render(const Bolt *b, const Spec *s, const ThunderOptions *o, Sound *out, double *seconds)
+{
+	int rc;
+
+	*seconds = fmax(s->frames / s->fps, span(b, s, o, 0, (int)s->frames));
+	if ((rc = thunder_silence(o, *seconds, out)) < 0)
+		return rc;
+	add(b, s, o, 0, (int)s->frames, out);
+	return 0;
+}
+
+/* Flash k's whole bolt, turned to the scene's up, and its spec. */
+static int
+flash(const Storm *st, int k, Spec *s, Bolt *b)
+{
+	int rc = storm_flash_spec(st, k, s);
+
+	if (rc != ZAP_OK)
+		return rc;
+	if (!(s->metres_per_unit > 0)) {
+		spec_free(s);
+		return THUNDER_UNSCALED;
+	}
+	rc = bolt_grow(b, s);
+	spec_free(s);   /* the terrain: the bolt stands on it now */
+	if (rc == ZAP_OK)
+		up_turn_bolt(b, s);
+	return rc;
+}
+
+int
+thunder_storm(const Storm *st, const ThunderOptions *o, Sound *out, double *seconds)
+{
+	double last = st->frames / st->fps;
+	int k, rc, pass;
+
+	/* twice over the flashes, each grown again: first how long, then the
+	 * sound, so that one flash's bolt is held at a time */
+	memset(out, 0, sizeof *out);
+	for (pass = 0; pass < 2; pass++) {
+		if (pass == 1 && (rc = thunder_silence(o, *seconds = last, out)) < 0)
+			return rc;
+		for (k = 0; k < st->nflash; k++) {
+			const Flash *fl = &st->flash[k];
+			double t0 = (fl->start - 1) / st->fps;
+			Spec s;
+			Bolt b;
+			if ((rc = flash(st, k, &s, &b)) != ZAP_OK) {
+				free(out->s);
+				out->s = NULL;
+				return rc;
+			}
+			if (pass == 0)
+				last = fmax(last, span(&b, &s, o, t0, st->frames - fl->start + 1));
+			else
+				add(&b, &s, o, t0, st->frames - fl->start + 1, out);
+			bolt_free(&b);
+		}
+		*seconds = last;
+		if (!(last <= THUNDER_LONGEST))
+			return -2;
 	}
 	return 0;
 }

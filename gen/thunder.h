@@ -12,6 +12,7 @@
 
 #include "bolt.h"
 #include "spec.h"
+#include "storm.h"
 
 #define THUNDER_C 343.0        /* m/s, sound in air at 20 C */
 #define THUNDER_P0 101325.0    /* Pa, the air's pressure */
@@ -47,6 +48,15 @@ int thunder_strokes(const Spec *s, double *t, double *peak, int most);
  * and the animation to end; -1 when out of memory, -2 when that would be
  * longer than THUNDER_LONGEST (*seconds says how long). */
 int thunder_render(const Bolt *b, const Spec *s, const ThunderOptions *o, Sound *out, double *seconds);
+
+/* A storm's thunder: every flash's, its frame 1 at the storm frame it
+ * starts, its strokes up to the storm's last frame. 0, or -1 and -2 as
+ * thunder_render's, THUNDER_UNSCALED when a flash's spec has no
+ * metres_per_unit, or a flash's spec's or growth's ZAP_ code (said). */
+#define THUNDER_UNSCALED 100
+int thunder_storm(const Storm *st, const ThunderOptions *o, Sound *out, double *seconds);
+/* seconds of silence: 0, -1 or -2 as thunder_render's */
+int thunder_silence(const ThunderOptions *o, double seconds, Sound *out);
 
 /* out (scaled in place) as a 16-bit WAV, its loudest sample at peak of
  * full scale. -1 after saying why, when libsndfile or memory fails. */

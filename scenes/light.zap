@@ -32,4 +32,7 @@ LIGHTNING(
   UNIFORM{0.45, 0.6},
   -- branch probability
   0.025,
+  -- not the paper's: the scale, for the thunder of make anim SCENE=figure8
+  -- (a 950 m bolt heard 2 km away)
+  metres_per_unit = 10,
 )

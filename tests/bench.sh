@@ -99,8 +99,8 @@ goal "memory linear in segments: KiB per segment at 1M no more than at 10k" "$kp
 # (masts on a ring round ground zero) and 100 obstacles (balls strewn
 # through its volume), and without them: zap stats --seeds, the growth
 # alone, of 1,000 bolts each, alternating.
-sed '$d' scenes/light.zap >"$B/solids.zap"
-awk 'BEGIN { srand(4); print "  metres_per_unit = 10,"
+sed '$d' scenes/light.zap >"$B/solids.zap"   # its metres_per_unit = 10 with them
+awk 'BEGIN { srand(4)
 	for (i = 0; i < 10; i++) printf "  conductor = MAST{POINT{%.3f, 1055, %.3f}, %d, 0.1},\n", 830 + 12 * cos(0.6283 * i), 3800 + 12 * sin(0.6283 * i), 2 + i % 4
 	for (i = 0; i < 100; i++) printf "  obstacle = SPHERE{POINT{%.3f, %.3f, %.3f}, 0.3},\n", 815 + 30 * rand(), 1060 + 85 * rand(), 3785 + 30 * rand()
 	print ")" }' >>"$B/solids.zap"

@@ -225,18 +225,33 @@ expect "zap thunder --sample-rate 100 is a usage error" 2 $ZAP thunder scenes/de
 expect "zap thunder --peak 2 is a usage error" 2 $ZAP thunder scenes/default.zap --listener 0,0,0 --peak 2
 expect "zap thunder --look-at straight up is a usage error" 2 $ZAP thunder scenes/default.zap --listener 0,0,0 --look-at 0,5,0
 expect "zap thunder --fog is a usage error" 2 $ZAP thunder scenes/default.zap --listener 0,0,0 --fog 3
-expect "zap thunder of a storm is bad input" 1 $ZAP thunder scenes/storm.zap --listener 0,0,0 -o "$T/th4.wav"
-grep -q "^zap: scenes/storm.zap: expected a LIGHTNING spec for zap thunder, found a STORM" "$T/err" && [ ! -e "$T/th4.wav" ] &&
-	ok "zap thunder of a storm says it is not made yet" || bad "zap thunder of a storm says it is not made yet" "$(cat "$T/err")"
+# a storm's thunder is its flashes' (the sum is tests/unit.c's): the
+# shipped storm's ten flashes from 2.2 to 6.8 km away, the last at 9.6 s
+expect "zap thunder of a storm writes a WAV" 0 $ZAP thunder scenes/storm.zap --location 0,15,-80 --look-at 0,75,500 -o "$T/th5.wav"
+wd=$(probe format=duration "$T/th5.wav")
+[ "$(probe stream=channels "$T/th5.wav")" = 2 ] && awk -v d="$wd" 'BEGIN { exit !(d > 25 && d < 30.5) }' &&
+	ok "zap thunder of the storm: stereo, until its last flash's thunder has passed ($wd s)" ||
+	bad "zap thunder of the storm: stereo, 25 to 30.5 s" "$(probe stream=channels "$T/th5.wav") channels, $wd s"
+sed '/metres_per_unit/d' scenes/storm.zap >"$T/storm-unscaled.zap"
+expect "zap thunder of a storm with no scale is bad input" 1 $ZAP thunder "$T/storm-unscaled.zap" --listener 0,0,0 -o "$T/th4.wav"
+grep -q "storm-unscaled.zap: expected metres_per_unit in the storm or its look spec for zap thunder" "$T/err" && [ ! -e "$T/th4.wav" ] &&
+	ok "zap thunder of a storm with no scale says so and writes nothing" ||
+	bad "zap thunder of a storm with no scale says so and writes nothing" "$(cat "$T/err")"
 printf 'LIGHTNING(seed_point = POINT{0, 100, 0}, ground = 0, metres_per_unit = 1000000)\n' >"$T/far.zap"
 expect "zap thunder of a listener past an hour's sound is bad input" 1 $ZAP thunder "$T/far.zap" --listener 1e9,0,0 -o "$T/th4.wav"
 grep -q "far.zap: expected thunder that ends within 3600 s, found .* s: the listener is too far from the bolt$" "$T/err" &&
 	[ ! -e "$T/th4.wav" ] && ok "zap thunder past an hour says the listener is too far, and writes nothing" ||
 	bad "zap thunder past an hour says the listener is too far" "$(cat "$T/err")"
-expect "zap thunder of a spec without metres_per_unit is bad input" 1 $ZAP thunder scenes/light.zap --listener 0,0,0 -o "$T/th4.wav"
-grep -q "^zap: scenes/light.zap: expected metres_per_unit in the spec for zap thunder" "$T/err" && [ ! -e "$T/th4.wav" ] &&
+sed '/metres_per_unit/d' scenes/light.zap >"$T/light-unscaled.zap"
+expect "zap thunder of a spec without metres_per_unit is bad input" 1 $ZAP thunder "$T/light-unscaled.zap" --listener 0,0,0 -o "$T/th4.wav"
+grep -q "^zap: $T/light-unscaled.zap: expected metres_per_unit in the spec for zap thunder" "$T/err" && [ ! -e "$T/th4.wav" ] &&
 	ok "zap thunder without metres_per_unit says so and writes nothing" ||
 	bad "zap thunder without metres_per_unit says so and writes nothing" "$(cat "$T/err")"
+expect "zap thunder --or-silence of a spec without metres_per_unit writes a WAV" 0 $ZAP thunder "$T/light-unscaled.zap" \
+	--listener 0,0,0 --or-silence -o "$T/th6.wav"
+grep -q "^zap: note: $T/light-unscaled.zap gives no metres_per_unit, so its thunder is 1 s of silence$" "$T/err" &&
+	[ "$(probe format=duration "$T/th6.wav")" = 1.000000 ] && ok "zap thunder --or-silence: the animation's second of silence, and a note" ||
+	bad "zap thunder --or-silence: the animation's second of silence, and a note" "$(probe format=duration "$T/th6.wav") s; $(cat "$T/err")"
 
 echo "# files: bad inputs and outputs fail cleanly and lose nothing"
 F=$T/files
@@ -1396,6 +1411,10 @@ if anim "$A/out" >"$A/run1.log" 2>&1 && [ "$(ls "$A"/out/frame-*.png | wc -l)" -
 else
 	bad "make anim renders 6 frames, the GIF, the MP4 and the contact sheet" "$(tail -20 "$A/run1.log")"
 fi
+streams=$(ffprobe -v error -show_entries stream=codec_name -of csv=p=0 "$A/out/tiny.mp4" 2>&1 | tr '\n' ' ')
+[ "$streams" = "h264 " ] && grep -q "^zap: note: the MP4 has no thunder: ANIM_CAMERA gives no --location" "$A/run1.log" &&
+	ok "make anim without a camera to hear from: no sound, and a note that says why" ||
+	bad "make anim without a camera to hear from: no sound, and a note" "streams $streams; $(grep thunder "$A/run1.log")"
 want=$($ZAP timeline "$A/tiny.zap" | awk '!/^#/ && $5 > best { best = $5; f = sprintf("%03d", $1) } END { print f }')
 got=$(for f in "$A"/out/frame-*.png; do
 	oiiotool "$f" --printstats | awk -v f="$f" '/Stats Avg/ { print f, $3 + $4 + $5 }'
@@ -1497,6 +1516,15 @@ if [ "$(renders "$A/pf1.log")" -eq 6 ] && [ "$(grep -c -- "--frame 00[1-6] $cam 
 else
 	bad "make anim ANIM_CAMERA=... prefilters each frame for the camera, its mean pixel within 3%" "$far $(tail -5 "$A/pf1.log")"
 fi
+# with a camera, the sound is on by default: tiny.zap has no scale, so
+# it is silence of the animation's length (and a note)
+streams=$(ffprobe -v error -show_entries stream=codec_name -of csv=p=0 "$A/pf/tiny.mp4" 2>&1 | tr '\n' ' ')
+loud=$(ffmpeg -nostdin -v error -i "$A/pf/thunder.wav" -f s16le - 2>/dev/null | od -An -v -td2 | tr -s ' ' '\n' | grep -cv '^0*$')
+wd=$(ffprobe -v error -show_entries format=duration -of csv=p=0 "$A/pf/thunder.wav" 2>/dev/null)
+[ "$streams" = "h264 aac " ] && [ "$loud" -eq 0 ] && [ "$wd" = 0.200000 ] &&
+	grep -q "^zap: note: $A/tiny.zap gives no metres_per_unit, so its thunder is 0.2 s of silence$" "$A/pf1.log" &&
+	ok "make anim with a camera and a spec of no scale: 0.2 s of silence in the MP4, and a note" ||
+	bad "make anim with a camera and a spec of no scale: silence and a note" "streams $streams, $loud samples not 0, $wd s; $(grep thunder "$A/pf1.log")"
 # THUNDER=1: the MP4 carries the thunder (AAC) and lasts as long as it.
 mkdir -p "$A/snd"
 sed 's/^  strokes = 2,$/  strokes = 2, metres_per_unit = 20,/' "$A/tiny.zap" >"$A/snd/tiny.zap"
@@ -1635,6 +1663,12 @@ if own anim -j2 >"$O/anim.log" 2>&1 && [ -s "$L/build/anim/land.gif" ] && [ -s "
 else
 	bad "its make anim renders the frames, land.gif and land.mp4" "$(grep -v '^GLIBC' "$O/anim.log" | tail -5)"
 fi
+# its thunder (metres_per_unit = 2: 800 m of bolt 1.6 km away) in the MP4
+streams=$(ffprobe -v error -show_entries stream=codec_name -of csv=p=0 "$L/build/anim/land.mp4" 2>&1 | tr '\n' ' ')
+wd=$(ffprobe -v error -show_entries format=duration -of csv=p=0 "$L/build/anim/thunder.wav" 2>/dev/null)
+[ "$streams" = "h264 aac " ] && ! grep -q "note:" "$O/anim.log" && awk -v d="$wd" 'BEGIN { exit !(d > 4 && d < 8) }' &&
+	ok "its make anim puts the bolt's thunder into land.mp4 ($wd s)" ||
+	bad "its make anim puts the bolt's thunder into land.mp4" "streams $streams, $wd s; $(grep -i 'thunder\|note' "$O/anim.log")"
 # an installed farm.mk: make farm-status in the scene's folder works
 own farm-status >"$O/farm.log" 2>&1 && grep -q "^zap: $frames frames: $frames done, 0 running" "$O/farm.log" &&
 	ok "its make farm-status reports the $frames frames done" ||

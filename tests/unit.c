@@ -26,6 +26,7 @@
 #include "../gen/stats.h"
 #include "../gen/storm.h"
 #include "../gen/thunder.h"
+#include "../gen/up.h"
 #include "../gen/util.h"
 
 #define PI_2 1.57079632679489661923
@@ -1878,6 +1879,54 @@ sound_measure(const Sound *snd, double rate, long *first, long *last, double *to
 	*freq = x2 > 0 ? sqrt(d2 / x2) * rate / (2 * PI) : 0;
 }
 
+/* A storm's thunder is the sum of its flashes': each flash's own, its
+ * frame 1 at the storm frame the flash starts, before the normalising;
+ * the last flash (frame 52 of 60, strokes at its frames 8, 12, ...) is
+ * cut at the storm's last frame, after its first stroke. */
+static void
+test_storm_thunder(void)
+{
+	Storm st;
+	Sound all, one;
+	ThunderOptions o = {{40, 5, -300}, {0, 0, 0}, 6000};   /* 200 samples a frame */
+	double secs, worst = 0, top = 0, s1;
+	long i, lag;
+	int k, rc;
+
+	if (storm_parse(&st, "unit", "STORM(seed = 3, duration = 2, metres_per_unit = 4, flash = 0.25, flash = 1.1, "
+	                               "flash = 1.7, cloud_to_ground = 1, cloud_to_cloud = 1, cloud_to_air = 0)") != ZAP_OK) {
+		check(0, "thunder: a storm's is the sum of its flashes'", "%s", "the storm does not parse");
+		return;
+	}
+	rc = thunder_storm(&st, &o, &all, &secs);
+	for (i = 0; i < all.n; i++)
+		top = fmax(top, fabs(all.s[i]));
+	for (k = 0; k < st.nflash && rc == 0; k++) {
+		Spec s;
+		Bolt b;
+		storm_flash_spec(&st, k, &s);
+		bolt_grow(&b, &s);
+		up_turn_bolt(&b, &s);
+		s.strokes = k == 2 ? 1 : s.strokes;
+		thunder_render(&b, &s, &o, &one, &s1);
+		lag = (long)floor((st.flash[k].start - 1) / st.fps * o.rate + 0.5);
+		for (i = 0; i < one.n; i++)
+			if (i + lag < all.n)
+				all.s[i + lag] -= one.s[i];
+			else
+				worst = fmax(worst, fabs(one.s[i]) > 0 ? 1 : 0);
+		free(one.s);
+		bolt_free(&b);
+		spec_free(&s);
+	}
+	for (i = 0; i < all.n; i++)
+		worst = fmax(worst, fabs(all.s[i]) / top);
+	check(rc == 0 && st.nflash == 3 && top > 0 && worst < 1e-5, "thunder: a storm's is the sum of its flashes'",
+	      "rc %d, %d flashes, the sum off by %.3g of the peak", rc, st.nflash, worst);
+	free(all.s);
+	storm_free(&st);
+}
+
 static void
 test_thunder(void)
 {
@@ -1994,6 +2043,7 @@ test_thunder(void)
 	}
 	free(snd.s);
 	bolt_free(&b);
+	test_storm_thunder();
 }
 
 int

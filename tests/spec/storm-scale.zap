@@ -1,0 +1,2 @@
+-- a storm whose scale is 0
+STORM(metres_per_unit = 0)
