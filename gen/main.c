@@ -405,6 +405,11 @@ write_thunder(Args *a, const Bolt *b, const Spec *s, const Storm *st)
 		warnf("note: %s gives no metres_per_unit, so its thunder is %.3g s of silence", a->spec, secs);
 		rc = thunder_silence(&a->th, secs, &snd);
 	}
+	if (rc == THUNDER_INSIDE) {
+		warnf("%s: expected the listener outside the channel (its relaxation radius, about %.2g m), found it inside",
+		      a->spec, thunder_radius(THUNDER_E0));
+		return ZAP_EINPUT;
+	}
 	if (rc == -2) {
 		warnf("%s: expected thunder that ends within %.0f s, found %.3g s: the listener is too far from the bolt",
 		      a->spec, THUNDER_LONGEST, secs);

@@ -151,11 +151,29 @@ thunder_silence(const ThunderOptions *o, double seconds, Sound *out)
 	return out->s ? 0 : -1;
 }
 
+/* Whether the listener stands within a segment's relaxation radius,
+ * inside the channel's shock, where the N-wave is not yet formed. */
+static int
+inside(const Bolt *b, const Spec *s, const ThunderOptions *o)
+{
+	int i;
+
+	for (i = 0; i < b->nseg; i++) {
+		double R0 = thunder_radius(THUNDER_E0 * b->seg[i].life) / s->metres_per_unit;
+		if (vec_seg_dist2(o->listener, b->seg[i].a, b->seg[i].b) < R0 * R0)
+			return 1;
+	}
+	return 0;
+}
+
 int
 thunder_render(const Bolt *b, const Spec *s, const ThunderOptions *o, Sound *out, double *seconds)
 {
 	int rc;
 
+	memset(out, 0, sizeof *out);
+	if (inside(b, s, o))
+		return THUNDER_INSIDE;
 	*seconds = fmax(s->frames / s->fps, span(b, s, o, 0, (int)s->frames));
 	if ((rc = thunder_silence(o, *seconds, out)) < 0)
 		return rc;
@@ -203,6 +221,10 @@ thunder_storm(const Storm *st, const ThunderOptions *o, Sound *out, double *seco
 				free(out->s);
 				out->s = NULL;
 				return rc;
+			}
+			if (pass == 0 && inside(&b, &s, o)) {
+				bolt_free(&b);
+				return THUNDER_INSIDE;
 			}
 			if (pass == 0)
 				last = fmax(last, span(&b, &s, o, t0, st->frames - fl->start + 1));

@@ -46,12 +46,14 @@ int thunder_strokes(const Spec *s, double *t, double *peak, int most);
 
 /* The pressure at the listener, long enough for the last wave to arrive
  * and the animation to end; -1 when out of memory, -2 when that would be
- * longer than THUNDER_LONGEST (*seconds says how long). */
+ * longer than THUNDER_LONGEST (*seconds says how long), THUNDER_INSIDE
+ * when the listener is within a segment's relaxation radius. */
+#define THUNDER_INSIDE (-3)
 int thunder_render(const Bolt *b, const Spec *s, const ThunderOptions *o, Sound *out, double *seconds);
 
 /* A storm's thunder: every flash's, its frame 1 at the storm frame it
- * starts, its strokes up to the storm's last frame. 0, or -1 and -2 as
- * thunder_render's, THUNDER_UNSCALED when a flash's spec has no
+ * starts, its strokes up to the storm's last frame. 0, or -1, -2 and
+ * THUNDER_INSIDE as thunder_render's, THUNDER_UNSCALED when a flash's spec has no
  * metres_per_unit, or a flash's spec's or growth's ZAP_ code (said). */
 #define THUNDER_UNSCALED 100
 int thunder_storm(const Storm *st, const ThunderOptions *o, Sound *out, double *seconds);

@@ -116,6 +116,17 @@ row "growing Figure 4 among 10 conductors and 100 obstacles, zap stats --seeds" 
 	"${rs}x the time without them ($(stats $tn) s)"
 goal "growing Figure 4 among 100 obstacles and 10 conductors at most 3 times as long as without" "${rs}x" "$rs <= 3"
 
+# Thunder: Figure 4's 30-frame flash (scenes/light.zap, 10 m a unit) heard
+# 300 units (3 km) from its channel, 48 kHz, mono; the growth is in it.
+tt=""
+for i in $(seq "$RUNS"); do
+	timed build/zap thunder scenes/light.zap --listener 830,1100,3500 -o "$B/thunder.wav"
+	tt="$tt $secs"
+done
+row "thunder, zap thunder" "Figure 4, 300 units away, 48 kHz" "$(stats $tt) s" \
+	"$(ffprobe -v error -show_entries format=duration -of csv=p=0 "$B/thunder.wav") s of sound"
+goal "thunder of Figure 4's flash 300 units away in under 1 s" "$(med $tt) s" "$(med $tt) < 1"
+
 # Parsing: POV-Ray's parse time for the include alone and for a scene
 # that places Zap_Bolt in it (tests/bench/parse.pov), each as POV-Ray runs
 # by itself and as make runs it (POVENV), the four alternating; cheap, so

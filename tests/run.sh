@@ -225,6 +225,16 @@ expect "zap thunder --sample-rate 100 is a usage error" 2 $ZAP thunder scenes/de
 expect "zap thunder --peak 2 is a usage error" 2 $ZAP thunder scenes/default.zap --listener 0,0,0 --peak 2
 expect "zap thunder --look-at straight up is a usage error" 2 $ZAP thunder scenes/default.zap --listener 0,0,0 --look-at 0,5,0
 expect "zap thunder --fog is a usage error" 2 $ZAP thunder scenes/default.zap --listener 0,0,0 --fog 3
+expect "zap thunder --sample-rate 0 is a usage error" 2 $ZAP thunder scenes/default.zap --listener 0,0,0 --sample-rate 0
+expect "zap thunder heard at the seed point, inside the channel, is bad input" 1 $ZAP thunder scenes/default.zap \
+	--listener 0,640,0 -o "$T/th4.wav"
+grep -q "^zap: scenes/default.zap: expected the listener outside the channel (its relaxation radius, about 0.56 m), found it inside$" \
+	"$T/err" && [ ! -e "$T/th4.wav" ] && ok "zap thunder inside the channel says so and writes nothing" ||
+	bad "zap thunder inside the channel says so and writes nothing" "$(cat "$T/err")"
+printf 'LIGHTNING(strokes = 0, metres_per_unit = 1)\n' >"$T/no-strokes.zap"
+expect "zap thunder of a spec without strokes is bad input" 1 $ZAP thunder "$T/no-strokes.zap" --listener 0,0,-100 -o "$T/th4.wav"
+grep -q "no-strokes.zap:1:21: expected strokes in \[1, 100\], found 0$" "$T/err" && [ ! -e "$T/th4.wav" ] &&
+	ok "zap thunder of no strokes says so and writes nothing" || bad "zap thunder of no strokes says so" "$(cat "$T/err")"
 # a storm's thunder is its flashes' (the sum is tests/unit.c's): the
 # shipped storm's ten flashes from 2.2 to 6.8 km away, the last at 9.6 s
 expect "zap thunder of a storm writes a WAV" 0 $ZAP thunder scenes/storm.zap --location 0,15,-80 --look-at 0,75,500 -o "$T/th5.wav"
