@@ -9,6 +9,8 @@
 #     scene, its bolt, the folder of its frames, and their size
 #   ANIM_CAMERA        zap bolt's camera options to prefilter the frames
 #     for (README, "Fast renders"), or nothing
+#   ANIM_LISTENER      X,Y,Z where the thunder is heard, or nothing: the
+#     camera's --location
 #   ANIM_NEEDS, ANIM_LIBS   a frame's other prerequisites, and +L options
 
 .DELETE_ON_ERROR:
@@ -44,7 +46,7 @@ check_env = $(foreach v,$(1),$(foreach w,$(call given,$(v)),$(if $(call unsafe,$
 $(foreach v,CHECK_NAMES CHECK_WORDS,$(if $(filter-out file,$(origin $(v))),\
 	$(error zap: expected $(v) as the Makefile sets it, found it set from the $(origin $(v)))))
 $(call check_names,$(CHECK_NAMES) POVRAY FLAGSET)
-$(call check_words,$(CHECK_WORDS) FLAGS_full FLAGS_fast FLAGS_objects ANIM_CAMERA ANIM_NEEDS ANIM_LIBS)
+$(call check_words,$(CHECK_WORDS) FLAGS_full FLAGS_fast FLAGS_objects ANIM_CAMERA ANIM_NEEDS ANIM_LIBS ANIM_LISTENER)
 $(call check_env,POVENV)
 include $(ZAPLIB)/farm.mk
 
@@ -134,19 +136,21 @@ $(ANIM_DIR)/frame-%.png: $(ANIM_POV) $(ANIM_DIR)/$(ANIM_INC)-%.inc $(ANIM_DIR)/v
 ANIM_PNGS = $(ANIM_FRAMES:%=$(ANIM_DIR)/frame-%.png)
 
 # Thunder (README, "Thunder"): the bolt's thunder goes into the MP4 (AAC),
-# heard at ANIM_CAMERA's --location, in stereo towards its --look-at; the
-# last frame is held until the sound ends. A spec without metres_per_unit
-# gives silence and a note, a camera without --location no sound and a
-# note; THUNDER=1 makes either an error, THUNDER=0 leaves the sound out.
+# heard at ANIM_LISTENER, else ANIM_CAMERA's --location, in stereo towards
+# its --look-at; the last frame is held until the sound ends. A spec
+# without metres_per_unit gives silence and a note, no listener no sound
+# and a note; THUNDER=1 makes either an error, THUNDER=0 leaves it out.
 THUNDER =
 $(if $(filter-out 0 1,$(call given,THUNDER)),$(error zap: expected THUNDER=1, THUNDER=0 or none, found '$(call given,THUNDER)'))
-ANIM_LISTENER = $(filter --location,$(ANIM_CAMERA))
-ANIM_SOUND = $(if $(filter 0,$(THUNDER)),,$(if $(ANIM_LISTENER)$(filter 1,$(THUNDER)),$(ANIM_DIR)/thunder.wav))
+ANIM_LISTENER =
+anim_hears = $(ANIM_LISTENER)$(filter --location,$(ANIM_CAMERA))
+ANIM_SOUND = $(if $(filter 0,$(THUNDER)),,$(if $(anim_hears)$(filter 1,$(THUNDER)),$(ANIM_DIR)/thunder.wav))
 $(ANIM_DIR)/sound: FORCE
-	$(call write_changed,thunder $(if $(ANIM_SOUND),1,0))
-$(ANIM_DIR)/thunder.wav: $(ANIM_SPEC) $(ANIM_DIR)/view $(ZAP)
-	$(if $(ANIM_LISTENER),,@echo "zap: expected THUNDER=1 with a camera's --location in ANIM_CAMERA (the listener), found none" >&2; exit 1)
-	$(ZAP) thunder $(ANIM_SPEC) $(ANIM_VIEW) $(if $(filter 1,$(THUNDER)),,--or-silence) -o $@
+	$(call write_changed,thunder $(if $(ANIM_SOUND),1,0) $(ANIM_LISTENER))
+$(ANIM_DIR)/thunder.wav: $(ANIM_SPEC) $(ANIM_DIR)/view $(ANIM_DIR)/sound $(ZAP)
+	$(if $(anim_hears),,@echo "zap: expected THUNDER=1 with ANIM_LISTENER=X,Y,Z or a camera's --location in ANIM_CAMERA, found neither" >&2; exit 1)
+	$(ZAP) thunder $(ANIM_SPEC) $(ANIM_VIEW) $(if $(ANIM_LISTENER),--listener $(ANIM_LISTENER)) \
+		$(if $(filter 1,$(THUNDER)),,--or-silence) -o $@
 
 # the seconds the last frame is held: the sound's length less the frames'
 # (the sound first among the MP4's prerequisites, so that a spec it
@@ -154,7 +158,7 @@ $(ANIM_DIR)/thunder.wav: $(ANIM_SPEC) $(ANIM_DIR)/view $(ZAP)
 hold = $$(ffprobe -v error -show_entries format=duration -of csv=p=0 $(1) | \
 	awk -v n=$(words $(ANIM_FRAMES)) -v fps=$(ANIM_FPS) '{ h = $$1 - n / fps; printf "%.6f", (h > 0 ? h : 0) }')
 $(ANIM_DIR)/$(ANIM_NAME).mp4: $(ANIM_SOUND) $(ANIM_PNGS) $(ANIM_DIR)/sound
-	$(if $(ANIM_SOUND)$(filter 0,$(THUNDER)),,@echo "zap: note: the MP4 has no thunder: ANIM_CAMERA gives no --location to hear it from (THUNDER=0 leaves it out without this note)" >&2)
+	$(if $(ANIM_SOUND)$(filter 0,$(THUNDER)),,@echo "zap: note: the MP4 has no thunder: no ANIM_LISTENER=X,Y,Z nor a --location in ANIM_CAMERA to hear it from (THUNDER=0 leaves it out without this note)" >&2)
 	ffmpeg -nostdin -y -loglevel error -framerate $(ANIM_FPS) -start_number 1 -i $(ANIM_DIR)/frame-%03d.png \
 		$(if $(ANIM_SOUND),-i $(ANIM_SOUND)) \
 		-vf "$(if $(ANIM_SOUND),tpad=stop_mode=clone:stop_duration=$(call hold,$(ANIM_SOUND))$(comma))pad=ceil(iw/2)*2:ceil(ih/2)*2" \

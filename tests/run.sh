@@ -1422,7 +1422,7 @@ else
 	bad "make anim renders 6 frames, the GIF, the MP4 and the contact sheet" "$(tail -20 "$A/run1.log")"
 fi
 streams=$(ffprobe -v error -show_entries stream=codec_name -of csv=p=0 "$A/out/tiny.mp4" 2>&1 | tr '\n' ' ')
-[ "$streams" = "h264 " ] && grep -q "^zap: note: the MP4 has no thunder: ANIM_CAMERA gives no --location" "$A/run1.log" &&
+[ "$streams" = "h264 " ] && grep -q "^zap: note: the MP4 has no thunder: no ANIM_LISTENER=X,Y,Z nor a --location in ANIM_CAMERA" "$A/run1.log" &&
 	ok "make anim without a camera to hear from: no sound, and a note that says why" ||
 	bad "make anim without a camera to hear from: no sound, and a note" "streams $streams; $(grep thunder "$A/run1.log")"
 want=$($ZAP timeline "$A/tiny.zap" | awk '!/^#/ && $5 > best { best = $5; f = sprintf("%03d", $1) } END { print f }')
@@ -1546,6 +1546,19 @@ wd=$(ffprobe -v error -show_entries format=duration -of csv=p=0 "$A/snd/out/thun
 [ "$streams" = "h264 aac " ] && awk -v v="$vd" -v w="$wd" 'BEGIN { exit !(w > 0.5 && v >= w - 1 / 30 && v <= w + 1 / 15) }' &&
 	ok "make anim THUNDER=1 puts the thunder into the MP4, which lasts until it ends ($vd s for $wd s of sound)" ||
 	bad "make anim THUNDER=1 puts the thunder into the MP4" "streams $streams, video $vd s, sound $wd s; $(tail -3 "$A/snd.log")"
+# ANIM_LISTENER moves the listener: the sound is made again, no frame
+wd1=$wd
+${MAKE:-make} --no-print-directory anim SCENE=tiny ANIM_POV=tests/anim/tiny.pov ANIM_SPEC="$A/snd/tiny.zap" ANIM_DIR="$A/snd/out" \
+	ANIM_WIDTH=80 ANIM_HEIGHT=60 ANIM_CAMERA="$cam" ANIM_LISTENER=0,1.5,-800 >"$A/snd3.log" 2>&1
+wd=$(ffprobe -v error -show_entries format=duration -of csv=p=0 "$A/snd/out/thunder.wav" 2>/dev/null)
+[ "$(renders "$A/snd3.log")" -eq 0 ] && grep -q -- "--listener 0,1.5,-800 " "$A/snd3.log" &&
+	awk -v a="$wd1" -v b="$wd" 'BEGIN { exit !(b > a + 2) }' &&
+	ok "make anim ANIM_LISTENER=X,Y,Z: the thunder heard there, 792 units (15.8 km) farther ($wd1 s, then $wd s), no frame rendered" ||
+	bad "make anim ANIM_LISTENER=X,Y,Z: the thunder heard there" "$wd1 s, $wd s; $(tail -3 "$A/snd3.log")"
+${MAKE:-make} --no-print-directory -n anim ANIM_LISTENER='0,0,$(shell touch "$A/snd/hacked")' >"$A/snd4.log" 2>&1
+[ ! -e "$A/snd/hacked" ] && grep -q "zap: expected ANIM_LISTENER as words of letters, digits, commas" "$A/snd4.log" &&
+	ok "make anim ANIM_LISTENER='\$(shell ...)' stops before any recipe" ||
+	bad "make anim ANIM_LISTENER='\$(shell ...)' stops before any recipe" "$(cat "$A/snd4.log")"
 ${MAKE:-make} --no-print-directory -n anim THUNDER=yes >"$A/snd2.log" 2>&1
 grep -q "expected THUNDER=1, THUNDER=0 or none, found 'yes'" "$A/snd2.log" && ok "make anim THUNDER=yes stops with a message" ||
 	bad "make anim THUNDER=yes stops with a message" "$(cat "$A/snd2.log")"
