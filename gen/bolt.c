@@ -450,6 +450,11 @@ connect(Grow *g, Segment *proto, Vec T, Vec S, int k)
 	p[0] = T, q[0] = S;
 	walk_to(s, &r, p, J, n1);
 	walk_to(s, &r, q, J, n2);
+	/* a walk low over the ground (to a target on it) keeps above it */
+	for (i = 1; i < n1; i++)
+		p[i].y = fmax(p[i].y, ground_under(g, p[i]));
+	for (i = 1; i < n2; i++)
+		q[i].y = fmax(q[i].y, ground_under(g, q[i]));
 	for (i = 0; i < n1 && clear; i++)
 		for (j = 0; j < s->nsolid; j++)
 			clear &= !solid_hits(&s->solid[j], p[i], p[i + 1]);
@@ -505,6 +510,54 @@ queue_branch(Grow *g, int parent, int level)
 	g->nq++;
 }
 
+/* d turned as the turn that takes unit u to unit v turns u (Rodrigues',
+ * about u x v; half a turn about a normal of u when v is -u). */
+static Vec
+turn_as(Vec d, Vec u, Vec v)
+{
+	Vec k = vec_cross(u, v), p, q;
+	double sn = vec_len(k), c = vec_dot(u, v);
+
+	if (!(sn > 1e-12)) {
+		if (c > 0)
+			return d;
+		bolt_frame(u, &p, &q);
+		return vec_sub(vec_scale(p, 2 * vec_dot(p, d)), d);
+	}
+	k = vec_scale(k, 1 / sn);
+	return vec_add(vec_add(vec_scale(d, c), vec_scale(vec_cross(k, d), sn)), vec_scale(k, vec_dot(k, d) * (1 - c)));
+}
+
+/* A target among solids (Strike points): the conductor it stands on
+ * (counted as P_Struck counts) and that solid's index, or -1 and -1. */
+static int
+target_on(const Spec *s, int *solid)
+{
+	int k, c = -1;
+
+	*solid = -1;
+	for (k = 0; k < s->nsolid; k++) {
+		c += s->solid[k].conductor && !s->solid[k].more;
+		if (s->solid[k].conductor && fabs(solid_dist(&s->solid[k], s->target)) <= SOLID_ON * solid_size(&s->solid[k])) {
+			*solid = k;
+			return c;
+		}
+	}
+	return -1;
+}
+
+/* The leader's tip a joins the target (connect): 0 joined, 1 not (a
+ * solid is in the way: it goes on), -1 failed (said). */
+static int
+home_join(Grow *g, Segment *proto, Vec a)
+{
+	int held, c = target_on(g->s, &held), rc = connect(g, proto, a, g->s->target, held);
+
+	if (rc == 0)
+		g->b->struck = c;
+	return rc;
+}
+
 static void
 grow_main(Grow *g)
 {
@@ -513,12 +566,14 @@ grow_main(Grow *g)
 	Segment proto = {0};
 	Walk wk;
 	Rng r;
-	int ch, hit = 0, ground = 0, k, n, clear = 1;
-	double reach = 0, t;
+	int ch, hit = 0, ground = 0, k, n, clear = 1, rc;
+	double reach = 0, t, mean = (s->segment_length.lo + s->segment_length.hi) / 2;
 	Room room = {{0, 0, 0}, 0, 0};
 	Vec slide = {0, 0, 0};
 
-	for (k = 0; k < s->nsolid && reach == 0; k++)
+	/* among solids: the striking distance of the conductors, unless a
+	 * target wins */
+	for (k = 0; k < s->nsolid && reach == 0 && !s->home; k++)
 		reach = s->solid[k].conductor ? solid_striking_distance(s->peak_current, s->metres_per_unit) : 0;
 	rng_init(&r, (uint64_t)s->seed, STREAM_MAIN_PATH);
 	walk_init(&wk, s, dir);
@@ -537,6 +592,20 @@ grow_main(Grow *g)
 			return;
 		if (proto.pos > 0)
 			d = walk_step(&wk, &r, s);
+		if (s->home) {
+			/* within three mean steps the target joins it as a
+			 * conductor would (connect); farther, the walk is turned
+			 * from the seed's way to the way to the target */
+			Vec to = vec_sub(s->target, a);
+			double D = vec_len(to);
+			if (D <= 3 * mean && (rc = home_join(g, &proto, a)) <= 0) {
+				if (rc < 0)
+					return;
+				break;
+			}
+			if (D > 0)
+				d = turn_as(d, dir, vec_scale(to, 1 / D));
+		}
 		if (s->nsolid > 0 && (k = steer(s, &room, &slide, a, &d, len, reach, &clear)) >= 0) {
 			locf(s->file, s->solid[k].line, s->solid[k].col,
 			     "expected the leader to find its way round this %s, found it trapped at <%g, %g, %g>: "
@@ -552,9 +621,20 @@ grow_main(Grow *g)
 			proto.w = vec_scale(s->w, 1 - 0.9 * t);
 			proto.life = 1 - 0.9 * t;
 		}
+		/* homing, a step that would reach the ground short of the
+		 * target joins it from here instead, if it can */
+		if (s->home && a.y + d.y * len <= ground_under(g, vec_add(a, vec_scale(d, len))) &&
+		    (rc = home_join(g, &proto, a)) <= 0) {
+			if (rc < 0)
+				return;
+			break;
+		}
 		/* aimed, the main channel ends where its shear puts it on the
-		 * target; otherwise on the terrain, or the plane beyond it */
-		hit = add_segment(g, &proto, a, d, len, s->has_terrain && !s->aim ? s->ground : s->target.y, !s->aim);
+		 * target; otherwise (homing too, short of it) on the terrain, or
+		 * the plane beyond it */
+		hit = add_segment(g, &proto, a, d, len,
+		                  s->home ? fmin(s->ground, s->target.y) : s->has_terrain && !s->aim ? s->ground : s->target.y,
+		                  !s->aim);
 		if (hit < 0)
 			return;
 		n = g->b->nseg;
@@ -591,6 +671,13 @@ grow_main(Grow *g)
 		proto.parent = g->b->nseg - 1;
 		proto.pos++;
 		proto.age++;
+		if (hit && s->home) {
+			locf(s->file, s->target_line, s->target_col,
+			     "expected the leader to reach the target past the conductors and obstacles, found it at the "
+			     "ground at <%g, %g, %g>: move the target or the solids, or try another seed", a.x, a.y, a.z);
+			g->failed = ZAP_EINPUT;
+			return;
+		}
 	}
 	g->b->chan[ch].count = g->b->nseg - g->b->chan[ch].first;
 }

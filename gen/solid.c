@@ -241,6 +241,12 @@ ellipsoid_dist(const Solid *s, Vec q)
 }
 
 double
+solid_size(const Solid *s)
+{
+	return vec_len(s->h);
+}
+
+double
 solid_dist(const Solid *s, Vec p)
 {
 	Vec q = local(s, p);

@@ -33,6 +33,10 @@ int solid_parse(Lexer *lx, Solid *s, int room, int conductor);
 /* The distance from p to the shape; below 0 inside (an ellipsoid's is
  * then only a bound). */
 double solid_dist(const Solid *s, Vec p);
+/* A length of the shape's size, and the fraction of it within which a
+ * point is on its surface (a target there is the shape's). */
+double solid_size(const Solid *s);
+#define SOLID_ON 1e-9
 /* The shape's point nearest p (p itself inside). */
 Vec solid_nearest(const Solid *s, Vec p);
 /* Whether segment a-b meets the shape (touching counts). */

@@ -486,8 +486,9 @@ check_kind(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 	return finish_spec(lx, s, line, col);
 }
 
-/* Conductors and obstacles (solid.h): a cloud-to-ground leader finding
- * its own way, the scene's scale given, the seed point outside them. */
+/* Conductors and obstacles (solid.h): a cloud-to-ground leader, finding
+ * its own way (the scene's scale given) or steering to a target outside
+ * them or on one's surface; the seed point outside them. */
 static int
 check_solids(Lexer *lx, Spec *s, const int *line, int target_given)
 {
@@ -495,13 +496,18 @@ check_solids(Lexer *lx, Spec *s, const int *line, int target_given)
 
 	for (i = s->nsolid - 1; i >= 0; i--)
 		any = s->solid[i].conductor ? i : any;
-	if (s->type != TYPE_CLOUD_TO_GROUND || target_given) {
+	if (s->type != TYPE_CLOUD_TO_GROUND) {
 		lex_error(lx, s->solid[0].line, s->solid[0].col,
-		         "expected conductors and obstacles with a cloud_to_ground bolt and no target (the leader "
-		         "finds its own strike point), found %s", target_given ? "a target" : spec_type_words[s->type]);
+		         "expected conductors and obstacles with a cloud_to_ground bolt, found %s", spec_type_words[s->type]);
 		return -1;
 	}
-	if (any >= 0 && !line[mpu]) {
+	for (i = 0; target_given && i < s->nsolid; i++)
+		if (solid_dist(&s->solid[i], s->target) < -SOLID_ON * solid_size(&s->solid[i])) {
+			lex_error(lx, s->solid[i].line, s->solid[i].col, "expected target outside every %s or on its surface, "
+			         "found it inside this one", s->solid[i].conductor ? "conductor" : "obstacle");
+			return -1;
+		}
+	if (any >= 0 && !line[mpu] && !target_given) {
 		lex_error(lx, s->solid[any].line, s->solid[any].col,
 		         "expected metres_per_unit with a conductor (the striking distance is 10 I^0.65 metres), found none");
 		return -1;
@@ -567,7 +573,9 @@ check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 		return -1;
 	if (!target_given)
 		s->target = vec(s->seed_point.x, s->ground, s->seed_point.z);
-	s->aim = target_given;
+	s->aim = target_given && s->nsolid == 0;
+	s->home = target_given && s->nsolid > 0;
+	s->target_line = line[F_TARGET], s->target_col = col[F_TARGET];
 	if (line[tx] && !line[field_index(offsetof(Spec, terrain_file))]) {
 		lex_error(lx, line[tx], col[tx], "expected terrain_transform with a terrain, found it alone");
 		return -1;

@@ -62,7 +62,8 @@ typedef struct {
 	double landing;                  /* branches this near the ground reach it, none leaves */
 	double twist_scales;             /* coarser scales the twist rule also acts at */
 	double flat;                     /* 1: the bolt lies in the plane z = seed_point.z */
-	int aim;                         /* target given: the main channel ends there */
+	int aim;                         /* target given: the main channel ends there, sheared */
+	int home;                        /* target given among solids: it steers there */
 	Solid solid[SOLID_MAX];          /* conductors and obstacles (solid.h) */
 	int nsolid;
 	double peak_current;             /* kA: the striking distance */
@@ -73,6 +74,7 @@ typedef struct {
 	Terrain terrain;
 	const char *file;                /* for messages */
 	int limit_line, limit_col;       /* max_segments, or LIGHTNING if not given */
+	int target_line, target_col;     /* a given target, for messages */
 } Spec;
 
 /* Exit codes shared by the whole program. */

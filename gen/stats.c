@@ -293,7 +293,7 @@ stats_strikes(FILE *f, Spec *s, double first, double last, double spread, int js
 		int rc;
 		s->seed = seed;
 		s->seed_point = sp, s->target = tg;
-		if (spread > 0 && !s->aim) {
+		if (spread > 0 && !s->aim && !s->home) {
 			/* the flash's own stream, apart from the growth's */
 			Rng r;
 			double u, a;

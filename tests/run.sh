@@ -627,6 +627,45 @@ done
 [ $meet = 0 ] && [ $through -gt 0 ] &&
 	ok "no segment of seeds 1-200 meets an obstacle ($segs segments; $through of the bolts without them would)" ||
 	bad "no segment of seeds 1-200 meets an obstacle" "$meet bolts meet one; $through would without them"
+# A target wins (tests/strike/target.zap): the same solids, a target right
+# under the seed point (the straight way runs through the box) and a mast
+# conductor beside it. Seeds 1-100 end exactly on the target, their main
+# channel one chain; no segment meets a solid or dips below the ground.
+S2="$S;m,6,0,-4,30,0.5"
+meet=0 off=0 below=0 broken=0
+for s in $(seq 1 100); do
+	$ZAP bolt tests/strike/target.zap --seed $s -o "$T/tg.inc" &&
+		awk -v solids="$S2" -f tests/strike/clear.awk "$T/tg.inc" >/dev/null || meet=$((meet + 1))
+	grep -q '^#declare Zap_Strike_Point = <0,0,0>;$' "$T/tg.inc" && grep -q '^#declare Zap_Struck = -1;$' "$T/tg.inc" ||
+		off=$((off + 1))
+	awk '/^#declare Zap_(End|Start) = array/ { on = 1; next } on && /^}/ { on = 0 }
+		on { gsub(/[<>]/, ""); split($0, v, ","); if (v[2] + 0 < -1e-9) bad = 1 } END { exit bad }' "$T/tg.inc" ||
+		below=$((below + 1))
+	# the main channel's segments, in order, each starting where the last
+	# ended (the include writes that start as Zap_End[k - 1])
+	awk '/^#declare Zap_(Start|End|Level) = array/ { a = $2; i = 0; next } /^}/ { a = "" }
+		a { v[a, i++] = $0 }
+		END { for (k = 1; v["Zap_Level", k] == "0,"; k++)
+			if (v["Zap_Start", k] != "Zap_End[" k - 1 "]," && v["Zap_Start", k] != v["Zap_End", k - 1]) exit 1
+			exit k < 50 }' "$T/tg.inc" ||
+		broken=$((broken + 1))
+done
+[ $meet = 0 ] && [ $off = 0 ] && [ $below = 0 ] && [ $broken = 0 ] &&
+	ok "a target among solids: seeds 1-100 end on it, one chain, clear of every solid and above the ground" ||
+	bad "a target among solids: seeds 1-100 end on it, clear of every solid" \
+		"$meet meet a solid, $off end elsewhere, $below dip below the ground, $broken broken"
+# A target on a mast's top is struck as that conductor, though a taller
+# one beside it would draw the leader without the target
+okt=0 tall=0
+for s in $(seq 1 20); do
+	$ZAP stats tests/spec/solid-target-top.zap --seed $s >"$T/tt.out" &&
+		grep -q '^strike_point  *5.0000 20.0000 0.0000$' "$T/tt.out" && grep -q '^struck  *0$' "$T/tt.out" && okt=$((okt + 1))
+done
+sed 's/ target = POINT{5, 20, 0},/ metres_per_unit = 10,/' tests/spec/solid-target-top.zap >"$T/no-target.zap"
+tall=$($ZAP stats "$T/no-target.zap" --seeds 1-20 | awk '/^struck conductor 1 / { print $4 }')
+[ $okt = 20 ] && [ "${tall:-0}" -gt 5 ] &&
+	ok "a target on a mast's top: 20 of 20 strike it as conductor 0 (without the target, $tall of 20 strike the taller mast)" ||
+	bad "a target on a mast's top is struck as that conductor" "$okt of 20; the taller mast without it: $tall"
 # A model conductor counts once: beside a mast (conductor 0), strikes on
 # either of the haystack's shapes are conductor 1's, and there is no 2.
 printf 'LIGHTNING(seed_point = POINT{0, 100, 0}, ground = 0, metres_per_unit = 10,\n  conductor = MAST{POINT{30, 0, 0}, 10, 0.5}, conductor = MODEL{"haystack.soft"})\n' >"$T/model.zap"
