@@ -16,9 +16,8 @@ SANITIZE = $(CC) $(CPPFLAGS) $(SANFLAGS) $(ZAP_CFLAGS) $(LDFLAGS)
 PREFIX  = /usr/local
 POVRAY  = povray
 # POV-Ray's malloc with huge pages from one arena: its parser otherwise
-# faults its memory in a 4 KiB page at a time, and a bolt's parse took
-# 24-43% less time with it on this machine (make bench); images are the
-# same. POVENV= runs POV-Ray as it is.
+# faults its memory in a 4 KiB page at a time (make bench measures what
+# it saves); images are the same. POVENV= runs POV-Ray as it is.
 POVENV  = GLIBC_TUNABLES=glibc.malloc.hugetlb=1:glibc.malloc.arena_max=1
 # +A0.0: every pixel supersampled, so sub-pixel channels keep their light;
 # -J: no jitter, so renders repeat exactly (goldens depend on it).
@@ -77,7 +76,7 @@ CHECK_WORDS = ANIM_CAMERA POVFLAGS FASTFLAGS OBJECTFLAGS
 include templates/zap.mk
 
 SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/stats.c gen/pixel.c gen/starter.c gen/up.c gen/terrain.c gen/storm.c gen/solid.c gen/thunder.c
-HDR  = gen/bolt.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/media.h gen/stats.h gen/pixel.h gen/starter.h gen/up.h gen/terrain.h gen/storm.h gen/solid.h gen/thunder.h gen/vec.h
+HDR  = gen/bolt.h gen/exit.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/media.h gen/stats.h gen/pixel.h gen/starter.h gen/up.h gen/terrain.h gen/storm.h gen/solid.h gen/thunder.h gen/vec.h
 LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/pixel.c gen/stats.c gen/up.c gen/terrain.c gen/storm.c gen/solid.c gen/thunder.c
 TEMPLATES = templates/zap.inc
 PACKAGES  = povray openimageio-tools ffmpeg

@@ -301,8 +301,7 @@ go_round(const Spec *s, Vec a, Vec *d, double len)
  * nearest from where it was measured (less r for a conductor), less the
  * tip's distance from there since; each distance is 1-Lipschitz. A step
  * of len from a that stays inside needs no test of any solid, as most
- * steps away from them: Figure 4 among 110 solids took 7.7 times as long
- * testing every solid at every step. Returns the room left at a (at least
+ * steps away from them do. Returns the room left at a (at least
  * the distance to the nearest), measured afresh where len does not fit. */
 typedef struct {
 	Vec at;

@@ -8,8 +8,8 @@
 #include "lex.h"
 #include "glow.h"
 #include "model.h"
+#include "exit.h"
 #include "pov.h"
-#include "spec.h"
 #include "util.h"
 
 #define NUM "%.10g"

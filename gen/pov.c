@@ -113,8 +113,7 @@ bolt_id(const Bolt *b, const Spec *s, int frame, const Pixel *px)
 enum { A_START, A_END, A_W, A_LIFE, A_LEVEL, A_POS, A_PARENT, A_AGE };
 
 /* Array P_name. POV-Ray parses a reference to an identifier or an array
- * element in half the time of a literal vector or less (callgrind), and
- * the value is the same double: a segment's start is its parent's end
+ * element faster than a literal vector, and the value is the same double: a segment's start is its parent's end
  * (P_End comes first), and the main channel's w the spec's (P_Seed_W). */
 static void
 write_array(FILE *f, const Bolt *b, const Spec *sp, const char *P, const char *name, int what)
@@ -126,8 +125,7 @@ write_array(FILE *f, const Bolt *b, const Spec *sp, const char *P, const char *n
 
 	zprintf(f, "#declare %s_%s = array[%d] {\n", P, name, b->nseg);
 	/* a line at a time into out, which every 8 KiB goes out in one
-	 * fwrite: a zprintf per line was a quarter of writing the 100k bench
-	 * include (callgrind) */
+	 * fwrite: a zprintf per line costs more than the line */
 	for (i = 0; i < b->nseg; i++) {
 		const Segment *s = &b->seg[i];
 		switch (what) {
@@ -169,9 +167,8 @@ write_array(FILE *f, const Bolt *b, const Spec *sp, const char *P, const char *n
 }
 
 /* The skeleton from the arrays, as the macro P_Skeleton(): built only
- * where a scene asks for it, as building it takes 15% of the include's
- * parse instructions at 10k segments, which a scene of the bolt alone
- * need not pay.
+ * where a scene asks for it, as building it is a large part of the
+ * include's parse, which a scene of the bolt alone need not pay.
  * Zap_Skeleton_Range in zap.inc loops over a run of segments, which
  * POV-Ray parses as fast as literal cylinders and which keeps 200 bytes a
  * segment out of the include. A segment clipped to nothing at the ground

@@ -45,12 +45,6 @@ ref_camera_default(Camera *c, int width, int height)
 	c->height = height;
 }
 
-static double
-comp(Vec v, int c)
-{
-	return c == 0 ? v.x : c == 1 ? v.y : v.z;
-}
-
 /* POV-Ray's look_at: direction toward the point, right perpendicular to
  * sky and direction, up perpendicular to both; lengths are kept. */
 void
@@ -175,7 +169,7 @@ static int
 by_mid(const void *pa, const void *pb)
 {
 	int a = *(const int *)pa, b = *(const int *)pb;
-	double x = comp(sort_mid[a], sort_axis), y = comp(sort_mid[b], sort_axis);
+	double x = vec_comp(sort_mid[a], sort_axis), y = vec_comp(sort_mid[b], sort_axis);
 
 	return x < y ? -1 : x > y ? 1 : a - b;
 }
@@ -219,13 +213,13 @@ hits_box(const Node *n, Vec o, Vec inv)
 	int c;
 
 	for (c = 0; c < 3; c++) {
-		a = (comp(n->lo, c) - comp(o, c)) * comp(inv, c);
-		b = (comp(n->hi, c) - comp(o, c)) * comp(inv, c);
+		a = (vec_comp(n->lo, c) - vec_comp(o, c)) * vec_comp(inv, c);
+		b = (vec_comp(n->hi, c) - vec_comp(o, c)) * vec_comp(inv, c);
 		if (a > b)
 			tmp = a, a = b, b = tmp;
 		if (isnan(a) || isnan(b)) {
 			/* parallel to the slab: inside it or not */
-			if (comp(o, c) < comp(n->lo, c) || comp(o, c) > comp(n->hi, c))
+			if (vec_comp(o, c) < vec_comp(n->lo, c) || vec_comp(o, c) > vec_comp(n->hi, c))
 				return 0;
 			continue;
 		}
@@ -259,7 +253,7 @@ ball_glow(const Scene *sc, int i, Vec o, Vec dir, double *px)
 		glow += d < sc->glow_reach ? gb->mass[k] / (W * sqrt(PI)) * exp(-(d / W) * (d / W)) * fogged(sc, t) : 0;
 	}
 	for (c = 0; c < 3; c++)
-		px[c] += comp(sc->o->glow_colour, c) * glow;
+		px[c] += vec_comp(sc->o->glow_colour, c) * glow;
 }
 
 /* Eq. (1) + eq. (3) for segment i at distance d from the ray, its
@@ -274,16 +268,16 @@ shade_segment(const Scene *sc, int i, double d, double t, Vec o, Vec dir, double
 	int c;
 
 	for (c = 0; c < 3; c++) {
-		double wi = comp(g->w, c);
+		double wi = vec_comp(g->w, c);
 		if (sc->o->channel && d < sc->reach[c] * width_scale(sc, i))
-			px[c] += comp(sc->s->m, c) * bolt_gain(g, sc->s) *
+			px[c] += vec_comp(sc->s->m, c) * bolt_gain(g, sc->s) *
 			         (sc->o->media ? media_channel(&sc->prof[c], g->a, g->b, wi, fog, o, dir)
 			                       : exp(-pow(d / wi, sc->nc[c])) * fogged(sc, t));
 		if (sc->o->glow && !sc->once && d < sc->glow_reach) {
 			if (glow < 0)
 				glow = sc->o->media ? media_glow(g->a, g->b, W, sc->glow_reach, fog, o, dir)
 				                    : exp(-(d / W) * (d / W)) * fogged(sc, t);
-			px[c] += comp(sc->o->glow_colour, c) * g->life * glow;
+			px[c] += vec_comp(sc->o->glow_colour, c) * g->life * glow;
 		}
 	}
 	if (sc->o->glow && sc->once)
@@ -377,8 +371,8 @@ ref_render(const Bolt *b, const Spec *s, const Camera *cam, const RefOptions *o)
 
 	for (c = 0; c < 3; c++) {
 		/* the same extent as the media containers' */
-		sc.nc[c] = comp(s->n, c);
-		sc.wc[c] = comp(s->w, c);
+		sc.nc[c] = vec_comp(s->n, c);
+		sc.wc[c] = vec_comp(s->w, c);
 		sc.reach[c] = shade_extent(sc.nc[c]) * sc.wc[c];
 	}
 	sc.glow_reach = sqrt(log(1 / SHADE_EPS)) * s->glow_width;

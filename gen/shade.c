@@ -31,14 +31,13 @@
  * W/15 at most) carries its own capsule in its joints' balls: that
  * capsule is under 4.5% of its glow, so the balls' softer ends err by
  * under 2.5% there. Its own pieces are
- * function patterns, which POV-Ray evaluates in its VM at five times a
- * ball's cost: with them the default still's glow took 6.7 times as long. */
+ * function patterns, which POV-Ray evaluates in its VM at several times a
+ * ball's cost. */
 #define SHADE_FOLD (1.0 / 12)
 
 /* x^e, by multiplying where e is a whole number up to 64 (n = 10 and 4
- * take q^(n/2) that way): pow was half of what every include costs
- * before its first segment, some 200,000 calls for Figure 4's tables
- * (callgrind) */
+ * take q^(n/2) that way): the tables call it hundreds of thousands of
+ * times, where pow would dominate what every include costs */
 static double
 pow_e(double x, double e)
 {
@@ -229,12 +228,6 @@ shade_abel_table(double n, ShadeTable *t, double *extent, double *peak)
 	*peak = profile_table(abel_at, &a, t, SHADE_TABLE);
 }
 
-static double
-comp(Vec v, int c)
-{
-	return c == 0 ? v.x : c == 1 ? v.y : v.z;
-}
-
 int
 shade_groups(const Spec *s, int group[3])
 {
@@ -243,7 +236,7 @@ shade_groups(const Spec *s, int group[3])
 	for (c = 0; c < 3; c++) {
 		group[c] = -1;
 		for (d = 0; d < c; d++)
-			if (comp(s->w, c) == comp(s->w, d) && comp(s->n, c) == comp(s->n, d)) {
+			if (vec_comp(s->w, c) == vec_comp(s->w, d) && vec_comp(s->n, c) == vec_comp(s->n, d)) {
 				group[c] = group[d];
 				break;
 			}
@@ -339,7 +332,7 @@ typedef struct {
 } Joint;
 
 /* j as POV-Ray reads it: P_Start[k] or P_End[k], which POV-Ray parses
- * in half the time of the literal vector (callgrind), or the literal. */
+ * faster than the literal vector, or the literal. */
 static void
 joint_text(char *buf, const char *P, Joint j)
 {
@@ -610,8 +603,7 @@ term_name(char *p, const char *P, const char *what, int k, int arr)
  * places are round about y, so the frame need not say where x goes:
  * rotating x by ax (about x), then z by az (about z), takes y to
  * (-cos ax sin az, cos ax cos az, sin ax), and 9 numbers, most of them 1
- * or 0, parse faster than a 12-number matrix (3.7% of the 10k bench
- * include's parse, callgrind). */
+ * or 0, parse faster than a 12-number matrix. */
 static double
 seg_frame(FILE *f, const char *P, int k, Vec a, Vec b, double R, double st, int start, int arr)
 {
@@ -809,10 +801,10 @@ write_slab(FILE *f, const char *P, int k, const int *in, int c, const Entry *e, 
 		lo = vec_min(lo, e[in[i]].lo), hi = vec_max(hi, e[in[i]].hi);
 	cl.axis = (sl->axis + 1) % 3;
 	j = (sl->axis + 2) % 3;
-	if (comp(hi, j) - comp(lo, j) > comp(hi, cl.axis) - comp(lo, cl.axis))
+	if (vec_comp(hi, j) - vec_comp(lo, j) > vec_comp(hi, cl.axis) - vec_comp(lo, cl.axis))
 		cl.axis = j;
-	cl.lo = comp(lo, cl.axis);
-	cl.span = fmax(comp(hi, cl.axis) - cl.lo, 1e-9);
+	cl.lo = vec_comp(lo, cl.axis);
+	cl.span = fmax(vec_comp(hi, cl.axis) - cl.lo, 1e-9);
 	cl.n = (int)fmin(fmin(ceil(cl.span / fmax(SHADE_CELL_WIDE * width, 1e-9)), c), SHADE_SLABS);
 	if (cl.n <= 1) {
 		write_cell(f, P, "Slab", k, in, c, e, txt, sl->total);
@@ -826,8 +818,8 @@ write_slab(FILE *f, const char *P, int k, const int *in, int c, const Entry *e, 
 		return -1;
 	}
 	for (i = 0; i < c; i++) {
-		cf[i] = slab_first(&cl, comp(e[in[i]].lo, cl.axis));
-		ct[i] = slab_last(&cl, comp(e[in[i]].hi, cl.axis));
+		cf[i] = slab_first(&cl, vec_comp(e[in[i]].lo, cl.axis));
+		ct[i] = slab_last(&cl, vec_comp(e[in[i]].hi, cl.axis));
 	}
 	/* cells only where none holds more than half the slab's terms: a
 	 * channel along the slab's axis is in every cell whole, and the
@@ -880,14 +872,14 @@ write_slabs(FILE *f, const char *P, const Entry *e, int n, double width, int arr
 		sl->total += e[i].w;
 	}
 	sl->axis = hi.x - lo.x >= fmax(hi.y - lo.y, hi.z - lo.z) ? 0 : hi.y - lo.y >= hi.z - lo.z ? 1 : 2;
-	sl->lo = comp(lo, sl->axis);
-	sl->span = fmax(comp(hi, sl->axis) - sl->lo, 1e-9);
+	sl->lo = vec_comp(lo, sl->axis);
+	sl->span = fmax(vec_comp(hi, sl->axis) - sl->lo, 1e-9);
 	if (width <= 0) {
 		/* a quarter of the terms' mean reach: each term is in about
 		 * five slabs, and a slab holds at most 5/4 of the terms that
 		 * overlap at a point */
 		for (i = 0, width = 0; i < n; i++)
-			width += comp(e[i].hi, sl->axis) - comp(e[i].lo, sl->axis);
+			width += vec_comp(e[i].hi, sl->axis) - vec_comp(e[i].lo, sl->axis);
 		width /= 4 * n;
 	}
 	sl->n = (int)fmin(ceil(sl->span / fmax(width, 1e-9)), n);
@@ -901,7 +893,7 @@ write_slabs(FILE *f, const char *P, const Entry *e, int n, double width, int arr
 	if (!first || !last || !at || !txt)
 		goto fail;
 	for (i = 0; i < n; i++) {
-		double a = comp(e[i].lo, sl->axis), z = comp(e[i].hi, sl->axis);
+		double a = vec_comp(e[i].lo, sl->axis), z = vec_comp(e[i].hi, sl->axis);
 		first[i] = slab_first(sl, a);
 		last[i] = slab_last(sl, z);
 		for (k = first[i]; k <= last[i]; k++)
@@ -962,9 +954,8 @@ width_scale(const Segment *g, const Spec *s)
  * into h[], and their classes, sorted into key[] (*nkey of them); cls[i]
  * is segment i's. Returns -1 out of memory. The keys lie within 730,000
  * of each other (the doubles' range over log 1.002), a few thousand in a
- * bolt, so a table over their range sorts them in one pass, where a qsort
- * and a bsearch per segment took 39 million of the 1.6 billion
- * instructions that wrote the 100k bench include (callgrind). */
+ * bolt, so a table over their range sorts them in one pass, cheaper than
+ * a qsort and a bsearch per segment. */
 static int
 classes(const Bolt *b, const Spec *s, double *h, long *key, int *nkey, int *cls)
 {
@@ -1069,8 +1060,8 @@ channel_radius(const Bolt *b, const Spec *s, const int group[3], const Footprint
 	*r = *w = 0;
 	for (i = 0; i < b->nseg; i++)
 		for (c = 0; c < 3; c++) {
-			double wi = width_scale(&b->seg[i], s) * comp(s->w, c);
-			double ri = wi * (shade_extent(comp(s->n, c)) + reach_of(tn, i, group[c]));
+			double wi = width_scale(&b->seg[i], s) * vec_comp(s->w, c);
+			double ri = wi * (shade_extent(vec_comp(s->n, c)) + reach_of(tn, i, group[c]));
 			if (ri > *r)
 				*r = ri, *w = wi;
 		}
@@ -1097,7 +1088,7 @@ write_channel(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *i
 
 	for (c = 0; c < 3; c++)
 		if (group[c] == g)
-			wc = comp(s->w, c);
+			wc = vec_comp(s->w, c);
 	for (i = 0; i < n; i++) {
 		const Segment *sg = &b->seg[idx[i]];
 		int k = tn ? tn->bk[3 * idx[i] + g] : -1;
@@ -1394,8 +1385,8 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 			 * a lone segment's, so that no branch's start sphere can
 			 * coincide with its end: along the step's chord, or folded
 			 * from the last ball's centre to this one's, which wander
-			 * less, so that more links join into one capsule (along the
-			 * chords the default still's glow took 1.7 times as long) */
+			 * less, so that more links join into one capsule, which
+			 * POV-Ray samples faster than the links apart */
 			r = ext * fmax(sw, 1.001);
 			if (fold) {
 				pt[2 * ne + 1].v = q;
@@ -1467,8 +1458,7 @@ gauss_at(double u, const void *reach)
  * end (y > 0 and y < 0). tab maps the value to the density; its last
  * entry stands at the clamp, where POV-Ray finds it without a search.
  * The three share P_Prof<t>'s map, which a copy with a new pattern keeps:
- * one map to parse, not three (1.3 million instructions of the 15
- * million that every include costs POV-Ray, callgrind). */
+ * one map to parse, not three. */
 static void
 templates(FILE *f, const char *P, const char *t, const ShadeTable *tab, double a)
 {
@@ -1528,7 +1518,7 @@ channel_reach(const Spec *s)
 	int c;
 
 	for (c = 0; c < 3; c++)
-		r = fmax(r, shade_extent(comp(s->n, c)) * comp(s->w, c));
+		r = fmax(r, shade_extent(vec_comp(s->n, c)) * vec_comp(s->w, c));
 	return r;
 }
 
@@ -1646,7 +1636,7 @@ channel_templates(FILE *f, const Bolt *b, const Spec *s, const char *P, const in
 		double n, w;
 		for (c = 0; group[c] != g; c++)
 			;
-		n = comp(s->n, c), w = comp(s->w, c);
+		n = vec_comp(s->n, c), w = vec_comp(s->w, c);
 		shade_abel_table(n, &tab, &extent[g], &peak[g]);
 		for (i = 0, own = !tn; i < b->nseg; i++) {
 			int bk = tn ? pixel_bucket(px, b->seg[i].a, b->seg[i].b, width_scale(&b->seg[i], s) * w) : -1;
@@ -1787,9 +1777,8 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P, const Pixel *p
 		zprintf(f, "[" NUM " rgb " NUM "]%s", 1 - tab.u[k], tab.v[k], k % 4 == 0 ? "\n" : "");
 	zprintf(f, "}}\n");
 	/* zap.inc's macros are called once each, not once per container:
-	 * POV-Ray reopens a macro's file at every call, and the 100 or so
-	 * calls were a fifth to a quarter of a 1,000-segment include's parse
-	 * time (4% of its instructions). The container's settings go on the
+	 * POV-Ray reopens a macro's file at every call, which for a call per
+	 * container would cost a small include much of its parse. The container's settings go on the
 	 * unions, whose pieces take them (hollow, no_shadow, the texture). */
 	zprintf(f, "#declare %s_Channel_Samples_Needed = %d;\n", P, channel_samples(s->n));
 	zprintf(f, "#local %s_Channel_Sampling = media{Zap_Channel_Media(%s_Channel_Samples_Needed)}\n", P, P);

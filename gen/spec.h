@@ -5,6 +5,7 @@
 #ifndef ZAP_SPEC_H
 #define ZAP_SPEC_H
 
+#include "exit.h"
 #include "lex.h"
 #include "solid.h"
 #include "terrain.h"
@@ -77,8 +78,6 @@ typedef struct {
 	int target_line, target_col;     /* a given target, for messages */
 } Spec;
 
-/* Exit codes shared by the whole program. */
-enum { ZAP_OK = 0, ZAP_EINPUT = 1, ZAP_EUSAGE = 2, ZAP_EIO = 3 };
 
 /* Values from the command line (zap bolt --target X,Y,Z, ...), each as if
  * the spec gave it, in place of the spec's own. */

@@ -12,7 +12,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "spec.h"
+#include "exit.h"
 #include "util.h"
 
 static void
@@ -626,9 +626,8 @@ vec_prints_alike(Vec a, Vec b)
 }
 
 /* zprintf's formats are short: their literal text fits in the room its
- * buffer keeps past the bound, which it checks at conversions only (with
- * a check per character, zprintf's own loop was a third of writing a
- * bolt, callgrind). */
+ * buffer keeps past the bound, which it checks at conversions only, not
+ * at every character. */
 #define ZP_FMT 512
 
 void

@@ -60,7 +60,8 @@ char *fmt_vec(char *buf, Vec v);
 int vec_prints_alike(Vec a, Vec b);
 /* fprintf for the generated files, several times faster: %g is fmt_g,
  * and %s, %d, %c and %% are as printf's; a write error shows in ferror.
- * A format of 512 characters or more aborts (they are literals here). */
-void zprintf(FILE *f, const char *fmt, ...);
+ * A format of 512 characters or more aborts (they are literals here).
+ * The compiler checks the arguments against printf's reading of it. */
+void zprintf(FILE *f, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
 #endif

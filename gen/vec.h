@@ -19,6 +19,8 @@ static inline Vec vec_scale(Vec a, double s) { return vec(a.x * s, a.y * s, a.z 
 static inline int vec_eq(Vec a, Vec b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 static inline double vec_dot(Vec a, Vec b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 static inline double vec_len(Vec a) { return sqrt(vec_dot(a, a)); }
+/* component c: 0 x, 1 y, 2 z */
+static inline double vec_comp(Vec v, int c) { return c == 0 ? v.x : c == 1 ? v.y : v.z; }
 static inline Vec vec_unit(Vec a) { return vec_scale(a, 1.0 / vec_len(a)); }
 static inline Vec vec_min(Vec a, Vec b) { return vec(fmin(a.x, b.x), fmin(a.y, b.y), fmin(a.z, b.z)); }
 static inline Vec vec_max(Vec a, Vec b) { return vec(fmax(a.x, b.x), fmax(a.y, b.y), fmax(a.z, b.z)); }
