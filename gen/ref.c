@@ -7,8 +7,8 @@
 #include <unistd.h>
 
 #include "media.h"
+#include "profile.h"
 #include "ref.h"
-#include "shade.h"
 
 #define FAR 1e7                  /* a ray is the segment [0, FAR] */
 
@@ -373,9 +373,9 @@ ref_render(const Bolt *b, const Spec *s, const Camera *cam, const RefOptions *o)
 		/* the same extent as the media containers' */
 		sc.nc[c] = vec_comp(s->n, c);
 		sc.wc[c] = vec_comp(s->w, c);
-		sc.reach[c] = shade_extent(sc.nc[c]) * sc.wc[c];
+		sc.reach[c] = profile_extent(sc.nc[c]) * sc.wc[c];
 	}
-	sc.glow_reach = sqrt(log(1 / SHADE_EPS)) * s->glow_width;
+	sc.glow_reach = sqrt(log(1 / PROFILE_EPS)) * s->glow_width;
 	sc.node = malloc((size_t)(2 * b->nseg) * sizeof *sc.node);
 	sc.order = malloc((size_t)b->nseg * sizeof *sc.order);
 	sc.lo = malloc((size_t)b->nseg * sizeof(Vec));
@@ -385,7 +385,7 @@ ref_render(const Bolt *b, const Spec *s, const Camera *cam, const RefOptions *o)
 	sc.once = s->glow_sum == GLOW_CHANNEL;
 	fail |= sc.once && bolt_glow_balls(b, s->glow_width, &sc.balls) < 0;
 	for (c = 0; c < 3 && o->media; c++)
-		fail |= media_profile(&sc.prof[c], sc.nc[c], shade_extent(sc.nc[c])) < 0;
+		fail |= media_profile(&sc.prof[c], sc.nc[c], profile_extent(sc.nc[c])) < 0;
 	if (fail || !sc.node || !sc.order || !sc.lo || !sc.hi || !sc.mid || !img) {
 		free(img);
 		img = NULL;

@@ -35,199 +35,6 @@
  * ball's cost. */
 #define SHADE_FOLD (1.0 / 12)
 
-/* x^e, by multiplying where e is a whole number up to 64 (n = 10 and 4
- * take q^(n/2) that way): the tables call it hundreds of thousands of
- * times, where pow would dominate what every include costs */
-static double
-pow_e(double x, double e)
-{
-	double y = 1;
-	int k;
-
-	if (!(e >= 0 && e <= 64) || e != (int)e)
-		return pow(x, e);
-	for (k = (int)e; k > 0; k >>= 1, x *= x)
-		if (k & 1)
-			y *= x;
-	return y;
-}
-
-/* rho(r) = -(1/pi) int_r^inf f'(d) / sqrt(d^2 - r^2) dd for f = exp(-d^n);
- * with d = sqrt(r^2 + s^2) this is (n/pi) int_0^inf q^(n-2) exp(-q^n) ds,
- * q = sqrt(r^2 + s^2), an integrand without the singularity. Simpson's
- * rule out to q^n = 60 on m intervals (abel_intervals). */
-static double
-abel_inverse(double n, double r, int m)
-{
-	double qmax = pow(60.0, 1.0 / n), smax, h, sum = 0;
-	int k;
-
-	if (r >= qmax)
-		return 0;
-	smax = sqrt(qmax * qmax - r * r);
-	h = smax / m;
-	for (k = 0; k <= m; k++) {
-		double s = k * h, q2 = r * r + s * s, qn = pow_e(q2, n / 2);
-		/* q^(n-2) exp(-q^n); at q = 0 (r = 0 only for n >= 2) q^(n-2) is 1 or 0 */
-		double v = q2 > 0 ? qn / q2 * exp(-qn) : n == 2;
-		sum += v * (k == 0 || k == m ? 1 : k % 2 ? 4 : 2);
-	}
-	return n / PI * sum * h / 3;
-}
-
-/* A profile's n, its extent x and the innermost radius it is read at. */
-typedef struct {
-	double n, x, r0;
-	int m;
-} Abel;
-
-/* The fewest intervals, 128 to 1024 (4096 for n < 2, whose integrand is
- * steep at small q), whose rule agrees with twice as many to 1e-12 of the
- * axis value at radii from the axis to 0.9 of the extent, the small ones
- * where q^(n-2) bends sharply. Even n is smooth there and takes 128 (n = 2
- * to 20); n = 3 and 5 take 1024, n = 50 512. Checked in Python against
- * 8192 on 300 radii: as close as 1024 everywhere, 3e-13 of the peak at
- * worst. */
-static int
-abel_intervals(const Abel *a)
-{
-	double f[7] = {0, 1.0 / 512, 1.0 / 128, 1.0 / 32, 1.0 / 8, 0.5, 0.9};
-	int m, max = a->n < 2 ? 4096 : 1024, i;
-
-	for (m = 128; m < max; m *= 2) {
-		double top = fabs(abel_inverse(a->n, a->r0, 2 * m));
-		for (i = 0; i < 7; i++) {
-			double r = i ? f[i] * a->x : a->r0;
-			if (fabs(abel_inverse(a->n, r, m) - abel_inverse(a->n, r, 2 * m)) > 1e-12 * top)
-				break;
-		}
-		if (i == 7)
-			break;
-	}
-	return m;
-}
-
-/* A profile f over u in [0, 1] on the grid k / SHADE_GRID, evaluated
- * where needed: val[k] once have[k]. */
-typedef struct {
-	double (*f)(double u, const void *arg);
-	const void *arg;
-	double top, tol;
-	double val[SHADE_GRID + 1];
-	char have[SHADE_GRID + 1];
-} Grid;
-
-static double
-grid_at(Grid *g, int k)
-{
-	if (!g->have[k]) {
-		g->val[k] = g->f((double)k / SHADE_GRID, g->arg);
-		g->have[k] = 1;
-	}
-	return g->val[k];
-}
-
-/* Halve [a, b] while its middle is off the chord by more than tol x top. */
-static void
-refine(Grid *g, int a, int b)
-{
-	int m = (a + b) / 2;
-
-	if (b - a > 1 && fabs(grid_at(g, m) - (grid_at(g, a) + grid_at(g, b)) / 2) > g->tol * g->top) {
-		refine(g, a, m);
-		refine(g, m, b);
-	}
-}
-
-/* Whether the chord from grid point a to b is within tol x top of every
- * evaluated point between. */
-static int
-chord_fits(Grid *g, int a, int b, double tol)
-{
-	int k;
-
-	for (k = a + 1; k < b; k++)
-		if (g->have[k] && fabs(g->val[a] + (g->val[b] - g->val[a]) * (k - a) / (b - a) - g->val[k]) > tol * g->top)
-			return 0;
-	return 1;
-}
-
-/* f's map: the grid refined by halving to a quarter of the tolerance,
- * then the fewest of its points (greedily, from u = 0) whose chords stay
- * within the tolerance of all the others. At most max entries (up to
- * SHADE_TABLE): failing that, twice the tolerance. Returns the largest
- * value. */
-static double
-profile_table(double (*f)(double u, const void *arg), const void *arg, ShadeTable *t, int max)
-{
-	static _Thread_local Grid g;   /* 37 KB: not on the stack */
-	double tol = SHADE_TOL;
-	int k, a, b, coarse = SHADE_GRID / 16;
-
-	for (;;) {
-		memset(g.have, 0, sizeof g.have);
-		g.f = f;
-		g.arg = arg;
-		g.top = 0;
-		g.tol = tol / 4;
-		for (k = 0; k <= SHADE_GRID; k += coarse)
-			g.top = fmax(g.top, grid_at(&g, k));
-		for (k = 0; k < SHADE_GRID; k += coarse)
-			refine(&g, k, k + coarse);
-		for (k = 0; k <= SHADE_GRID; k++)
-			if (g.have[k])
-				g.top = fmax(g.top, g.val[k]);
-		t->n = 0;
-		for (a = 0; a < SHADE_GRID && t->n < max - 1; a = b) {
-			t->u[t->n] = (double)a / SHADE_GRID;
-			t->v[t->n++] = g.val[a] / g.top;
-			for (b = a + 1; !g.have[b]; b++)
-				;
-			for (k = b + 1; k <= SHADE_GRID; k++)
-				if (g.have[k]) {
-					if (!chord_fits(&g, a, k, tol))
-						break;
-					b = k;
-				}
-		}
-		if (a == SHADE_GRID)
-			break;
-		tol *= 2;
-	}
-	/* beyond the extent the density is zero: the lookup clamps there */
-	t->u[t->n] = 1;
-	t->v[t->n++] = 0;
-	return g.top;
-}
-
-double
-shade_extent(double n)
-{
-	return pow(log(1 / SHADE_EPS), 1 / n);
-}
-
-/* rho(u x); n < 2 is singular on the axis: there, its value a quarter of
- * a 255th of the extent out */
-static double
-abel_at(double u, const void *arg)
-{
-	const Abel *a = arg;
-
-	return abel_inverse(a->n, u == 0 ? a->r0 : u * a->x, a->m);
-}
-
-void
-shade_abel_table(double n, ShadeTable *t, double *extent, double *peak)
-{
-	Abel a;
-
-	a.n = n;
-	a.x = *extent = shade_extent(n);
-	a.r0 = n < 2 ? a.x / (4 * 255) : 0;
-	a.m = abel_intervals(&a);
-	*peak = profile_table(abel_at, &a, t, SHADE_TABLE);
-}
-
 int
 shade_groups(const Spec *s, int group[3])
 {
@@ -296,12 +103,12 @@ shade_sections(const Bolt *b, double min_len, int *section, double *seclen)
  * [0, 0.5) and ball times scale on [0.5, 1), a capsule's cylinder and
  * its half balls (class_templates). */
 static void
-table(FILE *f, const ShadeTable *t, const ShadeTable *ball, double scale)
+table(FILE *f, const ProfileTable *t, const ProfileTable *ball, double scale)
 {
 	int h, k, halves = ball ? 2 : 1;
 
 	for (h = 0; h < halves; h++) {
-		const ShadeTable *p = h ? ball : t;
+		const ProfileTable *p = h ? ball : t;
 		for (k = 0; k < p->n; k++)
 			zprintf(f, "[" NUM " rgb " NUM "]%s", (h + (k < p->n - 1 ? p->u[k] : 0.99999)) / halves,
 			        p->v[k] * (h ? scale : 1), k % 4 == 3 ? "\n" : "");
@@ -312,7 +119,7 @@ table(FILE *f, const ShadeTable *t, const ShadeTable *ball, double scale)
 /* The integral of u^m t(u) over [0, 1], t linear between its entries
  * (Simpson's rule, exact for m up to 2). */
 static double
-table_moment(const ShadeTable *t, int m)
+table_moment(const ProfileTable *t, int m)
 {
 	double sum = 0;
 	int k;
@@ -1001,8 +808,8 @@ classes(const Bolt *b, const Spec *s, double *h, long *key, int *nkey, int *cls)
  * the classes used[] marks (NULL: all). ball not NULL: the half balls'
  * own profile, times scale, on the map's second half. */
 static void
-class_templates(FILE *f, const char *P, const char *t, const ShadeTable *tab, double a, const long *key, int nkey,
-                const char *used, const ShadeTable *ball, double scale)
+class_templates(FILE *f, const char *P, const char *t, const ProfileTable *tab, double a, const long *key, int nkey,
+                const char *used, const ProfileTable *ball, double scale)
 {
 	const char *half = ball ? "*0.5" : "";
 	int j;
@@ -1061,7 +868,7 @@ channel_radius(const Bolt *b, const Spec *s, const int group[3], const Footprint
 	for (i = 0; i < b->nseg; i++)
 		for (c = 0; c < 3; c++) {
 			double wi = width_scale(&b->seg[i], s) * vec_comp(s->w, c);
-			double ri = wi * (shade_extent(vec_comp(s->n, c)) + reach_of(tn, i, group[c]));
+			double ri = wi * (profile_extent(vec_comp(s->n, c)) + reach_of(tn, i, group[c]));
 			if (ri > *r)
 				*r = ri, *w = wi;
 		}
@@ -1307,7 +1114,7 @@ static int
 write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx, int n, int sec,
            Entry *e, int *in, Joint *pt, int *ends, const GlowBalls *gs)
 {
-	double W = s->glow_width, ext = sqrt(log(1 / SHADE_EPS)) * W, norm = 1 / (W * sqrt(PI));
+	double W = s->glow_width, ext = sqrt(log(1 / PROFILE_EPS)) * W, norm = 1 / (W * sqrt(PI));
 	int i = 0, j, k, m, mn, x, ne = 0, fold, restart, once = s->glow_sum == GLOW_CHANNEL;
 	Mass ms[4];
 	Vec prev, prev_u;
@@ -1460,7 +1267,7 @@ gauss_at(double u, const void *reach)
  * The three share P_Prof<t>'s map, which a copy with a new pattern keeps:
  * one map to parse, not three. */
 static void
-templates(FILE *f, const char *P, const char *t, const ShadeTable *tab, double a)
+templates(FILE *f, const char *P, const char *t, const ProfileTable *tab, double a)
 {
 	zprintf(f, "#declare %s_Prof%s = density{function{0}density_map{\n", P, t);
 	table(f, tab, NULL, 1);
@@ -1518,7 +1325,7 @@ channel_reach(const Spec *s)
 	int c;
 
 	for (c = 0; c < 3; c++)
-		r = fmax(r, shade_extent(vec_comp(s->n, c)) * vec_comp(s->w, c));
+		r = fmax(r, profile_extent(vec_comp(s->n, c)) * vec_comp(s->w, c));
 	return r;
 }
 
@@ -1530,10 +1337,10 @@ channel_reach(const Spec *s)
  * whole on one, and come out the same whatever the cores. */
 typedef struct {
 	double n, xn, cap0;
-	const ShadeTable *rho0;   /* the unconvolved density over u = x / xn */
+	const ProfileTable *rho0;   /* the unconvolved density over u = x / xn */
 	const int *k;
 	int nk, next, fail;
-	ShadeTable *tab, *ball;
+	ProfileTable *tab, *ball;
 	double *peak, *ball_scale;
 	pthread_mutex_t mu;
 } Tables;
@@ -1543,7 +1350,7 @@ static double
 rho0_at(double x, const void *arg)
 {
 	const Tables *t = arg;
-	const ShadeTable *r = t->rho0;
+	const ProfileTable *r = t->rho0;
 	double u = x / t->xn;
 	int lo = 0, hi = r->n - 1;
 
@@ -1581,8 +1388,8 @@ tables_work(void *arg)
 		/* half the entries each: one map holds both (class_templates).
 		 * The ball's light over the cylinder's per unit length in
 		 * half-widths, r = u x: 2 x int u^2 ball / int u cylinder. */
-		t->peak[i] = profile_table(pixel_density, &pp, &t->tab[i], SHADE_TABLE / 2);
-		profile_table(pixel_ball_density, &pp, &t->ball[i], SHADE_TABLE / 2);
+		t->peak[i] = profile_table(pixel_density, &pp, &t->tab[i], PROFILE_TABLE / 2);
+		profile_table(pixel_ball_density, &pp, &t->ball[i], PROFILE_TABLE / 2);
 		t->ball_scale[i] = t->cap0 * table_moment(&t->tab[i], 1) /
 		                   (2 * (t->xn + pixel_reach(t->k[i])) * table_moment(&t->ball[i], 2));
 		pixel_profile_free(&pp);
@@ -1618,7 +1425,7 @@ channel_templates(FILE *f, const Bolt *b, const Spec *s, const char *P, const in
                   const long *key, int nkey, const int *cls, double extent[3], double peak[3], const Pixel *px,
                   Footprints *tn)
 {
-	ShadeTable tab;
+	ProfileTable tab;
 	PixelProfile pp;
 	char name[32], in_use[PIXEL_BUCKETS], *used = calloc((size_t)nkey + 1, 1);
 	int c, g, i, j, k, own, ks[PIXEL_BUCKETS];
@@ -1637,7 +1444,7 @@ channel_templates(FILE *f, const Bolt *b, const Spec *s, const char *P, const in
 		for (c = 0; group[c] != g; c++)
 			;
 		n = vec_comp(s->n, c), w = vec_comp(s->w, c);
-		shade_abel_table(n, &tab, &extent[g], &peak[g]);
+		profile_abel_table(n, &tab, &extent[g], &peak[g]);
 		for (i = 0, own = !tn; i < b->nseg; i++) {
 			int bk = tn ? pixel_bucket(px, b->seg[i].a, b->seg[i].b, width_scale(&b->seg[i], s) * w) : -1;
 			if (tn)
@@ -1706,7 +1513,7 @@ int
 shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P, const Pixel *px)
 {
 	Footprints tents, *tn = px->on ? &tents : NULL;
-	ShadeTable tab;
+	ProfileTable tab;
 	double extent[3], peak[3];
 	int group[3], ngroups = shade_groups(s, group), g, k, sec;
 	int *section = malloc((size_t)b->nseg * sizeof *section);
@@ -1758,7 +1565,7 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P, const Pixel *p
 	/* a path through a placed container is P_Place_Scale times as long;
 	 * in fog, zap.inc's gains make up what the stretches lose (after the
 	 * templates: they choose the prefiltered segments' footprints) */
-	reach = sqrt(log(1 / SHADE_EPS));
+	reach = sqrt(log(1 / PROFILE_EPS));
 	rw = ww = 0;
 	if (rc == 0)
 		channel_radius(b, s, group, tn, &rw, &ww);
@@ -1769,7 +1576,7 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P, const Pixel *p
 	           "  * Zap_Fog_Gain(%s_Min, %s_Max, %s_Fog_Pad, %s_Glow_Width * %s_Place_Scale, %s_Fog_Pad);\n",
 	        P, P, P, reach, P, P, P, P, P, P, ww, P, rw, P, P, P, P, P, P, P, P, P, P);
 	zprintf(f, "// the glow's Gaussian exp(-(r/W)^2), r from 0 to " NUM "\n", reach);
-	profile_table(gauss_at, &reach, &tab, SHADE_TABLE);
+	profile_table(gauss_at, &reach, &tab, PROFILE_TABLE);
 	templates(f, P, "_Glow", &tab, 1);
 	/* the ball's spherical pattern is 1 - r, 0 beyond r = 1 */
 	zprintf(f, "#declare %s_Glow_Point = density{spherical density_map{\n", P);
@@ -1797,7 +1604,7 @@ shade_write(FILE *f, const Bolt *b, const Spec *s, const char *P, const Pixel *p
 	/* glow sections span several channel sections: the glow is wide and
 	 * smooth, and fewer, longer containers cut the rays into fewer
 	 * intervals */
-	per = (int)ceil(2 * sqrt(log(1 / SHADE_EPS)) * s->glow_width / seclen);
+	per = (int)ceil(2 * sqrt(log(1 / PROFILE_EPS)) * s->glow_width / seclen);
 	per = per < 1 ? 1 : per;
 	nglow = (nsec + per - 1) / per;
 	zprintf(f, "transform{%s_Place} Zap_Container()\n}\n#declare %s_Glow = %s{\n", P, P, nglow > 1 ? "union" : "object");

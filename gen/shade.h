@@ -10,10 +10,9 @@
 
 #include "bolt.h"
 #include "pixel.h"
+#include "profile.h"
 #include "spec.h"
 
-#define SHADE_TABLE 256      /* entries in a density map: POV-Ray's most */
-#define SHADE_EPS 1e-4       /* profile value at a container's edge */
 #define SHADE_SECTIONS 24    /* most sections along the main channel */
 #define SHADE_SLABS 128      /* most slabs of a section's density: a power of 2 */
 #define SHADE_CELL 8         /* most terms of a slab not cut into cells */
@@ -24,27 +23,6 @@
 #define SHADE_BOUND 8        /* container capsules to a bounded group */
 #define SHADE_ARRAY 2048     /* a section's most segments with names of their own */
 #define SHADE_CLASS 1.002    /* ratio of one capsule class's half length to the next's */
-
-#define SHADE_TOL 1e-4       /* a density map's most error between entries, of its peak */
-#define SHADE_GRID 4096      /* a map's entries stand at multiples of 1/SHADE_GRID */
-
-/* A profile as a density map: n entries, at u[0] = 0 < ... < u[n-1] = 1
- * (multiples of 1/SHADE_GRID), v[k] the profile there over its largest
- * value; linear between them to SHADE_TOL of it (the entries are few
- * where the profile is nearly straight, which shortens POV-Ray's linear
- * search of a map), 0 at u = 1. */
-typedef struct {
-	int n;
-	double u[SHADE_TABLE], v[SHADE_TABLE];
-} ShadeTable;
-
-/* How far out, in half-widths, exp(-x^n) is SHADE_EPS. */
-double shade_extent(double n);
-
-/* The inverse Abel transform of exp(-x^n) (unit half-width): the radial
- * density whose line integrals through a straight segment give eq. (1),
- * over r = u * extent, divided by its largest value *peak. */
-void shade_abel_table(double n, ShadeTable *t, double *extent, double *peak);
 
 /* Channel groups: colour channels that share w and n share one density.
  * Returns the number of groups; group[c] is the group of channel c. */

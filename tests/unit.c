@@ -535,14 +535,14 @@ static void
 test_abel_tables(void)
 {
 	static const double ns[] = {2, 4, 10};
-	ShadeTable t;
+	ProfileTable t;
 	double ext, peak;
 	int i;
 
 	for (i = 0; i < 3; i++) {
 		double worst = 0, d;
 		char name[96];
-		shade_abel_table(ns[i], &t, &ext, &peak);
+		profile_abel_table(ns[i], &t, &ext, &peak);
 		for (d = 0; d < 1.6; d += 0.05) {
 			double sum = 0, h = ext / 4000, s;
 			int k = 0;
@@ -1329,10 +1329,10 @@ boxed(double n, double a, double b, double d)
 }
 
 /* The unconvolved density for pixel_ball: the include's map
- * (shade_abel_table), linear between its entries. */
+ * (profile_abel_table), linear between its entries. */
 typedef struct {
 	double xn, peak;
-	ShadeTable t;
+	ProfileTable t;
 } Rho0;
 
 static double
@@ -1413,10 +1413,10 @@ test_prefilter(void)
 	for (i = 0; i < 3; i++)
 		for (j = 0; j < 3; j++) {
 			PixelProfile pp;
-			double xn = shade_extent(ns[i]), x, err = 0, line = 0, disc = 0, h;
+			double xn = profile_extent(ns[i]), x, err = 0, line = 0, disc = 0, h;
 			char name[96];
 			if (j == 0)
-				shade_abel_table(ns[i], &r0.t, &r0.xn, &r0.peak);
+				profile_abel_table(ns[i], &r0.t, &r0.xn, &r0.peak);
 			if (pixel_profile(&pp, ns[i], ks[j], xn) < 0) {
 				check(0, "prefilter profile", "out of memory");
 				return;
