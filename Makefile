@@ -75,9 +75,9 @@ CHECK_WORDS = ANIM_CAMERA POVFLAGS FASTFLAGS OBJECTFLAGS
 .DEFAULT_GOAL := all
 include templates/zap.mk
 
-SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/profile.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/stats.c gen/pixel.c gen/starter.c gen/up.c gen/terrain.c gen/storm.c gen/solid.c gen/thunder.c
-HDR  = gen/bolt.h gen/exit.h gen/rng.h gen/spec.h gen/lex.h gen/util.h gen/pov.h gen/shade.h gen/profile.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/media.h gen/stats.h gen/pixel.h gen/starter.h gen/up.h gen/terrain.h gen/storm.h gen/solid.h gen/thunder.h gen/vec.h
-LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/util.c gen/pov.c gen/shade.c gen/profile.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/pixel.c gen/stats.c gen/up.c gen/terrain.c gen/storm.c gen/solid.c gen/thunder.c
+SRC  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/msg.c gen/out.c gen/fmt.c gen/pov.c gen/shade.c gen/profile.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/stats.c gen/pixel.c gen/starter.c gen/up.c gen/terrain.c gen/storm.c gen/solid.c gen/thunder.c
+HDR  = gen/bolt.h gen/exit.h gen/rng.h gen/spec.h gen/lex.h gen/msg.h gen/out.h gen/fmt.h gen/pov.h gen/shade.h gen/profile.h gen/light.h gen/anim.h gen/model.h gen/ref.h gen/media.h gen/stats.h gen/pixel.h gen/starter.h gen/up.h gen/terrain.h gen/storm.h gen/solid.h gen/thunder.h gen/vec.h
+LIB  = gen/bolt.c gen/rng.c gen/spec.c gen/lex.c gen/msg.c gen/out.c gen/fmt.c gen/pov.c gen/shade.c gen/profile.c gen/light.c gen/anim.c gen/model.c gen/glow.c gen/ref.c gen/media.c gen/pixel.c gen/stats.c gen/up.c gen/terrain.c gen/storm.c gen/solid.c gen/thunder.c
 TEMPLATES = templates/zap.inc
 PACKAGES  = povray openimageio-tools ffmpeg
 SEEDS = 1 2 3 4 5 6 7 8
@@ -134,11 +134,12 @@ build/zap: gen/main.c $(SRC) $(HDR) | $(if $(ZAP_FARM_TASK),,deps)
 	@mkdir -p build
 	$(COMPILE) -o $@ gen/main.c $(SRC) $(LDLIBS)
 
-# The same sources at -O0 and under the sanitizers, for the determinism and
-# memory checks in `make test`.
+# The same sources at -O0 (and with plain stdio's output, the path other
+# systems than glibc's take: -DZAP_PORTABLE) and under the sanitizers, for
+# the determinism and memory checks in `make test`.
 build/O0/zap: gen/main.c $(SRC) $(HDR) | deps
 	@mkdir -p build/O0
-	$(COMPILE) -O0 -o $@ gen/main.c $(SRC) $(LDLIBS)
+	$(COMPILE) -O0 -DZAP_PORTABLE -o $@ gen/main.c $(SRC) $(LDLIBS)
 
 build/asan/zap: gen/main.c $(SRC) $(HDR) | deps
 	@mkdir -p build/asan

@@ -4,10 +4,11 @@
 #include <string.h>
 
 #include "bolt.h"
+#include "msg.h"
+#include "out.h"
 #include "rng.h"
 #include "solid.h"
 #include "up.h"
-#include "util.h"
 
 /* Stream ids: the main channel's path and its branching each have their own,
  * so branch settings never move the main channel; branch k draws its shape

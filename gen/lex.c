@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "lex.h"
-#include "util.h"
+#include "msg.h"
 
 const char *const lex_ctor_names[] = {
 	[T_POINT] = "POINT{x, y, z}", [T_VECTOR] = "VECTOR{x, y, z}",

@@ -1,8 +1,8 @@
 /* Line lights; see light.h and the README's "Lights". */
 #include <stdlib.h>
 
+#include "fmt.h"
 #include "light.h"
-#include "util.h"
 
 #define NUM "%g"  /* zprintf's: as printf's %.10g */
 

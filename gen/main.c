@@ -9,15 +9,16 @@
 #include "bolt.h"
 #include "lex.h"
 #include "model.h"
+#include "msg.h"
+#include "out.h"
 #include "pov.h"
 #include "ref.h"
 #include "spec.h"
 #include "starter.h"
-#include "storm.h"
 #include "stats.h"
+#include "storm.h"
 #include "thunder.h"
 #include "up.h"
-#include "util.h"
 
 static const char usage[] =
 	"usage: zap bolt SPEC [-o FILE.inc] [--seed N] [--prefix NAME] [--frame N] [--split N]\n"

@@ -5,12 +5,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "lex.h"
-#include "glow.h"
-#include "model.h"
 #include "exit.h"
+#include "glow.h"
+#include "lex.h"
+#include "model.h"
+#include "msg.h"
 #include "pov.h"
-#include "util.h"
 
 #define NUM "%.10g"
 #define MAX_MODEL_BYTES (16 << 20)

@@ -2,12 +2,12 @@
 #include <stdint.h>
 #include <string.h>
 
-#include "pov.h"
 #include "anim.h"
+#include "fmt.h"
 #include "light.h"
+#include "pov.h"
 #include "ref.h"
 #include "shade.h"
-#include "util.h"
 
 /* 10 significant digits: 1e-7 of a 1000-unit scene, and stable text. */
 #define NUM "%g"  /* zprintf's: as printf's %.10g */

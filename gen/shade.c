@@ -7,9 +7,10 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "fmt.h"
+#include "msg.h"
 #include "pixel.h"
 #include "shade.h"
-#include "util.h"
 
 #define NUM "%g"  /* zprintf's: as printf's %.10g */
 /* Containers that meet at a joint (a section's channel groups, and

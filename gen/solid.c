@@ -8,8 +8,8 @@
 
 #include "lex.h"
 #include "model.h"
+#include "msg.h"
 #include "solid.h"
-#include "util.h"
 
 static const Field base_f = {"the shape's point", T_POINT, 0, -INF, INF, 0, "", NULL};
 

@@ -8,9 +8,9 @@
 #include <string.h>
 
 #include "lex.h"
+#include "msg.h"
 #include "spec.h"
 #include "up.h"
-#include "util.h"
 
 #define MAX_SPEC_BYTES (16 << 20)
 

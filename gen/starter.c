@@ -9,9 +9,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "msg.h"
+#include "out.h"
 #include "spec.h"
 #include "starter.h"
-#include "util.h"
 
 /* What goes into the Makefile as a word (README, "Files"): the starter's
  * make stops on anything else, so zap refuses it first. */

@@ -4,10 +4,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "msg.h"
 #include "rng.h"
 #include "stats.h"
 #include "up.h"
-#include "util.h"
 
 #define DEG (180.0 / 3.14159265358979323846)
 #define MAXLEVEL 17

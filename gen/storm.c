@@ -6,13 +6,14 @@
 
 #include "anim.h"
 #include "bolt.h"
+#include "fmt.h"
 #include "light.h"
+#include "msg.h"
 #include "pov.h"
 #include "ref.h"
 #include "rng.h"
 #include "storm.h"
 #include "up.h"
-#include "util.h"
 
 #define MAX_STORM_BYTES (1 << 20)
 #define NUM "%g"  /* zprintf's: as printf's %.10g */

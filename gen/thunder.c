@@ -6,9 +6,9 @@
 #include <string.h>
 
 #include "anim.h"
+#include "msg.h"
 #include "thunder.h"
 #include "up.h"
-#include "util.h"
 
 double
 thunder_radius(double e)

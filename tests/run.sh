@@ -769,8 +769,8 @@ for z in zap O0/zap asan/zap; do
 	build/$z thunder scenes/default.zap --listener -380,10,-1250 --look-at 0,300,0 -o "$T/th-$(echo $z | tr / -).wav"
 done
 cmp -s "$T/th-zap.wav" "$T/th-O0-zap.wav" && cmp -s "$T/th-zap.wav" "$T/th-asan-zap.wav" || same=0
-[ $same = 1 ] && ok "two runs, -O0, -O2 and sanitizer builds agree byte for byte (includes and thunder)" ||
-	bad "two runs, -O0, -O2 and sanitizer builds agree byte for byte (includes and thunder)"
+[ $same = 1 ] && ok "two runs, -O0 (plain stdio), -O2 and sanitizer builds agree byte for byte (includes and thunder)" ||
+	bad "two runs, -O0 (plain stdio), -O2 and sanitizer builds agree byte for byte (includes and thunder)"
 
 echo "# valgrind: full generations under memcheck, no error and no leak"
 for args in "bolt scenes/light.zap -o $T/vg.inc" "bolt scenes/figure6.zap --frame 9 -o $T/vg.inc" \

@@ -13,6 +13,7 @@
 
 #include "../gen/anim.h"
 #include "../gen/bolt.h"
+#include "../gen/fmt.h"
 #include "../gen/light.h"
 #include "../gen/media.h"
 #include "../gen/model.h"
@@ -27,7 +28,6 @@
 #include "../gen/storm.h"
 #include "../gen/thunder.h"
 #include "../gen/up.h"
-#include "../gen/util.h"
 
 #define PI_2 1.57079632679489661923
 
