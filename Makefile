@@ -396,7 +396,7 @@ pictures: $(PICTURES:%=build/%.png) build/figure7.png build/negative.png
 	cp build/anim/storm/storm.gif scenes/pictures/anim-storm.gif
 
 test: build/zap build/O0/zap build/asan/zap build/unit build/asan/unit build/imgcmp build/directives | deps-test
-	sh tests/run.sh
+	POVFLAGS='$(POVFLAGS)' FASTFLAGS='$(FASTFLAGS)' sh tests/run.sh
 
 # The randomized shading comparison (README, "Shading"): N cases from
 # FIRST (by default a new start every run, printed), each spec seen by
@@ -414,7 +414,7 @@ verify: build/zap build/imgcmp | deps
 # Rewrite the golden files from the current build; review them (git diff,
 # and open the images) before committing.
 goldens: build/zap
-	sh tests/run.sh --goldens
+	POVFLAGS='$(POVFLAGS)' FASTFLAGS='$(FASTFLAGS)' sh tests/run.sh --goldens
 
 # Fuzzing (README, "Fuzzing"): a libFuzzer target per parser, built with
 # clang under AddressSanitizer and UBSan, each run for FUZZ_TIME seconds
@@ -466,7 +466,7 @@ build/peak: tests/bench/peak.c | deps
 	$(COMPILE) -o $@ tests/bench/peak.c
 
 bench: build/zap build/imgcmp build/peak
-	POVENV='$(POVENV)' sh tests/bench.sh
+	POVENV='$(POVENV)' POVFLAGS='$(POVFLAGS)' sh tests/bench.sh
 
 clean:
 	rm -rf build

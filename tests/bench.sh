@@ -18,7 +18,8 @@ B=build/bench
 RUNS=${RUNS:-3}
 DIV=${DIV:-4}
 ADIV=${ADIV:-$((4 * DIV))}
-POVFLAGS="+Q9 +A0.0 +AM1 +R3 -J -D +WT2"
+# the Makefile's, which make bench passes
+POVFLAGS=${POVFLAGS:-$(make -s -pn 2>/dev/null | sed -n 's/^POVFLAGS = //p' | head -1)}
 rm -rf "$B"
 mkdir -p "$B"
 t_start=$(date +%s)

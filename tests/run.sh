@@ -8,7 +8,12 @@ ZAP=build/zap
 T=build/test
 TOP=$(pwd)
 POVRAY=${POVRAY:-povray}
-POVFLAGS=${POVFLAGS:-+Q9 +A0.0 +AM1 +R3 -J -D +WT2}
+# POV-Ray's flags are the Makefile's, which make test passes: POVFLAGS the
+# shipped renders', FASTFLAGS one ray a pixel without jitter, the
+# measuring renders'
+makevar() { ${MAKE:-make} -s -pn 2>/dev/null | sed -n "s/^$1 = //p" | head -1; }
+POVFLAGS=${POVFLAGS:-$(makevar POVFLAGS)}
+FASTFLAGS=${FASTFLAGS:-$(makevar FASTFLAGS)}
 # idiff thresholds as in OpenImageIO's testsuite; exit 1 is a warning
 IDIFF="-a -fail 0.004 -failpercent 0.02 -hardfail 0.012 -warn 0.008 -warnpercent 0.02"
 pass=0
@@ -904,7 +909,7 @@ for view in free frame; do
 	[ $? -le 1 ] || upcmp="$upcmp $view: $(grep 'pixels\|Max error' "$U/$view.idiff" | tr '\n' ' ')"
 done
 # ... and the macro's camera is the one --frame-view prefiltered for
-$POVRAY +I"$U/z/up.pov" +O"$U/camera-z.png" +W96 +H72 +Q9 -A -J -D +WT2 +L"$U/z" +Ltemplates Declare=Turn=1 Declare=Frame=2 \
+$POVRAY +I"$U/z/up.pov" +O"$U/camera-z.png" +W96 +H72 $FASTFLAGS +L"$U/z" +Ltemplates Declare=Turn=1 Declare=Frame=2 \
 	>"$U/camera-z.log" 2>&1
 idiff -fail 0.004 -failpercent 0.2 "$U/frame-z.png" "$U/camera-z.png" >"$U/camera.idiff" 2>&1
 [ $? -le 1 ] || upcmp="$upcmp Zap_Camera: $(grep 'pixels\|Max error' "$U/camera.idiff" | tr '\n' ' ')"
@@ -1042,7 +1047,7 @@ for n in 1 2; do
 	$ZAP bolt scenes/default.zap --split $n -o "$G/$n/bolt.inc" &&
 		$ZAP render "$G/segments.zap" --split $n -o "$G/paper$n.pfm" --width 64 --height 64 $gcam --no-channel \
 			--pov-camera "$G/$n/camera.inc" && oiiotool --dumpdata "$G/paper$n.pfm" >"$G/paper$n.txt" &&
-		$POVRAY +I"$G/$n/media.pov" +O"$G/pov$n.exr" +FE +W64 +H64 +Q9 -A -J -D +WT2 +L"$G/$n" +Ltemplates \
+		$POVRAY +I"$G/$n/media.pov" +O"$G/pov$n.exr" +FE +W64 +H64 $FASTFLAGS +L"$G/$n" +Ltemplates \
 			Declare=Part=2 >"$G/pov.log" 2>&1 && oiiotool --dumpdata "$G/pov$n.exr" >"$G/pov$n.txt"
 done
 build/imgcmp verify "$G/pov1.txt" "$G/pov2.txt" 0.02 0.005 0.99 0.02 >"$G/cmp.out" 2>&1 &&
@@ -1115,7 +1120,7 @@ against() {
 	rm -f "$S/ref.txt" "$S/pov.txt"
 	$ZAP bolt "$spec" -o "$S/bolt.inc" &&
 		$ZAP render "$spec" -o "$S/ref.pfm" --width "$w" --height "$h" "$@" --pov-camera "$S/camera.inc" &&
-		$POVRAY +Itests/media.pov +O"$S/pov.exr" +FE +W"$w" +H"$h" +Q9 -A -J -D +WT2 \
+		$POVRAY +Itests/media.pov +O"$S/pov.exr" +FE +W"$w" +H"$h" $FASTFLAGS \
 			+L"$S" +Ltemplates +Ltests ${POVX:-} >"$S/pov.log" 2>&1 &&
 		oiiotool --dumpdata "$S/ref.pfm" >"$S/ref.txt" && oiiotool --dumpdata "$S/pov.exr" >"$S/pov.txt"
 }
@@ -1150,7 +1155,7 @@ $ZAP bolt scenes/light.zap --split 20 -o "$S/bolt.inc" &&
 	$ZAP render scenes/light.zap --split 20 -o "$S/ref.pfm" --width 32 --height 32 --orthographic \
 		--location 829.8,1066,3700 --look-at 829.8,1066,3800 --right 4,0,0 --up 0,4,0 --media \
 		--pov-camera "$S/camera.inc" &&
-	$POVRAY +Itests/media.pov +O"$S/pov.exr" +FE +W32 +H32 +Q9 -A -J -D +WT2 +L"$S" +Ltemplates >"$S/pov.log" 2>&1 &&
+	$POVRAY +Itests/media.pov +O"$S/pov.exr" +FE +W32 +H32 $FASTFLAGS +L"$S" +Ltemplates >"$S/pov.log" 2>&1 &&
 	oiiotool --dumpdata "$S/ref.pfm" >"$S/ref.txt" && oiiotool --dumpdata "$S/pov.exr" >"$S/pov.txt"
 if [ "$(grep -c '^#local Zap_E = array\[' "$S/bolt.inc")" -ge 3 ]; then
 	compare "Figure 4 cut 20 times, its terms in arrays, against zap render --media" verify 0.03 0.01 0.99 0.01
@@ -1161,7 +1166,7 @@ fi
 # ground zero, for Figure 4 and for ten times its segments.
 for spec in scenes/light.zap tests/shade/tenfold.zap; do
 	$ZAP bolt $spec -o "$S/bolt.inc"
-	if $POVRAY +Itests/upward.pov +O"$S/up.png" +W16 +H12 +Q9 -A -J -D +WT2 +L"$S" +Ltemplates >"$S/up.log" 2>&1 &&
+	if $POVRAY +Itests/upward.pov +O"$S/up.png" +W16 +H12 $FASTFLAGS +L"$S" +Ltemplates >"$S/up.log" 2>&1 &&
 		! grep -qi 'limit\|exceeded' "$S/up.log"; then
 		ok "$spec renders looking up the channel from ground zero"
 	else
@@ -1256,7 +1261,7 @@ done
 		"exit $st_light and $st_other: $(grep -A2 'Parse Error' "$P/aa/other-twice.log")"
 # make strike prefilters its bolt for the Makefile's STRIKE_CAMERA: it must
 # be the camera scenes/strike.pov makes from strike.zap's target and ground
-cam=$(make -s -pn 2>/dev/null | sed -n 's/^STRIKE_CAMERA = //p' | head -1)
+cam=$(makevar STRIKE_CAMERA)
 $ZAP bolt scenes/strike.zap -o "$P/strike.inc"
 want=$(awk '/^#declare Zap_Target = / { gsub(/[<>;,]/, " "); x = $4; y = $5; z = $6 }
 	/^#declare Zap_Ground = / { sub(/;/, ""); g = $4 }
@@ -1264,20 +1269,20 @@ want=$(awk '/^#declare Zap_Target = / { gsub(/[<>;,]/, " "); x = $4; y = $5; z =
 	"$P/strike.inc")
 [ "$cam" = "$want" ] && ok "make strike's camera is scenes/strike.pov's ($cam)" ||
 	bad "make strike's camera is scenes/strike.pov's" "Makefile: $cam; strike.pov: $want"
-cam=$(make -s -pn 2>/dev/null | sed -n 's/^FIGURE6_CAMERA = //p' | head -1)
+cam=$(makevar FIGURE6_CAMERA)
 want="--location $(sed -n 's/^#declare Eye = <\(.*\)>;$/\1/p' scenes/figure6.pov | tr -d ' ')"
 want="$want --look-at $(sed -n 's/^ *look_at <\(.*\)>$/\1/p' scenes/figure6.pov | tr -d ' ')"
 want="$want --angle $(sed -n 's/^ *angle \([0-9.]*\)$/\1/p' scenes/figure6.pov)"
 [ "$cam" = "$want" ] && ok "make figure6's camera is scenes/figure6.pov's ($cam)" ||
 	bad "make figure6's camera is scenes/figure6.pov's" "Makefile: $cam; figure6.pov: $want"
-cam=$(make -s -pn 2>/dev/null | sed -n 's/^FIGURE8_CAMERA = //p' | head -1)
+cam=$(makevar FIGURE8_CAMERA)
 want=$(awk '/^#declare Zap_Target = / { gsub(/[<>;,]/, " "); x = $4; z = $6 }
 	/^#declare Zap_Ground = / { sub(/;/, ""); g = $4 }
 	END { printf "--location %g,%g,%g --look-at %g,%g,%g --angle 52", x - 40, g + 8, z - 200, x - 5, g + 22, z }' \
 	"$P/aa/light.inc")
 [ "$cam" = "$want" ] && ok "make figure8's camera is scenes/figure8.pov's ($cam)" ||
 	bad "make figure8's camera is scenes/figure8.pov's" "Makefile: $cam; figure8.pov: $want"
-$POVRAY +Iscenes/figure4.pov +O"$P/other.png" +W80 +H60 +Q9 -A -J -D +WT2 +L"$P/px" +Ltemplates >"$P/other.log" 2>&1
+$POVRAY +Iscenes/figure4.pov +O"$P/other.png" +W80 +H60 $FASTFLAGS +L"$P/px" +Ltemplates >"$P/other.log" 2>&1
 tr '\n' ' ' <"$P/other.log" | sed 's/  */ /g' | grep -q 'Parse Warning: zap: this bolt is prefiltered for 320x240 pixels' &&
 	ok "rendered at another size, the include warns" || bad "rendered at another size, the include warns" "$(tail -3 "$P/other.log")"
 # Figure 4's still at 320x240 (its main channel 1.8 pixels wide, its
@@ -1303,7 +1308,7 @@ for run in "px:-A" "aa:+A0.0 +AM1 +R3"; do
 	done
 done
 # make preview's settings: half the media samples, its light within 10%
-$POVRAY +Itests/prefilter.pov +O"$P/preview.exr" +FE +W320 +H240 +Q9 -A -J -D +WT2 +L"$P/px" +Ltemplates \
+$POVRAY +Itests/prefilter.pov +O"$P/preview.exr" +FE +W320 +H240 $FASTFLAGS +L"$P/px" +Ltemplates \
 	Declare=Zap_Channel_Samples=5 Declare=Zap_Glow_Samples=3 >"$P/pov.log" 2>&1 && oiiotool --dumpdata "$P/preview.exr" >"$P/preview.txt"
 if build/imgcmp verify "$P/ref.txt" "$P/preview.txt" 0.03 0.01 0 0.1 >"$P/cmp.out" 2>&1; then
 	ok "make preview's samples keep Figure 4's still's light within 10%: $(cat "$P/cmp.out")"
@@ -1327,7 +1332,7 @@ mkdir -p "$L/line" "$L/each" "$L/k"
 lit() {
 	dir=$1 w=$2 h=$3
 	shift 3
-	$POVRAY +Itests/lights.pov +O"$dir/plane.exr" +FE +W"$w" +H"$h" +Q9 -A -J -D +WT2 +L"$dir" +Ltemplates \
+	$POVRAY +Itests/lights.pov +O"$dir/plane.exr" +FE +W"$w" +H"$h" $FASTFLAGS +L"$dir" +Ltemplates \
 		"$@" >"$dir/pov.log" 2>&1 && oiiotool --dumpdata "$dir/plane.exr" >"$dir/plane.txt"
 }
 $ZAP bolt tests/light/line.zap -o "$L/line/bolt.inc"
@@ -1355,7 +1360,7 @@ fi
 # Light groups: the square inside Zap_Light_Group is lit and the one
 # outside is not; the bolt's media and skeleton above them cast no shadow.
 for B in 0 1; do
-	$POVRAY +Itests/light-group.pov +O"$L/group$B.exr" +FE +W2 +H1 +Q9 -A -J -D +WT2 +L"$L/k" +Ltemplates \
+	$POVRAY +Itests/light-group.pov +O"$L/group$B.exr" +FE +W2 +H1 $FASTFLAGS +L"$L/k" +Ltemplates \
 		Declare=Bolt=$B >"$L/group.log" 2>&1 && oiiotool --dumpdata "$L/group$B.exr" >"$L/group$B.txt"
 done
 if awk '/Pixel \(0/ { lit[FILENAME] = $4 } /Pixel \(1/ { dark[FILENAME] = $4 }
@@ -1372,7 +1377,7 @@ G=$T/glow
 mkdir -p "$G"
 # glow [OPTIONS]: tests/glow.pov for $G/model.inc at 240x3, dumped to $G/pov.txt
 glow() {
-	$POVRAY +Itests/glow.pov +O"$G/pov.exr" +FE +W240 +H3 +Q9 -A -J -D +WT2 +L"$G" +Ltemplates "$@" \
+	$POVRAY +Itests/glow.pov +O"$G/pov.exr" +FE +W240 +H3 $FASTFLAGS +L"$G" +Ltemplates "$@" \
 		>"$G/pov.log" 2>&1 && oiiotool --dumpdata "$G/pov.exr" >"$G/pov.txt"
 }
 $ZAP model tests/glow/sphere.soft -o "$G/model.inc"
@@ -1391,7 +1396,7 @@ $ZAP model tests/glow/ellipsoid.soft -o "$G/model.inc"
 if $ZAP render tests/glow/ellipsoid.soft -o "$G/ref.pfm" --width 90 --height 60 --location 0,0,-10 \
 	--look-at 0,0,0 --angle 40 --pov-camera "$G/camera.inc" &&
 	oiiotool --dumpdata "$G/ref.pfm" >"$G/ref.txt" &&
-	$POVRAY +Itests/glow.pov +O"$G/pov.exr" +FE +W90 +H60 +Q9 -A -J -D +WT2 +L"$G" +Ltemplates >"$G/pov.log" 2>&1 &&
+	$POVRAY +Itests/glow.pov +O"$G/pov.exr" +FE +W90 +H60 $FASTFLAGS +L"$G" +Ltemplates >"$G/pov.log" 2>&1 &&
 	oiiotool --dumpdata "$G/pov.exr" >"$G/pov.txt" &&
 	build/imgcmp match "$G/ref.txt" "$G/pov.txt" 0 0.03 1 >"$G/cmp.out"; then
 	ok "a rotated ellipsoid's glow: every pixel within 0.03 of m ($(cat "$G/cmp.out"))"
@@ -1424,7 +1429,7 @@ fail=$((fail + $(grep -c '^FAIL - ' "$G/verify.out")))
 # surface seen through the shells must be the surface seen alone
 for soft in scenes/figure7.soft tests/glow/ellipsoid.soft; do
 	$ZAP model "$soft" -o "$G/model.inc" && for shells in 0 1; do
-		$POVRAY +Itests/glow-surface.pov +O"$G/surface$shells.exr" +FE +W320 +H240 +Q9 -A -J -D +WT2 +L"$G" +Ltemplates \
+		$POVRAY +Itests/glow-surface.pov +O"$G/surface$shells.exr" +FE +W320 +H240 $FASTFLAGS +L"$G" +Ltemplates \
 			Declare=Shells=$shells >"$G/pov.log" 2>&1 && oiiotool --dumpdata "$G/surface$shells.exr" >"$G/surface$shells.txt"
 	done
 	if build/imgcmp match "$G/surface0.txt" "$G/surface1.txt" 0.001 0.001 1 >"$G/cmp.out" 2>&1; then
@@ -1554,7 +1559,7 @@ done
 # the frames drawn for any view; a new size makes every frame again.
 cam="--location 0,1.5,-8 --look-at 0,1.2,0 --angle 40"
 anim "$A/pf" ANIM_CAMERA="$cam" >"$A/pf1.log" 2>&1
-flags=$(make -s -pn 2>/dev/null | sed -n 's/^OBJECTFLAGS *= //p' | head -1)
+flags=$(makevar OBJECTFLAGS)
 light() { oiiotool "$1" --printstats | awk '/Stats Avg/ { print $3 + $4 + $5 }'; }
 far=$(for i in 1 2 3 4 5 6; do echo "$(light "$A/out/frame-00$i.png") $(light "$A/pf/frame-00$i.png")"; done |
 	awk '{ r = $2 / $1; if (r < 0.97 || r > 1.03) printf "frame %d: %.3f; ", NR, r }')
