@@ -442,50 +442,20 @@ head -c 16777217 /dev/zero | tr '\0' ' ' >"$M/huge.zap"
 printf 'LIGHTNING(\n  w = \0)\n' >"$M/nul.zap"
 awk 'BEGIN { print "MODEL("; for (i = 0; i <= 10000; i++) printf "SPHERE(centre = POINT{%d, 0, 0}, radius = 1),\n", i; print ")" }' >"$M/many.soft"
 mkdir -p "$M/plant" && echo 'LIGHTNING()' >"$M/plant/planted.zap"
-# STATUS ARGUMENTS: zap's exit status and a first line "zap: ..."
-while read -r want args; do
-	sh -c "$ZAP $args" >/dev/null 2>"$M/err"
+# tests/cli.cases: each case's exit status and first line, exactly
+while IFS='|' read -r want args msg; do
+	case $want in '#'*) continue ;; esac
+	M=$M sh -c "$ZAP $args" >/dev/null 2>"$M/err"
 	got=$?
 	head -1 "$M/err" >>"$T/stderr"
-	if [ "$got" = "$want" ] && head -1 "$M/err" | grep -q '^zap: '; then
-		ok "zap $args: exit $want, $(head -1 "$M/err" | cut -c1-100)"
+	first=$(head -1 "$M/err" | sed 's/\.tmp\.[A-Za-z0-9]\{6\}/.tmp.XXXXXX/')
+	msg=$(printf '%s' "$msg" | sed "s|\$M|$M|g")
+	if [ "$got" = "$want" ] && [ "$first" = "$msg" ]; then
+		ok "zap $args: exit $want, $(printf '%s' "$first" | cut -c1-100)"
 	else
-		bad "zap $args: exit $want" "exit $got: $(cat "$M/err")"
+		bad "zap $args: exit $want, $msg" "exit $got: $(cat "$M/err")"
 	fi
-done <<MESSAGES
-2 
-2 fly scenes/light.zap
-2 bolt
-2 bolt scenes/light.zap --fast
-2 bolt scenes/light.zap --seed
-2 bolt scenes/light.zap --seed -4
-2 bolt scenes/light.zap --frame x
-2 bolt scenes/light.zap --frame 31
-2 bolt scenes/light.zap --prefix lower
-2 bolt scenes/light.zap --split 0
-2 bolt scenes/light.zap --split 1000
-2 bolt scenes/light.zap scenes/light.zap
-2 model scenes/coach.soft --bolt lower
-2 render scenes/light.zap --width 0
-2 render scenes/light.zap --angle 180
-2 render scenes/light.zap --location 1,2
-2 render scenes/light.zap --location 1e10,0,0
-2 render scenes/light.zap --shiny 1
-2 stats scenes/light.zap --width 10
-1 bolt $M/huge.zap
-1 bolt $M/nul.zap
-1 model $M/many.soft
-3 bolt tests/no-such.zap
-3 render scenes/light.zap -o $M/no/dir/x.pfm
-2 new
-2 new 9lives $M/new
-2 new zap $M/new
-2 bolt scenes/light.zap --target 1,2
-2 bolt scenes/light.zap --ground x
-1 new planted $M/plant
-3 new storm $M/no/such/dir
-2 new storm $M/$(printf '%04100d' 0)
-MESSAGES
+done <tests/cli.cases
 # zap new and --library from a zap with nothing installed beside it, and
 # from one installed under a path that is not a word
 mkdir -p "$M/lone/bin" "$M/a b/bin" "$M/a b/share/zap"
