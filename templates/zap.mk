@@ -157,7 +157,10 @@ $(ANIM_DIR)/thunder.wav: $(ANIM_SPEC) $(ANIM_DIR)/view $(ANIM_DIR)/sound $(ZAP)
 # cannot be made from stops make before the frames are rendered)
 hold = $$(ffprobe -v error -show_entries format=duration -of csv=p=0 $(1) | \
 	awk -v n=$(words $(ANIM_FRAMES)) -v fps=$(ANIM_FPS) '{ h = $$1 - n / fps; printf "%.6f", (h > 0 ? h : 0) }')
-$(ANIM_DIR)/$(ANIM_NAME).mp4: $(ANIM_SOUND) $(ANIM_PNGS) $(ANIM_DIR)/sound
+# (ANIM_SOUND expanded again once every makefile is read, as ANIM_CAMERA may
+# be set after this file is included: the shipped scenes' cameras are)
+.SECONDEXPANSION:
+$(ANIM_DIR)/$(ANIM_NAME).mp4: $$(ANIM_SOUND) $(ANIM_PNGS) $(ANIM_DIR)/sound
 	$(if $(ANIM_SOUND)$(filter 0,$(THUNDER)),,@echo "zap: note: the MP4 has no thunder: no ANIM_LISTENER=X,Y,Z nor a --location in ANIM_CAMERA to hear it from (THUNDER=0 leaves it out without this note)" >&2)
 	ffmpeg -nostdin -y -loglevel error -framerate $(ANIM_FPS) -start_number 1 -i $(ANIM_DIR)/frame-%03d.png \
 		$(if $(ANIM_SOUND),-i $(ANIM_SOUND)) \
@@ -174,7 +177,7 @@ $(ANIM_DIR)/sheet.png: $(ANIM_PNGS)
 		--mosaic $(if $(filter 8,$(words $(ANIM_SHEET))),4x2,$(words $(ANIM_SHEET))x1) -o $@.tmp.png && mv $@.tmp.png $@
 
 ifneq ($(FARM),slurm)
-anim: $(ANIM_SOUND) $(ANIM_DIR)/$(ANIM_NAME).gif $(ANIM_DIR)/$(ANIM_NAME).mp4 $(ANIM_DIR)/sheet.png
+anim: $$(ANIM_SOUND) $(ANIM_DIR)/$(ANIM_NAME).gif $(ANIM_DIR)/$(ANIM_NAME).mp4 $(ANIM_DIR)/sheet.png
 	@echo "zap: wrote $(ANIM_DIR)/$(ANIM_NAME).gif, $(ANIM_NAME).mp4, sheet.png and $(words $(ANIM_FRAMES)) frames"
 endif
 

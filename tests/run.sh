@@ -1573,6 +1573,14 @@ ${MAKE:-make} --no-print-directory -n anim ANIM_LISTENER='0,0,$(shell touch "$A/
 [ ! -e "$A/snd/hacked" ] && grep -q "zap: expected ANIM_LISTENER as words of letters, digits, commas" "$A/snd4.log" &&
 	ok "make anim ANIM_LISTENER='\$(shell ...)' stops before any recipe" ||
 	bad "make anim ANIM_LISTENER='\$(shell ...)' stops before any recipe" "$(cat "$A/snd4.log")"
+# a shipped scene's camera is set after zap.mk is read: its thunder is
+# still made, first
+${MAKE:-make} --no-print-directory -n anim SCENE=figure6 >"$A/snd5.log" 2>&1
+first=$(grep -n '^build/zap \(thunder\|bolt\)' "$A/snd5.log" | head -1)
+case $first in
+*"build/zap thunder scenes/figure6.zap --location "*) ok "make -n anim SCENE=figure6 makes the thunder first, at the scene's camera" ;;
+*) bad "make -n anim SCENE=figure6 makes the thunder first" "$first" ;;
+esac
 ${MAKE:-make} --no-print-directory -n anim THUNDER=yes >"$A/snd2.log" 2>&1
 grep -q "expected THUNDER=1, THUNDER=0 or none, found 'yes'" "$A/snd2.log" && ok "make anim THUNDER=yes stops with a message" ||
 	bad "make anim THUNDER=yes stops with a message" "$(cat "$A/snd2.log")"
