@@ -1,5 +1,6 @@
 /* Conductors and obstacles: their spec syntax and exact geometry; see
  * solid.h. */
+#define _POSIX_C_SOURCE 200809L  /* fileno */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>

@@ -501,12 +501,6 @@ check_solids(Lexer *lx, Spec *s, const int *line, int target_given)
 		         "expected conductors and obstacles with a cloud_to_ground bolt, found %s", spec_type_words[s->type]);
 		return -1;
 	}
-	for (i = 0; target_given && i < s->nsolid; i++)
-		if (solid_dist(&s->solid[i], s->target) < -SOLID_ON * solid_size(&s->solid[i])) {
-			lex_error(lx, s->solid[i].line, s->solid[i].col, "expected target outside every %s or on its surface, "
-			         "found it inside this one", s->solid[i].conductor ? "conductor" : "obstacle");
-			return -1;
-		}
 	if (any >= 0 && !line[mpu] && !target_given) {
 		lex_error(lx, s->solid[any].line, s->solid[any].col,
 		         "expected metres_per_unit with a conductor (the striking distance is 10 I^0.65 metres), found none");
@@ -518,6 +512,26 @@ check_solids(Lexer *lx, Spec *s, const int *line, int target_given)
 			         "inside this one", s->solid[i].conductor ? "conductor" : "obstacle");
 			return -1;
 		}
+	return 0;
+}
+
+/* A target among solids, where it stands once a terrain has placed it:
+ * outside every obstacle, and outside every conductor or on its surface
+ * (the conductor it strikes). */
+static int
+check_target(Lexer *lx, const Spec *s)
+{
+	int i;
+
+	for (i = 0; i < s->nsolid; i++) {
+		const Solid *o = &s->solid[i];
+		double d = solid_dist(o, s->target), on = SOLID_ON * solid_size(o);
+		if (o->conductor ? d < -on : d <= on) {
+			lex_error(lx, o->line, o->col, "expected target outside every obstacle, and outside every conductor or on "
+			         "its surface, found it %s this %s", d < -on ? "inside" : "on", o->conductor ? "conductor" : "obstacle");
+			return -1;
+		}
+	}
 	return 0;
 }
 
@@ -581,6 +595,8 @@ check_spec(Lexer *lx, Spec *s, const int *line, const int *col, int target_given
 		return -1;
 	}
 	if (line[field_index(offsetof(Spec, terrain_file))] && load_terrain(lx, s, line, col, target_given) < 0)
+		return -1;
+	if (s->home && check_target(lx, s) < 0)
 		return -1;
 	if (!(s->seed_point.y > s->ground)) {
 		lex_error(lx, line[sp], col[sp], "expected seed_point above the ground (%s > %g), found %s = %g",

@@ -362,7 +362,13 @@ storm_flash_spec(const Storm *st, int k, Spec *s)
 	 * own strike point (README, "Strike points"): no target */
 	o.has_target = fl->type != TYPE_CLOUD_TO_GROUND;
 	rc = spec_parse_with(s, st->look_path, st->look, &o);
-	if (rc == ZAP_OK && !o.has_target && s->nsolid == 0) {
+	if (rc == ZAP_OK && s->home) {
+		/* each cloud-to-ground flash finds its own strike point */
+		locf(st->look_path, s->target_line, s->target_col,
+		     "expected no target in a storm's look spec with conductors or obstacles, found one");
+		spec_free(s);
+		rc = ZAP_EINPUT;
+	} else if (rc == ZAP_OK && !o.has_target && s->nsolid == 0) {
 		spec_free(s);
 		o.has_target = 1;
 		rc = spec_parse_with(s, st->look_path, st->look, &o);

@@ -110,6 +110,8 @@ span(const Bolt *b, const Spec *s, const ThunderOptions *o, double t0, int upto)
 	double t[100], peak[100], last = 0, mpu = s->metres_per_unit;
 	int ns = strokes_upto(s, upto, t, peak), i;
 
+	if (ns == 0)   /* a flash cut before its first stroke: no sound */
+		return 0;
 	/* long enough for the farthest wave, smoothed, and a quarter second */
 	for (i = 0; i < b->nseg; i++) {
 		const Segment *g = &b->seg[i];
@@ -222,7 +224,7 @@ thunder_storm(const Storm *st, const ThunderOptions *o, Sound *out, double *seco
 				out->s = NULL;
 				return rc;
 			}
-			if (pass == 0 && inside(&b, &s, o)) {
+			if (pass == 0 && span(&b, &s, o, t0, st->frames - fl->start + 1) > 0 && inside(&b, &s, o)) {
 				bolt_free(&b);
 				return THUNDER_INSIDE;
 			}

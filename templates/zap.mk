@@ -140,13 +140,15 @@ ANIM_PNGS = $(ANIM_FRAMES:%=$(ANIM_DIR)/frame-%.png)
 # its --look-at; the last frame is held until the sound ends. A spec
 # without metres_per_unit gives silence and a note, no listener no sound
 # and a note; THUNDER=1 makes either an error, THUNDER=0 leaves it out.
-THUNDER =
+THUNDER ?=
 $(if $(filter-out 0 1,$(call given,THUNDER)),$(error zap: expected THUNDER=1, THUNDER=0 or none, found '$(call given,THUNDER)'))
-ANIM_LISTENER =
+ANIM_LISTENER ?=
+$(if $(filter-out 0 1,$(words $(call given,ANIM_LISTENER))),\
+	$(error zap: expected ANIM_LISTENER as one X,Y,Z, found '$(call given,ANIM_LISTENER)'))
 anim_hears = $(ANIM_LISTENER)$(filter --location,$(ANIM_CAMERA))
 ANIM_SOUND = $(if $(filter 0,$(THUNDER)),,$(if $(anim_hears)$(filter 1,$(THUNDER)),$(ANIM_DIR)/thunder.wav))
 $(ANIM_DIR)/sound: FORCE
-	$(call write_changed,thunder $(if $(ANIM_SOUND),1,0) $(ANIM_LISTENER))
+	$(call write_changed,thunder $(if $(ANIM_SOUND),1,0) $(THUNDER) $(ANIM_LISTENER))
 $(ANIM_DIR)/thunder.wav: $(ANIM_SPEC) $(ANIM_DIR)/view $(ANIM_DIR)/sound $(ZAP)
 	$(if $(anim_hears),,@echo "zap: expected THUNDER=1 with ANIM_LISTENER=X,Y,Z or a camera's --location in ANIM_CAMERA, found neither" >&2; exit 1)
 	$(ZAP) thunder $(ANIM_SPEC) $(ANIM_VIEW) $(if $(ANIM_LISTENER),--listener $(ANIM_LISTENER)) \

@@ -1549,6 +1549,13 @@ wd=$(ffprobe -v error -show_entries format=duration -of csv=p=0 "$A/pf/thunder.w
 	grep -q "^zap: note: $A/tiny.zap gives no metres_per_unit, so its thunder is 0.2 s of silence$" "$A/pf1.log" &&
 	ok "make anim with a camera and a spec of no scale: 0.2 s of silence in the MP4, and a note" ||
 	bad "make anim with a camera and a spec of no scale: silence and a note" "streams $streams, $loud samples not 0, $wd s; $(grep thunder "$A/pf1.log")"
+# THUNDER=1 then asks for the scale: the silence is made again, and fails
+anim "$A/pf" ANIM_CAMERA="$cam" THUNDER=1 >"$A/pf1t.log" 2>&1
+st=$?
+[ $st -ne 0 ] && grep -q "tiny.zap: expected metres_per_unit in the spec for zap thunder" "$A/pf1t.log" &&
+	[ "$(renders "$A/pf1t.log")" -eq 0 ] &&
+	ok "make anim THUNDER=1 after a silent default run stops: the spec has no scale" ||
+	bad "make anim THUNDER=1 after a silent default run stops" "exit $st; $(tail -3 "$A/pf1t.log")"
 # THUNDER=1: the MP4 carries the thunder (AAC) and lasts as long as it.
 mkdir -p "$A/snd"
 sed 's/^  strokes = 2,$/  strokes = 2, metres_per_unit = 20,/' "$A/tiny.zap" >"$A/snd/tiny.zap"
@@ -1569,6 +1576,17 @@ wd=$(ffprobe -v error -show_entries format=duration -of csv=p=0 "$A/snd/out/thun
 	awk -v a="$wd1" -v b="$wd" 'BEGIN { exit !(b > a + 2) }' &&
 	ok "make anim ANIM_LISTENER=X,Y,Z: the thunder heard there, 792 units (15.8 km) farther ($wd1 s, then $wd s), no frame rendered" ||
 	bad "make anim ANIM_LISTENER=X,Y,Z: the thunder heard there" "$wd1 s, $wd s; $(tail -3 "$A/snd3.log")"
+# set before zap.mk is read (here from the environment, as a Makefile
+# would), ANIM_LISTENER and THUNDER are kept
+ANIM_LISTENER=0,2,-900 THUNDER=1 ${MAKE:-make} --no-print-directory -n anim SCENE=tiny ANIM_POV=tests/anim/tiny.pov \
+	ANIM_SPEC="$A/snd/tiny.zap" ANIM_DIR="$A/snd/out" ANIM_WIDTH=80 ANIM_HEIGHT=60 >"$A/snd7.log" 2>&1
+grep -q -- "--listener 0,2,-900 " "$A/snd7.log" && ! grep -q -- "--or-silence" "$A/snd7.log" &&
+	ok "ANIM_LISTENER and THUNDER set before zap.mk is read are kept" ||
+	bad "ANIM_LISTENER and THUNDER set before zap.mk is read are kept" "$(grep -A1 'zap thunder' "$A/snd7.log")"
+${MAKE:-make} --no-print-directory -n anim ANIM_LISTENER='1,2,3 --peak 0.1' >"$A/snd8.log" 2>&1
+grep -q "zap: expected ANIM_LISTENER as one X,Y,Z, found '1,2,3 --peak 0.1'" "$A/snd8.log" &&
+	ok "make anim ANIM_LISTENER='1,2,3 --peak 0.1' stops: one X,Y,Z" ||
+	bad "make anim ANIM_LISTENER='1,2,3 --peak 0.1' stops" "$(cat "$A/snd8.log")"
 ${MAKE:-make} --no-print-directory -n anim ANIM_LISTENER='0,0,$(shell touch "$A/snd/hacked")' >"$A/snd4.log" 2>&1
 [ ! -e "$A/snd/hacked" ] && grep -q "zap: expected ANIM_LISTENER as words of letters, digits, commas" "$A/snd4.log" &&
 	ok "make anim ANIM_LISTENER='\$(shell ...)' stops before any recipe" ||
