@@ -186,7 +186,7 @@ build/preview.png: scenes/default.pov build/default/320x240/default.inc build/fl
 	$(call render,scenes/default.pov,$@,320,240,build/default/320x240,$(PREVIEW_SAMPLES))
 	@echo "zap: wrote $@"
 
-# Figure 4: the paper's spec verbatim (scenes/light.zap), framed from its
+# Figure 4: the paper's spec (scenes/light.zap), framed from its
 # bounding box (Zap_Frame_Camera with a margin of 0.06), prefiltered for
 # that frame at the size it renders.
 build/figure4/%/light.inc: scenes/light.zap build/zap

@@ -1,5 +1,5 @@
 // File: figure4.pov
-// Description: the paper's Figure 4 bolt (light.zap) verbatim, shaded,
+// Description: the paper's Figure 4 bolt (light.zap), shaded,
 //   framed from its bounding box. Rendered by `make figure4`.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
