@@ -84,21 +84,25 @@ SEEDS = 1 2 3 4 5 6 7 8
 
 .DELETE_ON_ERROR:
 .SECONDARY:
-.PHONY: all deps deps-test deps-fuzz fuzz fuzz-spec fuzz-model test verify goldens figure2 figure4 figure5 look types figure6 figure7 figure8 strike rods negative pictures install uninstall bench clean preview thunder \
+.PHONY: all deps deps-build deps-test deps-fuzz fuzz fuzz-spec fuzz-model test verify goldens figure2 figure4 figure5 look types figure6 figure7 figure8 strike rods negative pictures install uninstall bench clean preview thunder \
 	anim anim-includes FORCE
 
 all: build/default.$(FORMAT)
 	@echo "zap: rendered build/default.$(FORMAT)"
 
 # Install missing packages as root; otherwise say exactly what to run.
-deps:
+# Building zap needs a compiler and two libraries (deps-build); a goal
+# that renders needs POV-Ray, OpenImageIO's tools and ffmpeg too (deps).
+deps deps-build:
 	@missing=""; \
 	command -v $(CC) >/dev/null 2>&1 || missing="$$missing gcc libc6-dev"; \
 	[ -f /usr/include/png.h ] || missing="$$missing libpng-dev"; \
 	[ -f /usr/include/sndfile.h ] || missing="$$missing libsndfile1-dev"; \
+	if [ $@ = deps ]; then \
 	command -v $(POVRAY) >/dev/null 2>&1 || missing="$$missing povray"; \
 	{ command -v idiff && command -v oiiotool; } >/dev/null 2>&1 || missing="$$missing openimageio-tools"; \
 	command -v ffmpeg >/dev/null 2>&1 || missing="$$missing ffmpeg"; \
+	fi; \
 	[ -z "$$missing" ] && exit 0; \
 	if [ "$$(id -u)" != 0 ]; then \
 		echo "zap: missing packages; run: sudo apt-get install -y$$missing"; exit 1; \
@@ -130,34 +134,38 @@ deps-test: deps
 	@$(call need,munged,munge)
 	@$(call need,man,man-db)
 
-build/zap: gen/main.c $(SRC) $(HDR) | $(if $(ZAP_FARM_TASK),,deps)
+# the packages a goal needs: only deps-build when every goal is one of
+# these programs
+PROGRAMS = build/zap build/O0/zap build/asan/zap build/unit build/asan/unit build/imgcmp build/directives build/peak
+DEPS = $(if $(and $(MAKECMDGOALS),$(filter-out $(PROGRAMS),$(MAKECMDGOALS))),deps,$(if $(MAKECMDGOALS),deps-build,deps))
+build/zap: gen/main.c $(SRC) $(HDR) | $(if $(ZAP_FARM_TASK),,$(DEPS))
 	@mkdir -p build
 	$(COMPILE) -o $@ gen/main.c $(SRC) $(LDLIBS)
 
 # The same sources at -O0 (and with plain stdio's output, the path other
 # systems than glibc's take: -DZAP_PORTABLE) and under the sanitizers, for
 # the determinism and memory checks in `make test`.
-build/O0/zap: gen/main.c $(SRC) $(HDR) | deps
+build/O0/zap: gen/main.c $(SRC) $(HDR) | $(DEPS)
 	@mkdir -p build/O0
 	$(COMPILE) -O0 -DZAP_PORTABLE -o $@ gen/main.c $(SRC) $(LDLIBS)
 
-build/asan/zap: gen/main.c $(SRC) $(HDR) | deps
+build/asan/zap: gen/main.c $(SRC) $(HDR) | $(DEPS)
 	@mkdir -p build/asan
 	$(SANITIZE) -o $@ gen/main.c $(SRC) $(LDLIBS)
 
-build/unit: tests/unit.c $(LIB) $(HDR) | deps
+build/unit: tests/unit.c $(LIB) $(HDR) | $(DEPS)
 	@mkdir -p build
 	$(COMPILE) -o $@ tests/unit.c $(LIB) $(LDLIBS)
 
-build/asan/unit: tests/unit.c $(LIB) $(HDR) | deps
+build/asan/unit: tests/unit.c $(LIB) $(HDR) | $(DEPS)
 	@mkdir -p build/asan
 	$(SANITIZE) -o $@ tests/unit.c $(LIB) $(LDLIBS)
 
-build/imgcmp: tests/imgcmp.c | deps
+build/imgcmp: tests/imgcmp.c | $(DEPS)
 	@mkdir -p build
 	$(COMPILE) -o $@ tests/imgcmp.c $(LDLIBS)
 
-build/directives: tests/directives.c | deps
+build/directives: tests/directives.c | $(DEPS)
 	@mkdir -p build
 	$(COMPILE) -o $@ tests/directives.c
 
@@ -461,7 +469,7 @@ uninstall:
 	rm -f $(DESTDIR)$(PREFIX)/bin/zap $(DESTDIR)$(PREFIX)/share/man/man1/zap.1
 	rm -rf $(DESTDIR)$(PREFIX)/share/zap
 
-build/peak: tests/bench/peak.c | deps
+build/peak: tests/bench/peak.c | $(DEPS)
 	@mkdir -p build
 	$(COMPILE) -o $@ tests/bench/peak.c
 

@@ -730,6 +730,13 @@ case $cmd in
 	ok "make CFLAGS=-O3 keeps -ffp-contract=off after it, with CPPFLAGS and LDFLAGS" ;;
 *) bad "make CFLAGS=-O3 keeps -ffp-contract=off after it" "$cmd" ;;
 esac
+# Building zap asks only for the compiler's packages: a POV-Ray that is
+# not there is not looked for (it would be installed, or asked for)
+out=$(${MAKE:-make} --no-print-directory build/zap POVRAY=/nonexistent/povray 2>&1)
+st=$?
+[ $st -eq 0 ] && ! printf '%s' "$out" | grep -q 'povray' &&
+	ok "make build/zap needs only the compiler's packages, not POV-Ray" ||
+	bad "make build/zap needs only the compiler's packages" "exit $st: $out"
 same=1
 for spec in scenes/light.zap scenes/figure2.zap tests/spec/named-fields.zap scenes/default.zap scenes/rods.zap; do
 	for s in 1 2 3; do
