@@ -424,7 +424,7 @@ verify: build/zap build/imgcmp | deps
 goldens: build/zap
 	POVFLAGS='$(POVFLAGS)' FASTFLAGS='$(FASTFLAGS)' sh tests/run.sh --goldens
 
-# Fuzzing (README, "Fuzzing"): a libFuzzer target per parser, built with
+# Fuzzing (README, "Make targets"): a libFuzzer target per parser, built with
 # clang under AddressSanitizer and UBSan, each run for FUZZ_TIME seconds
 # from a corpus seeded with the test cases; crashes land in build/fuzz/.
 FUZZ_TIME  = 180

@@ -1,5 +1,5 @@
 /*
-** zap's exit codes, shared by the whole program (README, "Exit status").
+** zap's exit codes, shared by the whole program (README, "Exit status"; zap.1).
 */
 #ifndef ZAP_EXIT_H
 #define ZAP_EXIT_H

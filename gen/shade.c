@@ -1,4 +1,35 @@
-/* Emissive-media shading; see shade.h and the README's "Shading". */
+/* Emissive-media shading; see shade.h and the README's "Shading".
+ *
+ * POV-Ray adds up emission x the integral of density along a ray, and
+ * overlapping media add, so densities whose line integrals are eq. (1)
+ * and eq. (3) give the paper's sum over segments. How they are written:
+ * - The channel: around segment i, rho(r / w_i) / w_i, rho the inverse
+ *   Abel transform of exp(-x^n) (profile.c), as a density map of the
+ *   distance to the segment (a capsule), entries where the profile
+ *   bends. Colour channels with the same w and n share a group.
+ * - The glow: one segment's is a Gaussian capsule; a run of segments
+ *   shorter than W/2 is one capsule along it plus a ball for each
+ *   step's joints (their sum, exactly, on a straight run), the pieces
+ *   meeting at mitred planes. glow_sum = channel is balls only.
+ * - Terms are placed copies of template densities (no per-segment
+ *   function: POV-Ray's one pool of function constants is searched
+ *   linearly and fills at 2^20). A channel term's half length falls into
+ *   a class, the powers of SHADE_CLASS, and its frame stretches the
+ *   class's capsule to its own length.
+ * - A container's density is a density_map over SHADE_SLABS slabs of its
+ *   longest axis, each entry the average of the terms reaching into it
+ *   (cut into cells past SHADE_CELL terms), so a sample costs the terms
+ *   near it; entries k/128 are exact, so POV-Ray evaluates one entry.
+ * - POV-Ray crashed past about 150 containers on a ray and takes 256
+ *   media intervals: the main channel is cut into SHADE_SECTIONS
+ *   sections, each a merge of capsules per channel group, and the glow a
+ *   container per run of sections; merges past SHADE_BOUND capsules are
+ *   bounded groups.
+ * - method 2, jitter 0 samples evenly and exactly. Where media overlap,
+ *   POV-Ray samples with the settings of the one with the most
+ *   intervals, so the channel's are 2 x 10 and the glow's 1 x 6.
+ * - Coincident sphere surfaces drop media behind them: radii are kept
+ *   apart (below). */
 #define _POSIX_C_SOURCE 200809L  /* sysconf */
 #include <limits.h>
 #include <math.h>

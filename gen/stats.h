@@ -10,7 +10,7 @@
 #include "bolt.h"
 #include "spec.h"
 
-/* The measures a photograph of lightning is held to (README, Look). */
+/* The measures a photograph of lightning is held to (README, "The look"). */
 enum { STATS_SCALES = 4 };
 extern const int stats_scale[STATS_SCALES];   /* 1, 4, 16, 64 segments */
 

@@ -1,7 +1,7 @@
 /*
 ** Terrain as ground: POV-Ray's height_field from the same PNG a scene
 ** gives it, placed by the same transform, so that the bolt ends on it
-** (README, "A bolt in an existing scene").
+** (README, "Terrain as ground").
 */
 #ifndef ZAP_TERRAIN_H
 #define ZAP_TERRAIN_H
