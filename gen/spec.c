@@ -75,7 +75,7 @@ static const Field fields[] = {
 	F("conductor", T_SHAPE, solid, 0, 0, 0, "can be struck (README, \"Strike points\"); repeated"),
 	F("obstacle", T_SHAPE, solid, 0, 0, 0, "every channel goes round it; repeated"),
 	F("peak_current", T_REAL, peak_current, 1, 500, 0, "kA, for the striking distance 10 I^0.65 m"),
-	F("metres_per_unit", T_REAL, metres_per_unit, 0, INF, LO_OPEN, "the scene's scale, with conductors"),
+	F("metres_per_unit", T_REAL, metres_per_unit, 0, INF, LO_OPEN, "the scene's scale: striking distances, thunder"),
 };
 #define NFIELDS (int)(sizeof fields / sizeof fields[0])
 #define NPAPER 14
