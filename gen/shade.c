@@ -986,11 +986,12 @@ joint_weight(const Bolt *b, const int *idx, int c)
 }
 
 /* A mass of a glow run's step: weight w at a point, or spread uniformly
- * over a length (its extent along the step) about it. */
+ * along the vector spread about it. */
 typedef struct {
 	double w;
 	Vec at;
-	double spread;
+	Vec spread;
+	double cap;
 } Mass;
 
 /* The masses that segment idx[c] of the run idx[i..j] gives its step's
@@ -1006,11 +1007,54 @@ run_masses(const Bolt *b, const int *idx, int i, int j, int c, Vec u, int fold, 
 	const Segment *g = &b->seg[idx[c]];
 	double l = g->life * g->bright;
 
-	ms[0] = (Mass){c < j ? joint_weight(b, idx, c) : 0, g->b, 0};
+		Vec none = vec(0, 0, 0);
+
+	ms[0] = (Mass){c < j ? joint_weight(b, idx, c) : 0, g->b, none, 0};
 	ms[1] = (Mass){fold ? l * seglen(b, idx[c]) / (W * sqrt(PI)) : 0, vec_scale(vec_add(g->a, g->b), 0.5),
-	               vec_dot(vec_sub(g->b, g->a), u)};
-	ms[2] = (Mass){fold && c == i ? l / 2 : 0, vec_sub(g->a, vec_scale(u, W / sqrt(PI))), 0};
-	ms[3] = (Mass){fold && c == j ? l / 2 : 0, vec_add(g->b, vec_scale(u, W / sqrt(PI))), 0};
+	               vec_sub(g->b, g->a), 0};
+	ms[2] = (Mass){fold && c == i ? l / 2 : 0, vec_sub(g->a, vec_scale(u, W / sqrt(PI))), none, 1};
+	ms[3] = (Mass){fold && c == j ? l / 2 : 0, vec_add(g->b, vec_scale(u, W / sqrt(PI))), none, 1};
+}
+
+/* A glow step's ball: the Gaussian whose second moments are its masses'
+ * sum's, W^2 / 2 A with A = I + 2 C / W^2, C the masses' covariance (a
+ * folded step's spread across its chord too, not only along it), drawn
+ * as P_Glow_Point through M, M M^T = A: the Cholesky factor, its columns
+ * col. det is |M|, half[] the ball's half extent along x, y and z over
+ * ext, and reach its longest radius over ext, sqrt of A's largest
+ * eigenvalue (the closed form for a symmetric 3 x 3). */
+typedef struct {
+	Vec col[3];
+	double det, half[3], reach;
+} Lobe;
+
+static Lobe
+lobe_shape(double a[3][3])
+{
+	Lobe bl;
+	double l00 = sqrt(a[0][0]), l10 = a[1][0] / l00, l20 = a[2][0] / l00;
+	double l11 = sqrt(fmax(a[1][1] - l10 * l10, 1e-12)), l21 = (a[2][1] - l20 * l10) / l11;
+	double l22 = sqrt(fmax(a[2][2] - l20 * l20 - l21 * l21, 1e-12));
+	double off = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2], q, p, r, top;
+	int i;
+
+	bl.col[0] = vec(l00, l10, l20);
+	bl.col[1] = vec(0, l11, l21);
+	bl.col[2] = vec(0, 0, l22);
+	bl.det = l00 * l11 * l22;
+	for (i = 0; i < 3; i++)
+		bl.half[i] = sqrt(a[i][i]);
+	top = fmax(a[0][0], fmax(a[1][1], a[2][2]));
+	if (off > 0) {
+		q = (a[0][0] + a[1][1] + a[2][2]) / 3;
+		p = sqrt((pow(a[0][0] - q, 2) + pow(a[1][1] - q, 2) + pow(a[2][2] - q, 2) + 2 * off) / 6);
+		r = ((a[0][0] - q) * ((a[1][1] - q) * (a[2][2] - q) - a[1][2] * a[1][2]) -
+		     a[0][1] * (a[0][1] * (a[2][2] - q) - a[1][2] * a[0][2]) +
+		     a[0][2] * (a[0][1] * a[1][2] - (a[1][1] - q) * a[0][2])) / (2 * p * p * p);
+		top = fmax(top, q + 2 * p * cos(acos(fmin(1, fmax(-1, r))) / 3));
+	}
+	bl.reach = sqrt(top);
+	return bl;
 }
 
 /* The last segment of the glow run step that starts at idx[k]: whole
@@ -1192,9 +1236,10 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 		prev = vec(0, 0, 0);
 		restart = 0;
 		for (k = i, m = step_end(b, idx, i, j, W); k <= j; k = m + 1, m = mn) {
-			Vec p0 = b->seg[idx[k]].a, p1 = b->seg[idx[m]].b, u, q = vec(0, 0, 0), e1, e2, next = vec(0, 0, 0);
-			double life = 0, mass = 0, var = 0, r;
-			int c;
+			Vec p0 = b->seg[idx[k]].a, p1 = b->seg[idx[m]].b, u, q = vec(0, 0, 0), next = vec(0, 0, 0);
+			double life = 0, mass = 0, a[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, r;
+			int c, y, z;
+			Lobe bl;
 			mn = m < j ? step_end(b, idx, m + 1, j, W) : j;
 			if (m < j)
 				next = chord(b->seg[idx[m + 1]].a, b->seg[idx[mn]].b);
@@ -1215,11 +1260,19 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 			for (c = k; c <= m && mass > 0; c++) {
 				run_masses(b, idx, i, j, c, u, fold, W, ms);
 				for (x = 0; x < 4; x++) {
-					double z = vec_dot(vec_sub(ms[x].at, q), u);
-					var += ms[x].w * (z * z + ms[x].spread * ms[x].spread / 12) / mass;
+					double d[3], sp[3], uu[3], g = 2 * ms[x].w / (mass * W * W);
+					Vec dq = vec_sub(ms[x].at, q);
+					d[0] = dq.x, d[1] = dq.y, d[2] = dq.z;
+					sp[0] = ms[x].spread.x, sp[1] = ms[x].spread.y, sp[2] = ms[x].spread.z;
+					uu[0] = u.x, uu[1] = u.y, uu[2] = u.z;
+					for (y = 0; y < 3; y++)
+						for (z = 0; z < 3; z++)
+							a[y][z] += g * (d[y] * d[z] + sp[y] * sp[z] / 12 -
+							                ms[x].cap * W * W / PI * uu[y] * uu[z]);
 				}
 			}
-			sw = sqrt(1 + 2 * var / (W * W));
+			bl = lobe_shape(a);
+			sw = bl.reach;
 			/* the step's link of the container, 0.1% wider at least than
 			 * a lone segment's, so that no branch's start sphere can
 			 * coincide with its end: along the step's chord, or folded
@@ -1255,13 +1308,12 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 				restart = fold;
 				continue;
 			}
-			frame(u, &e1, &e2);
 			zprintf(f, "#local %s_E_%d = density{%s_Glow_Point ", P, ne, P);
-			matrix(f, vec_scale(e1, ext), vec_scale(u, ext * sw), vec_scale(e2, ext), q);
+			matrix(f, vec_scale(bl.col[0], ext), vec_scale(bl.col[1], ext), vec_scale(bl.col[2], ext), q);
 			zprintf(f, "}\n");
-			e[ne].lo = vec_sub(q, vec(ext * sw, ext * sw, ext * sw));
-			e[ne].hi = vec_add(q, vec(ext * sw, ext * sw, ext * sw));
-			e[ne].w = mass * norm / sw;
+			e[ne].lo = vec_sub(q, vec_scale(vec(bl.half[0], bl.half[1], bl.half[2]), ext));
+			e[ne].hi = vec_add(q, vec_scale(vec(bl.half[0], bl.half[1], bl.half[2]), ext));
+			e[ne].w = mass * norm / bl.det;
 			e[ne].r = r;
 			ne++;
 		}
@@ -1532,13 +1584,16 @@ channel_templates(FILE *f, const Bolt *b, const Spec *s, const char *P, const in
  * beyond, at most 60 (n = 40 is all but a step already). Seen up the
  * channel, rays graze the sharp rim of the densities for long stretches,
  * and 10 samples drew rings there for n from 10.7 (make verify;
- * tests/verify/regressions). */
+ * tests/verify/regressions). Below n = 2 the density is infinite on the
+ * axis (as r^(n-2)), which rays up the channel run near: 20 samples at
+ * least (10 lost 1.2% of case 12012's pixels up the channel, 15 none). */
 static int
 channel_samples(Vec n)
 {
-	double hi = fmax(n.x, fmax(n.y, n.z));
+	double hi = fmax(n.x, fmax(n.y, n.z)), lo = fmin(n.x, fmin(n.y, n.z));
+	int k = hi <= 10 ? 10 : hi >= 40 ? 60 : (int)ceil(1.5 * hi);
 
-	return hi <= 10 ? 10 : hi >= 40 ? 60 : (int)ceil(1.5 * hi);
+	return lo < 2 && k < 20 ? 20 : k;
 }
 
 int

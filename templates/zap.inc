@@ -42,11 +42,11 @@
 // samples the stretch of a ray between two surfaces with the settings of
 // the media there that has the most intervals, so the channel's 2
 // intervals of samples govern wherever a channel is: each include passes
-// its own count (P_Channel_Samples_Needed: 10, or 1.5 n for n above 10, as the
-// sharper rim needs), and a scene's Zap_Channel_Samples, if declared,
-// overrides every bolt's. Where only glow is, its Zap_Glow_Samples (in 1
-// interval) govern: the glow is a Gaussian W wide, smooth on the scale of
-// a sample.
+// its own count (P_Channel_Samples_Needed: 10; 1.5 n above n = 10, as the
+// sharper rim needs; 20 below n = 2, whose density peaks on the axis), and
+// a scene's Zap_Channel_Samples, if declared, overrides every bolt's.
+// Where only glow is, its Zap_Glow_Samples (in 1 interval) govern: the
+// glow is a Gaussian W wide, smooth on the scale of a sample.
 #ifndef (Zap_Glow_Samples) #declare Zap_Glow_Samples = 6; #end
 #if (Zap_Glow_Samples < 1)
   #error "zap.inc: Zap_Glow_Samples must be >= 1"
