@@ -49,6 +49,7 @@ ZAPLIB  = templates
 # after ANIM_POV (build/anim/land/land.gif).
 SCENE       = figure6
 SPEC_figure8 = light
+SPEC_figure4 = light
 # what a shipped scene needs besides its bolt's frames (found through
 # +Lbuild)
 NEEDS_figure6 = build/coach.inc build/loco.inc
@@ -201,11 +202,6 @@ build/figure4/%/light.inc: scenes/light.zap build/zap
 	@mkdir -p $(dir $@)
 	build/zap bolt scenes/light.zap --frame-view $(subst x,$(comma),$*),0.06 -o $@
 
-build/figure4.png: FLAGSET = fast
-build/figure4.png: scenes/figure4.pov build/figure4/$(WIDTH)x$(HEIGHT)/light.inc build/size build/flags/fast $(TEMPLATES)
-	$(call render,scenes/figure4.pov,$@,$(WIDTH),$(HEIGHT),build/figure4/$(WIDTH)x$(HEIGHT))
-	@echo "zap: wrote $@"
-
 figure4: build/figure4.png
 
 # The look (README, "The look"): the default spec under seeds 1 to 8, and
@@ -337,16 +333,6 @@ build/figure8/%/light.inc: scenes/light.zap build/zap
 	@mkdir -p $(dir $@)
 	build/zap bolt scenes/light.zap $(FIGURE8_CAMERA) $(call size_options,$*) -o $@
 
-build/figure8.png: FLAGSET = objects
-build/figure8.png: scenes/figure8.pov build/figure8/$(WIDTH)x$(HEIGHT)/light.inc build/size build/flags/objects $(TEMPLATES)
-	$(call render,scenes/figure8.pov,$@,$(WIDTH),$(HEIGHT),build/figure8/$(WIDTH)x$(HEIGHT))
-	@echo "zap: wrote $@"
-
-build/strike.png: FLAGSET = objects
-build/strike.png: scenes/strike.pov build/strike/$(WIDTH)x$(HEIGHT)/strike.inc build/size build/flags/objects $(TEMPLATES)
-	$(call render,scenes/strike.pov,$@,$(WIDTH),$(HEIGHT),build/strike/$(WIDTH)x$(HEIGHT))
-	@echo "zap: wrote $@"
-
 figure8: build/figure8.png
 strike: build/strike.png
 
@@ -365,10 +351,15 @@ build/figure6/%/figure6.inc: scenes/figure6.zap build/zap
 	@mkdir -p $(dir $@)
 	build/zap bolt scenes/figure6.zap $(FIGURE6_CAMERA) $(call size_options,$*) -o $@
 
-build/figure6.png: FLAGSET = objects
-build/figure6.png: scenes/figure6.pov build/figure6/$(WIDTH)x$(HEIGHT)/figure6.inc build/coach.inc build/loco.inc build/size build/flags/objects \
-		$(TEMPLATES)
-	$(call render,scenes/figure6.pov,$@,$(WIDTH),$(HEIGHT),build/figure6/$(WIDTH)x$(HEIGHT),+Lbuild)
+# The prefiltered stills, one rule: scenes/NAME.pov with its bolt drawn
+# for its camera at the size it renders (build/NAME/WxH/SPEC.inc, SPEC
+# SPEC_NAME or NAME) and what NEEDS_NAME lists (found through +Lbuild).
+STILLS = figure4 figure8 strike figure6
+build/figure4.png: FLAGSET = fast
+build/figure8.png build/strike.png build/figure6.png: FLAGSET = objects
+$(STILLS:%=build/%.png): build/%.png: scenes/%.pov build/%/$(WIDTH)x$(HEIGHT)/$$(or $$(SPEC_$$*),$$*).inc \
+		$$(NEEDS_$$*) build/size build/flags/$$(FLAGSET) $(TEMPLATES)
+	$(call render,$<,$@,$(WIDTH),$(HEIGHT),build/$*/$(WIDTH)x$(HEIGHT),$(if $(NEEDS_$*),+Lbuild))
 	@echo "zap: wrote $@"
 
 build/negative.png: scenes/negative.pov build/negative.inc build/size build/flags/full $(TEMPLATES)
