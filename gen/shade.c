@@ -986,7 +986,12 @@ joint_weight(const Bolt *b, const int *idx, int c)
 }
 
 /* A mass of a glow run's step: weight w at a point, or spread uniformly
- * along the vector spread about it. */
+ * along the vector spread about it. A cap is half a ball, taken at its
+ * centre W / sqrt(pi) beyond the run's end: its own second moment along
+ * the run is W^2 / 2 about that end, W^2 / pi less than a whole ball's
+ * about its centre, so the step's ball takes that much less (counted,
+ * it spread a short run's glow too wide: case 12028's side view had
+ * 0.9854 of its light). */
 typedef struct {
 	double w;
 	Vec at;
@@ -1006,8 +1011,7 @@ run_masses(const Bolt *b, const int *idx, int i, int j, int c, Vec u, int fold, 
 {
 	const Segment *g = &b->seg[idx[c]];
 	double l = g->life * g->bright;
-
-		Vec none = vec(0, 0, 0);
+	Vec none = vec(0, 0, 0);
 
 	ms[0] = (Mass){c < j ? joint_weight(b, idx, c) : 0, g->b, none, 0};
 	ms[1] = (Mass){fold ? l * seglen(b, idx[c]) / (W * sqrt(PI)) : 0, vec_scale(vec_add(g->a, g->b), 0.5),
@@ -1055,6 +1059,18 @@ lobe_shape(double a[3][3])
 	}
 	bl.reach = sqrt(top);
 	return bl;
+}
+
+/* a += s v v^T */
+static void
+add_outer(double a[3][3], Vec v, double s)
+{
+	double x[3] = {v.x, v.y, v.z};
+	int i, j;
+
+	for (i = 0; i < 3; i++)
+		for (j = 0; j < 3; j++)
+			a[i][j] += s * x[i] * x[j];
 }
 
 /* The last segment of the glow run step that starts at idx[k]: whole
@@ -1180,9 +1196,8 @@ ball_run(FILE *f, const Bolt *b, const char *P, const int *idx, int i, int j, co
  * steps of whole segments, at most W of arc: each step is one piece of
  * the capsule (run_piece: mitred where steps meet, the half balls only at
  * the run's two ends) and one ball (P_Glow_Point) for its joints, at their
- * centre of weight, W wide across the run and W sqrt(1 + 2 var / W^2)
- * along it, var their spread along the step: the joints' own second
- * moment. Along a run the balls sum to a tube whose ripple is below
+ * centre of weight, with their own second moments (lobe_shape): W wide
+ * across a straight step and wider along it by their spread. Along a run the balls sum to a tube whose ripple is below
  * 2 exp(-pi^2) = 1e-4 of it. The container is the merge of capsules
  * around the steps and the long segments, each of radius the reach of
  * what it holds. */
@@ -1238,7 +1253,7 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 		for (k = i, m = step_end(b, idx, i, j, W); k <= j; k = m + 1, m = mn) {
 			Vec p0 = b->seg[idx[k]].a, p1 = b->seg[idx[m]].b, u, q = vec(0, 0, 0), next = vec(0, 0, 0);
 			double life = 0, mass = 0, a[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, r;
-			int c, y, z;
+			int c;
 			Lobe bl;
 			mn = m < j ? step_end(b, idx, m + 1, j, W) : j;
 			if (m < j)
@@ -1260,15 +1275,10 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 			for (c = k; c <= m && mass > 0; c++) {
 				run_masses(b, idx, i, j, c, u, fold, W, ms);
 				for (x = 0; x < 4; x++) {
-					double d[3], sp[3], uu[3], g = 2 * ms[x].w / (mass * W * W);
-					Vec dq = vec_sub(ms[x].at, q);
-					d[0] = dq.x, d[1] = dq.y, d[2] = dq.z;
-					sp[0] = ms[x].spread.x, sp[1] = ms[x].spread.y, sp[2] = ms[x].spread.z;
-					uu[0] = u.x, uu[1] = u.y, uu[2] = u.z;
-					for (y = 0; y < 3; y++)
-						for (z = 0; z < 3; z++)
-							a[y][z] += g * (d[y] * d[z] + sp[y] * sp[z] / 12 -
-							                ms[x].cap * W * W / PI * uu[y] * uu[z]);
+					double g = 2 * ms[x].w / (mass * W * W);
+					add_outer(a, vec_sub(ms[x].at, q), g);
+					add_outer(a, ms[x].spread, g / 12);
+					add_outer(a, u, -g * ms[x].cap * W * W / PI);
 				}
 			}
 			bl = lobe_shape(a);
