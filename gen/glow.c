@@ -3,10 +3,11 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "fmt.h"
 #include "glow.h"
 #include "vec.h"
 
-#define NUM "%.10g"
+#define NUM "%g"  /* zprintf's: as printf's %.10g */
 
 /* An ellipsoid's local coordinates q_i = (p - centre) . row_i / |row_i|^2
  * of the point (o)x, (o)y, (o)z, or with dir of the direction (a, b, c):
@@ -19,10 +20,10 @@ write_local(FILE *f, const Prim *p, const char *o, int dir)
 	for (i = 0; i < 3; i++) {
 		double l2 = p->m[i][0] * p->m[i][0] + p->m[i][1] * p->m[i][1] + p->m[i][2] * p->m[i][2];
 		if (dir)
-			fprintf(f, "%sa*" NUM "+b*" NUM "+c*" NUM, i ? "," : "", p->m[i][0] / l2, p->m[i][1] / l2,
+			zprintf(f, "%sa*" NUM "+b*" NUM "+c*" NUM, i ? "," : "", p->m[i][0] / l2, p->m[i][1] / l2,
 			        p->m[i][2] / l2);
 		else
-			fprintf(f, "%s(%sx-(" NUM "))*" NUM "+(%sy-(" NUM "))*" NUM "+(%sz-(" NUM "))*" NUM, i ? "," : "", o,
+			zprintf(f, "%s(%sx-(" NUM "))*" NUM "+(%sy-(" NUM "))*" NUM "+(%sz-(" NUM "))*" NUM, i ? "," : "", o,
 			        p->centre.x, p->m[i][0] / l2, o, p->centre.y, p->m[i][1] / l2, o, p->centre.z, p->m[i][2] / l2);
 	}
 }
@@ -36,18 +37,18 @@ write_prim_expr(FILE *f, const Prim *p, int ray)
 	const char *o = ray ? "o" : "";
 
 	if (p->kind == PRIM_ELLIPSOID) {
-		fprintf(f, "Zap_%s_Ellipsoid(", ray ? "Ray" : "Field");
+		zprintf(f, "Zap_%s_Ellipsoid(", ray ? "Ray" : "Field");
 		write_local(f, p, o, 0);
 		if (ray)
 			fputc(',', f), write_local(f, p, o, 1);
-		fprintf(f, "," NUM ")", p->strength);
+		zprintf(f, "," NUM ")", p->strength);
 	} else if (p->kind == PRIM_SPHERE)
-		fprintf(f, "Zap_%s_Sphere(%s," NUM "," NUM "," NUM "," NUM "," NUM ")", ray ? "Ray" : "Field",
+		zprintf(f, "Zap_%s_Sphere(%s," NUM "," NUM "," NUM "," NUM "," NUM ")", ray ? "Ray" : "Field",
 		        ray ? "ox,oy,oz,a,b,c" : "x,y,z", p->centre.x, p->centre.y, p->centre.z, 1 / (p->radius * p->radius),
 		        p->strength);
 	else {
 		Vec e = vec_sub(p->end, p->start);
-		fprintf(f, "Zap_%s_Cylinder(%s," NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM ")",
+		zprintf(f, "Zap_%s_Cylinder(%s," NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM ")",
 		        ray ? "Ray" : "Field", ray ? "ox,oy,oz,a,b,c" : "x,y,z", p->start.x, p->start.y, p->start.z, e.x,
 		        e.y, e.z, 1 / (p->radius * p->radius), p->strength);
 	}
@@ -80,12 +81,12 @@ write_shell(FILE *f, const Prim *p, int chord)
 	int k;
 
 	if (p->kind != PRIM_ELLIPSOID && !chord)
-		fprintf(f, "sphere { <" NUM "," NUM "," NUM ">, " NUM " }", c.x, c.y, c.z, r);
+		zprintf(f, "sphere { <" NUM "," NUM "," NUM ">, " NUM " }", c.x, c.y, c.z, r);
 	else if (p->kind != PRIM_ELLIPSOID)
-		fprintf(f, "Zap_Chord_T(ox, oy, oz, a, b, c, " NUM "," NUM "," NUM "), Zap_Chord_H(ox, oy, oz, a, b, c, " NUM
+		zprintf(f, "Zap_Chord_T(ox, oy, oz, a, b, c, " NUM "," NUM "," NUM "), Zap_Chord_H(ox, oy, oz, a, b, c, " NUM
 		           "," NUM "," NUM "," NUM ")", c.x, c.y, c.z, c.x, c.y, c.z, r * r);
 	else if (!chord)
-		fprintf(f, "sphere { 0, " NUM " matrix <" NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM ","
+		zprintf(f, "sphere { 0, " NUM " matrix <" NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM "," NUM ","
 		           NUM "," NUM "," NUM "," NUM "> }", PAD, p->m[0][0], p->m[0][1], p->m[0][2], p->m[1][0],
 		        p->m[1][1], p->m[1][2], p->m[2][0], p->m[2][1], p->m[2][2], p->m[3][0], p->m[3][1], p->m[3][2]);
 	else
@@ -95,7 +96,7 @@ write_shell(FILE *f, const Prim *p, int chord)
 			fputc(',', f);
 			write_local(f, p, "o", 1);
 			if (k)
-				fprintf(f, "," NUM, PAD * PAD);
+				zprintf(f, "," NUM, PAD * PAD);
 			fputc(')', f);
 		}
 }
@@ -158,84 +159,84 @@ glow_write_camera(FILE *f, const Model *m, const char *P)
 	int i, j, first = 1;
 
 	if (!positive(m)) {
-		fprintf(f, "// no primitive is positive: no glow\n#declare %s_Glow = sphere { 0, 0 }\n"
+		zprintf(f, "// no primitive is positive: no glow\n#declare %s_Glow = sphere { 0, 0 }\n"
 		           "#declare %s_Surface_Glow = texture { pigment { rgbt 1 } }\n", P, P);
 		return;
 	}
-	fprintf(f, "#local %s_E = Zap_Glow_Camera + <0, 0, 0>;\n"
+	zprintf(f, "#local %s_E = Zap_Glow_Camera + <0, 0, 0>;\n"
 	           "#local %s_Ex = %s_E.x; #local %s_Ey = %s_E.y; #local %s_Ez = %s_E.z;\n",
 	        P, P, P, P, P, P, P);
-	fprintf(f, "// F, and the shells: none where F > " NUM ", near or in the surface\n", clip);
-	fprintf(f, "#declare %s_Field = function(x, y, z) {\n  0", P);
+	zprintf(f, "// F, and the shells: none where F > " NUM ", near or in the surface\n", clip);
+	zprintf(f, "#declare %s_Field = function(x, y, z) {\n  0", P);
 	for (i = 0; i < m->n; i++) {
 		fputs("\n  + ", f);
 		write_prim_expr(f, &m->prim[i], 0);
 	}
 	fputs("\n}\n", f);
-	fprintf(f, "#declare %s_Clip = blob { threshold " NUM " %s_Components() inverse }\n", P, clip, P);
-	fprintf(f, "// each shell, and a crossing's share: 1 seen from inside\n");
+	zprintf(f, "#declare %s_Clip = blob { threshold " NUM " %s_Components() inverse }\n", P, clip, P);
+	zprintf(f, "// each shell, and a crossing's share: 1 seen from inside\n");
 	for (i = 0; i < m->n; i++)
 		if (m->prim[i].strength > 0) {
-			fprintf(f, "#declare %s_Reach_%d = ", P, i);
+			zprintf(f, "#declare %s_Reach_%d = ", P, i);
 			write_shell(f, &m->prim[i], 0);
-			fprintf(f, "\n#local %s_Share_%d = (inside(%s_Reach_%d, %s_E) ? 1 : 1 / 2);\n", P, i, P, i, P);
+			zprintf(f, "\n#local %s_Share_%d = (inside(%s_Reach_%d, %s_E) ? 1 : 1 / 2);\n", P, i, P, i, P);
 		}
 	/* the largest v and its primitive, of the ray o, d */
-	fprintf(f, "#declare %s_Ray_K = function(ox, oy, oz, a, b, c) {\n  max(-1e300", P);
+	zprintf(f, "#declare %s_Ray_K = function(ox, oy, oz, a, b, c) {\n  max(-1e300", P);
 	for (i = 0; i < m->n; i++)
 		if (m->prim[i].strength > 0) {
 			fputs(",\n    Zap_Key(", f);
 			write_prim_expr(f, &m->prim[i], 1);
-			fprintf(f, ", %d)", i);
+			zprintf(f, ", %d)", i);
 		}
 	fputs(")\n}\n", f);
 	/* at the surface, at t tP, what winner I's shell crossings left */
-	fprintf(f, "#declare %s_Left = function(ox, oy, oz, a, b, c, tP, t0, h, Share) {\n"
+	zprintf(f, "#declare %s_Left = function(ox, oy, oz, a, b, c, tP, t0, h, Share) {\n"
 	           "  1 - Share * (Zap_Crossed(t0 - h, tP, %s_Field(ox + (t0 - h) * a, oy + (t0 - h) * b, oz + (t0 - h) * c), " NUM ")\n"
 	           "             + Zap_Crossed(t0 + h, tP, %s_Field(ox + (t0 + h) * a, oy + (t0 + h) * b, oz + (t0 + h) * c), " NUM ")) }\n",
 	        P, P, clip, P, clip);
-	fprintf(f, "#declare %s_Ray_S = function(ox, oy, oz, a, b, c, tP, I) {\n  ", P);
+	zprintf(f, "#declare %s_Ray_S = function(ox, oy, oz, a, b, c, tP, I) {\n  ", P);
 	for (i = 0; i < m->n; i++)
 		if (m->prim[i].strength > 0) {
-			fprintf(f, "%sselect(abs(I - %d) - 0.5, %s_Left(ox, oy, oz, a, b, c, tP, ", first ? "" : "\n  + ", i, P);
+			zprintf(f, "%sselect(abs(I - %d) - 0.5, %s_Left(ox, oy, oz, a, b, c, tP, ", first ? "" : "\n  + ", i, P);
 			write_shell(f, &m->prim[i], 1);
-			fprintf(f, ", %s_Share_%d), 0)", P, i);
+			zprintf(f, ", %s_Share_%d), 0)", P, i);
 			first = 0;
 		}
 	fputs("\n}\n", f);
-	fprintf(f, "#declare %s_Surf_K = function(ox, oy, oz, a, b, c, tP, K) {\n"
+	zprintf(f, "#declare %s_Surf_K = function(ox, oy, oz, a, b, c, tP, K) {\n"
 	           "  min(0.999999, min(Zap_Key_V(K), %s_Threshold) / %s_Threshold\n"
 	           "    * %s_Ray_S(ox, oy, oz, a, b, c, tP, Zap_Key_I(K))) }\n",
 	        P, P, P, P);
 	for (j = 0; j < 2; j++) {
 		fputs(j ? "#else\n" : "#ifndef (Zap_Glow_Direction)\n", f);
 		if (j)
-			fprintf(f, "  #local %s_D = vnormalize(Zap_Glow_Direction + <0, 0, 0>);\n"
+			zprintf(f, "  #local %s_D = vnormalize(Zap_Glow_Direction + <0, 0, 0>);\n"
 			           "  #local %s_Dx = %s_D.x; #local %s_Dy = %s_D.y; #local %s_Dz = %s_D.z;\n",
 			        P, P, P, P, P, P, P);
-		fprintf(f, "  // %s, L its t at the point\n  #declare %s_Key = function(x, y, z, L) { %s_Ray_K(", proj[j][0],
+		zprintf(f, "  // %s, L its t at the point\n  #declare %s_Key = function(x, y, z, L) { %s_Ray_K(", proj[j][0],
 		        P, P);
-		fprintf(f, proj[j][2], P, P, P, P, P, P);
-		fprintf(f, ") }\n  #declare %s_Key_At = function(x, y, z) { %s_Key(x, y, z, ", P, P);
-		fprintf(f, proj[j][1], P, P, P, P, P, P);
-		fprintf(f, ") }\n  #declare %s_Surf_L = function(x, y, z, L) { %s_Surf_K(", P, P);
-		fprintf(f, proj[j][2], P, P, P, P, P, P);
-		fprintf(f, ", L, %s_Key(x, y, z, L)) }\n  #declare %s_Surface_Value = function(x, y, z) { %s_Surf_L(x, y, z, ",
+		zprintf(f, proj[j][2], P, P, P, P, P, P);
+		zprintf(f, ") }\n  #declare %s_Key_At = function(x, y, z) { %s_Key(x, y, z, ", P, P);
+		zprintf(f, proj[j][1], P, P, P, P, P, P);
+		zprintf(f, ") }\n  #declare %s_Surf_L = function(x, y, z, L) { %s_Surf_K(", P, P);
+		zprintf(f, proj[j][2], P, P, P, P, P, P);
+		zprintf(f, ", L, %s_Key(x, y, z, L)) }\n  #declare %s_Surface_Value = function(x, y, z) { %s_Surf_L(x, y, z, ",
 		        P, P, P);
-		fprintf(f, proj[j][1], P, P, P, P, P, P);
+		zprintf(f, proj[j][1], P, P, P, P, P, P);
 		fputs(") }\n", f);
 	}
 	fputs("#end\n", f);
-	fprintf(f, "#declare %s_Surface_Glow = Zap_Camera_Glow_Texture(%s_Surface_Value, %s_Glow_M * %s_Intensity * %s_Threshold)\n",
+	zprintf(f, "#declare %s_Surface_Glow = Zap_Camera_Glow_Texture(%s_Surface_Value, %s_Glow_M * %s_Intensity * %s_Threshold)\n",
 	        P, P, P, P, P);
 	for (i = 0; i < m->n; i++)
 		if (m->prim[i].strength > 0)
-			fprintf(f, "#declare %s_Shell_%d = function(x, y, z) { Zap_Key_Shell(%s_Key_At(x, y, z), %d, %s_Share_%d, %s_Threshold) }\n",
+			zprintf(f, "#declare %s_Shell_%d = function(x, y, z) { Zap_Key_Shell(%s_Key_At(x, y, z), %d, %s_Share_%d, %s_Threshold) }\n",
 			        P, i, P, i, P, i, P);
-	fprintf(f, "#declare %s_Glow = %s {\n", P, positive(m) > 1 ? "union" : "object");
+	zprintf(f, "#declare %s_Glow = %s {\n", P, positive(m) > 1 ? "union" : "object");
 	for (i = 0; i < m->n; i++)
 		if (m->prim[i].strength > 0)
-			fprintf(f, "  object { %s_Reach_%d clipped_by { object { %s_Clip } } hollow no_shadow\n"
+			zprintf(f, "  object { %s_Reach_%d clipped_by { object { %s_Clip } } hollow no_shadow\n"
 			           "    Zap_Camera_Glow_Texture(%s_Shell_%d, %s_Glow_M * %s_Intensity * %s_Threshold) }\n",
 			        P, i, P, P, i, P, P, P);
 	fputs("}\n", f);

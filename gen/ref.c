@@ -73,6 +73,8 @@ ref_write_pov_camera(FILE *f, const Camera *c)
 	Vec d, r, u;
 
 	ref_camera_vectors(c, &d, &r, &u);
+	/* 17 digits, not the includes' 10 (zprintf): the camera's doubles
+	 * exactly, so that POV-Ray's rays are zap render's to the last bit */
 	fprintf(f, "camera { %s\n  location <%.17g, %.17g, %.17g>\n", c->orthographic ? "orthographic" : "perspective",
 	        c->location.x, c->location.y, c->location.z);
 	fprintf(f, "  direction <%.17g, %.17g, %.17g>\n  right <%.17g, %.17g, %.17g>\n  up <%.17g, %.17g, %.17g>\n}\n",
