@@ -10,7 +10,9 @@
  * - The glow: one segment's is a Gaussian capsule; a run of segments
  *   shorter than W/2 is one capsule along it plus a ball for each
  *   step's joints (their sum, exactly, on a straight run), the pieces
- *   meeting at mitred planes. glow_sum = channel is balls only.
+ *   meeting at mitred planes; a run of segments under W/12 is balls
+ *   alone, each with its step's share of the capsule's mass and second
+ *   moments. glow_sum = channel is balls only.
  * - Terms are placed copies of template densities (no per-segment
  *   function: POV-Ray's one pool of function constants is searched
  *   linearly and fills at 2^20). A channel term's half length falls into
@@ -27,7 +29,8 @@
  *   bounded groups.
  * - method 2, jitter 0 samples evenly and exactly. Where media overlap,
  *   POV-Ray samples with the settings of the one with the most
- *   intervals, so the channel's are 2 x 10 and the glow's 1 x 6.
+ *   intervals, so the channel's are 2 x 10 (more for n above 10 or
+ *   below 2: channel_samples) and the glow's 1 x 6.
  * - Coincident sphere surfaces drop media behind them: radii are kept
  *   apart (below). */
 #define _POSIX_C_SOURCE 200809L  /* sysconf */
@@ -986,17 +989,20 @@ joint_weight(const Bolt *b, const int *idx, int c)
 }
 
 /* A mass of a glow run's step: weight w at a point, or spread uniformly
- * along the vector spread about it. A cap is half a ball, taken at its
- * centre W / sqrt(pi) beyond the run's end: its own second moment along
- * the run is W^2 / 2 about that end, W^2 / pi less than a whole ball's
- * about its centre, so the step's ball takes that much less (counted,
- * it spread a short run's glow too wide: case 12028's side view had
- * 0.9854 of its light). */
+ * along the vector spread about it, whose own second moment along the
+ * unit vector along is less, by less W^2, than the W^2 / 2 of a whole
+ * ball about its centre. A cap is half a ball, its mass at its centre
+ * W / sqrt(pi) beyond the run's end: about that point its second moment
+ * along the run is W^2 / 2 - W^2 / pi (counted whole, it spread a short
+ * run's glow too wide: case 12028's side view had 0.9854 of its light).
+ * The run's capsule between its ends is uniform along its axis: none of
+ * the W^2 / 2 there. */
 typedef struct {
 	double w;
 	Vec at;
 	Vec spread;
-	double cap;
+	Vec along;
+	double less;
 } Mass;
 
 /* The masses that segment idx[c] of the run idx[i..j] gives its step's
@@ -1013,11 +1019,11 @@ run_masses(const Bolt *b, const int *idx, int i, int j, int c, Vec u, int fold, 
 	double l = g->life * g->bright;
 	Vec none = vec(0, 0, 0);
 
-	ms[0] = (Mass){c < j ? joint_weight(b, idx, c) : 0, g->b, none, 0};
+	ms[0] = (Mass){c < j ? joint_weight(b, idx, c) : 0, g->b, none, none, 0};
 	ms[1] = (Mass){fold ? l * seglen(b, idx[c]) / (W * sqrt(PI)) : 0, vec_scale(vec_add(g->a, g->b), 0.5),
-	               vec_sub(g->b, g->a), 0};
-	ms[2] = (Mass){fold && c == i ? l / 2 : 0, vec_sub(g->a, vec_scale(u, W / sqrt(PI))), none, 1};
-	ms[3] = (Mass){fold && c == j ? l / 2 : 0, vec_add(g->b, vec_scale(u, W / sqrt(PI))), none, 1};
+	               vec_sub(g->b, g->a), chord(g->a, g->b), 0.5};
+	ms[2] = (Mass){fold && c == i ? l / 2 : 0, vec_sub(g->a, vec_scale(u, W / sqrt(PI))), none, u, 1 / PI};
+	ms[3] = (Mass){fold && c == j ? l / 2 : 0, vec_add(g->b, vec_scale(u, W / sqrt(PI))), none, u, 1 / PI};
 }
 
 /* A glow step's ball: the Gaussian whose second moments are its masses'
@@ -1051,7 +1057,8 @@ lobe_shape(double a[3][3])
 	top = fmax(a[0][0], fmax(a[1][1], a[2][2]));
 	if (off > 0) {
 		q = (a[0][0] + a[1][1] + a[2][2]) / 3;
-		p = sqrt((pow(a[0][0] - q, 2) + pow(a[1][1] - q, 2) + pow(a[2][2] - q, 2) + 2 * off) / 6);
+		p = sqrt(((a[0][0] - q) * (a[0][0] - q) + (a[1][1] - q) * (a[1][1] - q) + (a[2][2] - q) * (a[2][2] - q) +
+		          2 * off) / 6);
 		r = ((a[0][0] - q) * ((a[1][1] - q) * (a[2][2] - q) - a[1][2] * a[1][2]) -
 		     a[0][1] * (a[0][1] * (a[2][2] - q) - a[1][2] * a[0][2]) +
 		     a[0][2] * (a[0][1] * a[1][2] - (a[1][1] - q) * a[0][2])) / (2 * p * p * p);
@@ -1278,7 +1285,7 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 					double g = 2 * ms[x].w / (mass * W * W);
 					add_outer(a, vec_sub(ms[x].at, q), g);
 					add_outer(a, ms[x].spread, g / 12);
-					add_outer(a, u, -g * ms[x].cap * W * W / PI);
+					add_outer(a, ms[x].along, -g * ms[x].less * W * W);
 				}
 			}
 			bl = lobe_shape(a);
@@ -1594,9 +1601,10 @@ channel_templates(FILE *f, const Bolt *b, const Spec *s, const char *P, const in
  * beyond, at most 60 (n = 40 is all but a step already). Seen up the
  * channel, rays graze the sharp rim of the densities for long stretches,
  * and 10 samples drew rings there for n from 10.7 (make verify;
- * tests/verify/regressions). Below n = 2 the density is infinite on the
- * axis (as r^(n-2)), which rays up the channel run near: 20 samples at
- * least (10 lost 1.2% of case 12012's pixels up the channel, 15 none). */
+ * tests/verify/regressions). Below n = 2 the profile has a cusp on the
+ * axis (its slope goes as r^(n-2)), which rays up the channel run near:
+ * 20 samples at least (10 lost 1.2% of case 12012's pixels up the
+ * channel, 15 none). */
 static int
 channel_samples(Vec n)
 {
