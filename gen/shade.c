@@ -1355,7 +1355,9 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 static double
 gauss_at(double u, const void *reach)
 {
-	return exp(-pow(*(const double *)reach * u, 2));
+	double x = *(const double *)reach * u;
+
+	return exp(-x * x);  /* not pow(x, 2): gcc folds that to x * x at -O2 only */
 }
 
 /* The templates of the glow's long segments (seg_copies), in units of a
