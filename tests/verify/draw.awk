@@ -74,6 +74,12 @@ END {
 	a = rand() * 2 * 3.14159265
 	dx = cos(e) * sin(a); dy = sin(e); dz = cos(e) * cos(a)
 	D = H + 10 * W
+	# an orthographic camera's distance changes nothing but the fog's
+	# dimming: in fog it stands 2 fog distances off, within the cuts'
+	# reach (zap.inc, 4 fog distances), not 20 (a picture below a half
+	# float's range, case 16073)
+	if (fog > 0 && D > 2 * fog)
+		D = 2 * fog
 	s = 64 * p
 	if (what == "coarse" || what == "distant") {
 		p = w * logu(0.25, 2)
