@@ -1220,7 +1220,7 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 
 	while (i < n) {
 		const Segment *g = &b->seg[idx[i]];
-		double len = seglen(b, idx[i]), arc, sw;
+		double len = seglen(b, idx[i]), arc;
 
 		/* glow_sum = channel: every run of a channel is one, of any
 		 * length, even of one segment: its share of the channel's
@@ -1289,14 +1289,13 @@ write_glow(FILE *f, const Bolt *b, const Spec *s, const char *P, const int *idx,
 				}
 			}
 			bl = lobe_shape(a);
-			sw = bl.reach;
 			/* the step's link of the container, 0.1% wider at least than
 			 * a lone segment's, so that no branch's start sphere can
 			 * coincide with its end: along the step's chord, or folded
 			 * from the last ball's centre to this one's, which wander
 			 * less, so that more links join into one capsule, which
 			 * POV-Ray samples faster than the links apart */
-			r = ext * fmax(sw, 1.001);
+			r = ext * fmax(bl.reach, 1.001);
 			if (fold) {
 				pt[2 * ne + 1].v = q;
 				pt[2 * ne + 1].ref = -1;
